@@ -1,0 +1,33 @@
+# engine/: GL contexts and plumbing (gl/), and the nusselt command line (cli/).
+
+# glad's generated loader, in debug-wrapper mode. -fexceptions lets a GlError thrown by the
+# post-call hook unwind through the generated C wrappers (see gl/debug_output.h).
+add_library(nusselt_glad STATIC gl/glad/src/gl.c)
+target_include_directories(nusselt_glad PUBLIC gl/glad/include)
+target_compile_options(nusselt_glad PRIVATE -fexceptions -w)
+set_target_properties(nusselt_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_library(nusselt_gl STATIC
+  gl/buffer.cpp
+  gl/context.cpp
+  gl/debug_output.cpp
+  gl/egl_context.cpp
+  gl/glfw_context.cpp
+  gl/gpu_timer.cpp
+  gl/osmesa_context.cpp
+  gl/self_test.cpp
+  gl/shader_program.cpp
+  gl/shader_source.cpp)
+target_include_directories(nusselt_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders
+                                      PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_compile_definitions(nusselt_gl PUBLIC NUSSELT_SHADER_DIR="${NUSSELT_SHADER_DIR}")
+# libOSMesa is dlopen()ed, never linked: see gl/osmesa_context.cpp.
+target_link_libraries(nusselt_gl PUBLIC nusselt_glad glm::glm fmt::fmt spdlog::spdlog
+                                 PRIVATE OpenGL::EGL glfw ${CMAKE_DL_LIBS})
+
+add_executable(nusselt
+  cli/main.cpp
+  cli/info_command.cpp
+  cli/selftest_command.cpp
+  cli/shader_command.cpp)
+target_link_libraries(nusselt PRIVATE nusselt_gl CLI11::CLI11)

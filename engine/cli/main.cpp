@@ -1,0 +1,28 @@
+// nusselt: the one program of the project. Subcommands: info, selftest, shader (more arrive
+// with import, irradiance, trace, reference, game and bench).
+#include <exception>
+
+#include <spdlog/spdlog.h>
+
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Nusselt: unified dynamic global illumination"};
+  app.require_subcommand(1);
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose, "Log GL debug messages and details");
+  int status = 0;
+  nusselt::cli::add_info_command(app, status);
+  nusselt::cli::add_selftest_command(app, status);
+  nusselt::cli::add_shader_command(app, status);
+  app.parse_complete_callback([&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info); });
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return status;
+}

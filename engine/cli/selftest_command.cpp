@@ -1,0 +1,27 @@
+// `nusselt selftest`: runs the compute self-test (exact reduction, std430 layouts) on a backend.
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "gl/context.h"
+#include "gl/self_test.h"
+
+namespace nusselt::cli {
+
+void add_selftest_command(CLI::App& app, int& status) {
+  auto* cmd = app.add_subcommand("selftest", "Check the compute path and GPU layouts on a GL backend");
+  auto backend = std::make_shared<std::string>(std::string(gl::backend_name(gl::default_backend())));
+  cmd->add_option("--backend", *backend, "egl, osmesa or glfw")->capture_default_str();
+  cmd->callback([backend, &status] {
+    gl::ContextOptions options;
+    options.debug = true;  // a self-test that hides GL errors would prove nothing
+    auto context = gl::create_context(gl::parse_backend(*backend), options);
+    gl::ContextInfo info = context->info();
+    fmt::print("selftest on {} ({})\n", *backend, info.renderer);
+    gl::SelfTestReport report = gl::run_self_test();
+    for (const auto& line : report.lines) fmt::print("  {}\n", line);
+    fmt::print("selftest {}\n", report.passed ? "passed" : "FAILED");
+    if (!report.passed) status = 1;
+  });
+}
+
+}  // namespace nusselt::cli

@@ -1,0 +1,111 @@
+#include "gl/self_test.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <random>
+
+#include <fmt/format.h>
+
+#include "gl/buffer.h"
+#include "gl/gpu_timer.h"
+#include "gl/shader_program.h"
+#include "gpu_layout.h"
+
+namespace nusselt::gl {
+namespace {
+
+constexpr std::uint32_t kScale = 3;  // SELFTEST_SCALE, injected as a define
+
+void check_reduce(SelfTestReport& report, unsigned count) {
+  std::mt19937 rng(20261213u);
+  std::vector<std::uint32_t> values(count);
+  for (auto& v : values) v = rng() & 0xffffu;
+  const unsigned group = NU_SELFTEST_GROUP_SIZE;
+  const unsigned groups = (count + group - 1) / group;
+
+  ShaderProgram program = ShaderProgram::compute("selftest/reduce.comp", {{"SELFTEST_SCALE", fmt::format("{}u", kScale)}});
+  Buffer input = Buffer::from(values);
+  Buffer output(groups * sizeof(std::uint32_t));
+  input.bind_storage(0);
+  output.bind_storage(1);
+  program.use();
+  GpuTimer timer;
+  timer.begin();
+  glDispatchCompute(groups, 1, 1);
+  timer.end();
+  std::vector<std::uint32_t> sums = output.read_all<std::uint32_t>();
+  report.reduce_gpu_ms = timer.elapsed_ms();
+
+  unsigned wrong = 0;
+  for (unsigned g = 0; g < groups; ++g) {
+    std::uint32_t expect = 0;
+    for (unsigned i = g * group; i < std::min(count, (g + 1) * group); ++i) expect += values[i] * kScale;
+    wrong += sums[g] != expect;
+  }
+  report.passed &= wrong == 0;
+  report.lines.push_back(wrong == 0 ? fmt::format("ok   reduce: {} groups exact ({:.3f} ms GPU)", groups, report.reduce_gpu_ms)
+                                    : fmt::format("FAIL reduce: {} of {} group sums differ from the CPU", wrong, groups));
+}
+
+struct Member {
+  const char* glsl_name;
+  size_t cpp_offset;
+};
+
+void check_struct(SelfTestReport& report, GLuint program, const char* block_array, size_t cpp_size,
+                  const std::vector<Member>& members) {
+  std::vector<std::string> problems;
+  for (const Member& m : members) {
+    std::string name = fmt::format("{}[0].{}", block_array, m.glsl_name);
+    GLuint index = glGetProgramResourceIndex(program, GL_BUFFER_VARIABLE, name.c_str());
+    if (index == GL_INVALID_INDEX) {
+      problems.push_back(name + " not found");
+      continue;
+    }
+    const GLenum props[] = {GL_OFFSET, GL_TOP_LEVEL_ARRAY_STRIDE};
+    GLint values[2] = {};
+    glGetProgramResourceiv(program, GL_BUFFER_VARIABLE, index, 2, props, 2, nullptr, values);
+    if (static_cast<size_t>(values[0]) != m.cpp_offset)
+      problems.push_back(fmt::format("{} at offset {} in GLSL, {} in C++", m.glsl_name, values[0], m.cpp_offset));
+    if (static_cast<size_t>(values[1]) != cpp_size)
+      problems.push_back(fmt::format("array stride {} in GLSL, sizeof {} in C++", values[1], cpp_size));
+  }
+  report.passed &= problems.empty();
+  std::string detail;
+  for (const auto& p : problems) detail += "; " + p;
+  report.lines.push_back(problems.empty() ? fmt::format("ok   layout: {} matches C++ ({} bytes)", block_array, cpp_size)
+                                          : fmt::format("FAIL layout: {}{}", block_array, detail));
+}
+
+void check_layouts(SelfTestReport& report) {
+  ShaderProgram probe = ShaderProgram::compute("selftest/layout_probe.comp");
+  using gpu::GpuMaterial;
+  using gpu::GpuPoint;
+  using gpu::GpuViewStats;
+  check_struct(report, probe.id(), "points", sizeof(GpuPoint),
+               {{"position", offsetof(GpuPoint, position)},
+                {"material", offsetof(GpuPoint, material)},
+                {"normal", offsetof(GpuPoint, normal)},
+                {"flags", offsetof(GpuPoint, flags)}});
+  check_struct(report, probe.id(), "materials", sizeof(GpuMaterial),
+               {{"albedo", offsetof(GpuMaterial, albedo)},
+                {"kind", offsetof(GpuMaterial, kind)},
+                {"emission", offsetof(GpuMaterial, emission)},
+                {"param", offsetof(GpuMaterial, param)}});
+  check_struct(report, probe.id(), "stats", sizeof(GpuViewStats),
+               {{"triangles_visited", offsetof(GpuViewStats, triangles_visited)},
+                {"triangles_rasterized", offsetof(GpuViewStats, triangles_rasterized)},
+                {"queue_overflows", offsetof(GpuViewStats, queue_overflows)},
+                {"reserved", offsetof(GpuViewStats, reserved)}});
+}
+
+}  // namespace
+
+SelfTestReport run_self_test(unsigned values) {
+  SelfTestReport report;
+  check_reduce(report, values);
+  check_layouts(report);
+  return report;
+}
+
+}  // namespace nusselt::gl

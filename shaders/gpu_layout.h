@@ -1,0 +1,68 @@
+// GPU layouts and limits shared by C++ and GLSL: the single source of truth for every constant
+// and std430 struct that crosses the CPU/GPU boundary. C++ includes it directly; shaders include
+// it through the Nusselt shader loader (an include of gpu_layout.h). Only types whose std430 layout
+// equals their C++ layout appear here (vec3 is always followed by one 4-byte member), and the
+// C++ side checks every size with static_assert; tests also compare the offsets against what the
+// GL driver reports for shaders/selftest/layout_probe.comp.
+#ifdef __cplusplus
+#pragma once
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+namespace nusselt::gpu {
+using uint = std::uint32_t;
+using glm::uvec4;
+using glm::vec3;
+using glm::vec4;
+#endif
+// Constants are macros, not typed constants: GLSL 4.30 accepts only literals and macros in
+// layout qualifiers (local_size_x) and #if, and both languages read them the same way.
+
+// ---- Limits --------------------------------------------------------------------------------
+// Compute shared memory every supported driver grants (GL 4.3 minimum; llvmpipe's maximum).
+#define NU_SHARED_MEMORY_BYTES 32768u
+// Invocations per workgroup of the compute self-test (a power of two for its tree reduction).
+#define NU_SELFTEST_GROUP_SIZE 128u
+// Capacity of a view's shared-memory LOD refinement queue, in child ranges (DESIGN-NOTES section 3).
+#define NU_LOD_QUEUE_CAPACITY 2048u
+// Most LOD levels a mesh set may hold (level 0 is the coarsest).
+#define NU_MAX_LOD_LEVELS 8u
+
+// ---- Material kinds (GpuMaterial.kind) ------------------------------------------------------
+#define NU_MATERIAL_DIFFUSE 0u      // opaque Lambertian: albedo, emission
+#define NU_MATERIAL_CARD 1u         // two-sided translucent card: param = transmission
+#define NU_MATERIAL_TRANSPARENT 2u  // blended surface: param = opacity
+#define NU_MATERIAL_CLOUD 3u        // cloud volume: param = extinction per metre
+#define NU_MATERIAL_ATMOSPHERE 4u   // atmosphere volume: param = extinction per metre
+
+// ---- std430 structs -------------------------------------------------------------------------
+// One lit point: a vertex of the finest LOD level, shared by all levels.
+struct GpuPoint {
+  vec3 position;  // metres, world space
+  uint material;  // index into the material table
+  vec3 normal;    // unit length
+  uint flags;     // reserved, zero
+};
+
+// One material; colours are linear RGB.
+struct GpuMaterial {
+  vec3 albedo;    // diffuse reflectance, each channel in [0, 1)
+  uint kind;      // NU_MATERIAL_*
+  vec3 emission;  // emitted radiance Le, W/(m^2 sr) per channel
+  float param;    // kind-specific parameter (see the kinds above)
+};
+
+// Counters one view writes for the host's statistics.
+struct GpuViewStats {
+  uint triangles_visited;     // triangles tested against LOD thresholds
+  uint triangles_rasterized;  // triangles that reached the rasterizer
+  uint queue_overflows;       // refinements refused because the queue was full
+  uint reserved;
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(GpuPoint) == 32, "GpuPoint must match its std430 layout");
+static_assert(sizeof(GpuMaterial) == 32, "GpuMaterial must match its std430 layout");
+static_assert(sizeof(GpuViewStats) == 16, "GpuViewStats must match its std430 layout");
+}  // namespace nusselt::gpu
+#endif

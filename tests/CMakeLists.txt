@@ -1,0 +1,23 @@
+# tests/: GoogleTest suites (cpp/) run by ctest, plus command-level checks of the nusselt
+# program, including a real GLFW window under Xvfb. The Python suite (python/) is run by
+# scripts/test through pytest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(nusselt_tests
+  cpp/context_test.cpp
+  cpp/self_test_test.cpp
+  cpp/shader_program_test.cpp
+  cpp/shader_source_test.cpp)
+target_link_libraries(nusselt_tests PRIVATE nusselt_gl GTest::gtest_main)
+target_compile_definitions(nusselt_tests PRIVATE NUSSELT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(nusselt_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "NUSSELT_GL_DEBUG=1")
+
+add_test(NAME cli.info_reports_egl_and_osmesa COMMAND nusselt info --require egl,osmesa)
+add_test(NAME cli.selftest_egl COMMAND nusselt selftest --backend egl)
+add_test(NAME cli.selftest_osmesa COMMAND nusselt selftest --backend osmesa)
+# A real window on a virtual display: GLFW needs an X server, Xvfb provides one.
+add_test(NAME window.glfw_context_under_xvfb
+         COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:nusselt> info --require glfw --backend glfw)
+add_test(NAME window.selftest_glfw_under_xvfb
+         COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:nusselt> selftest --backend glfw)

@@ -1,0 +1,53 @@
+"""Every file under shaders/ passes glslangValidator: each stage file as the loader expands it
+(with each define combination), and every other file through a stage file that includes it."""
+import shutil
+import subprocess
+
+import pytest
+
+from nusselt_harness import SHADER_ROOT, expand_shader
+from shader_tree import DEFINE_COMBINATIONS, all_files, stage_files, stage_of
+
+GLSLANG = shutil.which("glslangValidator")
+
+
+def validate(tmp_path, name, defines):
+    expanded = expand_shader(SHADER_ROOT, name, defines)
+    path = tmp_path / ("expanded." + stage_of(name))
+    path.write_text(expanded.text)
+    done = subprocess.run([GLSLANG, "-S", stage_of(name), str(path)], capture_output=True, text=True, timeout=60)
+    return done.returncode, done.stdout + done.stderr, expanded
+
+
+def test_glslang_is_installed():
+    assert GLSLANG, "glslangValidator (Debian package glslang-tools) is required"
+
+
+@pytest.mark.parametrize("name", stage_files())
+@pytest.mark.parametrize("defines", DEFINE_COMBINATIONS, ids=lambda d: ",".join(d) or "none")
+def test_stage_file_validates(tmp_path, name, defines):
+    assert GLSLANG, "glslangValidator is required"
+    code, log, _ = validate(tmp_path, name, defines)
+    assert code == 0, log
+
+
+def test_every_other_file_is_validated_through_an_include():
+    included = set()
+    for name in stage_files():
+        included.update(expand_shader(SHADER_ROOT, name).files)
+    never = [f for f in all_files() if f not in included]
+    assert not never, f"files under shaders/ that no stage file includes (so glslang never checks them): {never}"
+
+
+def test_glslang_rejects_a_broken_shader(tmp_path):
+    """The validator step can fail: a broken expansion is caught, and its line maps back."""
+    assert GLSLANG, "glslangValidator is required"
+    from nusselt_harness import map_log_to_files
+    from nusselt_harness.paths import REPO_ROOT
+    broken = REPO_ROOT / "tests" / "data" / "broken_shaders"
+    expanded = expand_shader(broken, "include_error.comp")
+    path = tmp_path / "broken.comp"
+    path.write_text(expanded.text)
+    done = subprocess.run([GLSLANG, "-S", "comp", str(path)], capture_output=True, text=True, timeout=60)
+    assert done.returncode != 0
+    assert "bad_helper.glsl:4:" in map_log_to_files(done.stdout, expanded)
