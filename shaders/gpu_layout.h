@@ -28,6 +28,18 @@ using glm::vec4;
 // Most LOD levels a mesh set may hold (level 0 is the coarsest).
 #define NU_MAX_LOD_LEVELS 8u
 
+// ---- Hemisphere views -------------------------------------------------------------------------
+// Invocations per view workgroup (one workgroup renders one view).
+#define NU_VIEW_THREADS 64u
+// Pixel centres inside the unit disk of an R x R view: #{(i, j) : (2i+1-R)^2 + (2j+1-R)^2 < R^2}.
+// Only these pixels are stored, so a 64 x 64 view's depth and id buffers fit in 32 KiB.
+#define NU_DISK_PIXELS_8 52u
+#define NU_DISK_PIXELS_16 208u
+#define NU_DISK_PIXELS_32 812u
+#define NU_DISK_PIXELS_64 3228u
+// Triangle id of a pixel that sees no triangle (it shows the background radiance).
+#define NU_NO_TRIANGLE 0xffffffffu
+
 // ---- Material kinds (GpuMaterial.kind) ------------------------------------------------------
 #define NU_MATERIAL_DIFFUSE 0u      // opaque Lambertian: albedo, emission
 #define NU_MATERIAL_CARD 1u         // two-sided translucent card: param = transmission
@@ -52,6 +64,13 @@ struct GpuMaterial {
   float param;    // kind-specific parameter (see the kinds above)
 };
 
+// One triangle of a mesh level: three indices into the point table and a material index.
+// Winding is counter-clockwise seen from the front (the side whose radiance the points carry).
+struct GpuTriangle {
+  uint a, b, c;
+  uint material;
+};
+
 // Counters one view writes for the host's statistics.
 struct GpuViewStats {
   uint triangles_visited;     // triangles tested against LOD thresholds
@@ -63,6 +82,7 @@ struct GpuViewStats {
 #ifdef __cplusplus
 static_assert(sizeof(GpuPoint) == 32, "GpuPoint must match its std430 layout");
 static_assert(sizeof(GpuMaterial) == 32, "GpuMaterial must match its std430 layout");
+static_assert(sizeof(GpuTriangle) == 16, "GpuTriangle must match its std430 layout");
 static_assert(sizeof(GpuViewStats) == 16, "GpuViewStats must match its std430 layout");
 }  // namespace nusselt::gpu
 #endif

@@ -81,6 +81,7 @@ void check_layouts(SelfTestReport& report) {
   ShaderProgram probe = ShaderProgram::compute("selftest/layout_probe.comp");
   using gpu::GpuMaterial;
   using gpu::GpuPoint;
+  using gpu::GpuTriangle;
   using gpu::GpuViewStats;
   check_struct(report, probe.id(), "points", sizeof(GpuPoint),
                {{"position", offsetof(GpuPoint, position)},
@@ -92,6 +93,11 @@ void check_layouts(SelfTestReport& report) {
                 {"kind", offsetof(GpuMaterial, kind)},
                 {"emission", offsetof(GpuMaterial, emission)},
                 {"param", offsetof(GpuMaterial, param)}});
+  check_struct(report, probe.id(), "triangles", sizeof(GpuTriangle),
+               {{"a", offsetof(GpuTriangle, a)},
+                {"b", offsetof(GpuTriangle, b)},
+                {"c", offsetof(GpuTriangle, c)},
+                {"material", offsetof(GpuTriangle, material)}});
   check_struct(report, probe.id(), "stats", sizeof(GpuViewStats),
                {{"triangles_visited", offsetof(GpuViewStats, triangles_visited)},
                 {"triangles_rasterized", offsetof(GpuViewStats, triangles_rasterized)},

@@ -9,11 +9,13 @@ layout(local_size_x = 1) in;
 layout(std430, binding = 0) buffer Points { GpuPoint points[]; };
 layout(std430, binding = 1) buffer Materials { GpuMaterial materials[]; };
 layout(std430, binding = 2) buffer Stats { GpuViewStats stats[]; };
+layout(std430, binding = 3) buffer Triangles { GpuTriangle triangles[]; };
 
 void main() {
   points[0].position += points[1].normal;
   points[0].material += points[1].flags;
   materials[0].albedo += materials[1].emission;
   materials[0].kind += uint(materials[1].param);
+  triangles[0].a += triangles[1].b + triangles[1].c + triangles[1].material;
   stats[0].triangles_visited += stats[1].triangles_rasterized + stats[1].queue_overflows + stats[1].reserved;
 }

@@ -1,0 +1,78 @@
+"""Runs shaders/gi/hemisphere_view.comp: per-point irradiance from hemisphere views, and the
+Jacobi bounce iteration on top of it."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import moderngl
+import numpy as np
+
+from .buffers import read_array, storage_buffer
+from .gl import compile_compute
+from .layout import GPU_VIEW_STATS
+from .scene import Scene
+
+# Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).
+DEFAULT_ORIGIN_OFFSET = 1e-5
+
+
+@dataclass
+class ViewResult:
+    irradiance: np.ndarray  # (points, 3) E, for the rendered points (others zero)
+    radiance: np.ndarray    # (points, 3) L = Le + albedo E / pi
+    stats: np.ndarray       # GPU_VIEW_STATS per view
+
+
+class HemisphereKernel:
+    def __init__(self, ctx: moderngl.Context, res: int = 32):
+        self.ctx = ctx
+        self.res = res
+        self.shader = compile_compute(ctx, "gi/hemisphere_view.comp", {"NU_VIEW_RES": str(res)})
+
+    def release(self):
+        self.shader.release()
+
+    def run(self, scene: Scene, radiance_in: np.ndarray, views: np.ndarray | None = None,
+            background=(0.0, 0.0, 0.0), origin_offset: float = DEFAULT_ORIGIN_OFFSET,
+            chunk: int = 4096) -> ViewResult:
+        points = scene.gpu_points()
+        triangles = scene.gpu_triangles()
+        count = len(points)
+        views = np.arange(count, dtype=np.uint32) if views is None else np.asarray(views, dtype=np.uint32)
+        radiance4 = np.zeros((count, 4), dtype=np.float32)
+        radiance4[:, :3] = radiance_in
+        buffers = [
+            storage_buffer(self.ctx, points, binding=0),
+            storage_buffer(self.ctx, triangles if len(triangles) else np.zeros(1, triangles.dtype), binding=1),
+            storage_buffer(self.ctx, scene.gpu_materials(), binding=2),
+            storage_buffer(self.ctx, radiance4, binding=3),
+            storage_buffer(self.ctx, views, binding=4),
+            storage_buffer(self.ctx, nbytes=16 * count, binding=5),
+            storage_buffer(self.ctx, nbytes=16 * count, binding=6),
+            storage_buffer(self.ctx, nbytes=16 * max(1, len(views)), binding=7),
+        ]
+        self.shader["u_triangle_count"] = len(triangles)
+        self.shader["u_background"] = tuple(float(x) for x in np.broadcast_to(background, 3))
+        self.shader["u_origin_offset"] = origin_offset
+        for base in range(0, len(views), chunk):
+            self.shader["u_view_base"] = base
+            self.shader.run(min(chunk, len(views) - base))
+        irradiance = read_array(buffers[5], np.float32, (count, 4))[:, :3]
+        radiance = read_array(buffers[6], np.float32, (count, 4))[:, :3]
+        stats = read_array(buffers[7], GPU_VIEW_STATS)[: len(views)]
+        for b in buffers:
+            b.release()
+        return ViewResult(irradiance, radiance, stats)
+
+    def bounce(self, scene: Scene, bounces: int, **options) -> tuple[ViewResult, list[float]]:
+        """Jacobi iteration: pass k renders the radiance of pass k-1 (pass 0 sees emitters only).
+        Returns the last pass and the relative change of the radiance per pass."""
+        radiance = scene.emission()
+        changes = []
+        result = None
+        for _ in range(bounces + 1):
+            result = self.run(scene, radiance, **options)
+            new = result.radiance.astype(np.float64)
+            changes.append(float(np.abs(new - radiance).sum() / max(np.abs(new).sum(), 1e-30)))
+            radiance = new
+        return result, changes
