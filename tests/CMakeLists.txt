@@ -21,3 +21,7 @@ add_test(NAME window.glfw_context_under_xvfb
          COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:nusselt> info --require glfw --backend glfw)
 add_test(NAME window.selftest_glfw_under_xvfb
          COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:nusselt> selftest --backend glfw)
+# Every test runs with KHR_debug on: a GL error anywhere fails it.
+set_tests_properties(cli.info_reports_egl_and_osmesa cli.selftest_egl cli.selftest_osmesa
+                     window.glfw_context_under_xvfb window.selftest_glfw_under_xvfb
+                     PROPERTIES ENVIRONMENT "NUSSELT_GL_DEBUG=1")

@@ -218,3 +218,15 @@ def test_stats_count_the_rasterized_triangles(kernels):
     visited, rasterized = result.stats[0]["triangles_visited"], result.stats[0]["triangles_rasterized"]
     assert visited == 8 + 32
     assert rasterized == 32  # the receiver's own coplanar grid lies below the horizon
+
+
+def test_benchmark_quick_mode_runs():
+    """The benchmark that BENCHMARKS.md records keeps working (its numbers are not asserted)."""
+    import subprocess, sys
+    from nusselt_harness.paths import REPO_ROOT
+    done = subprocess.run([sys.executable, "-m", "nusselt_harness.bench_kernel", "--quick"], capture_output=True,
+                          text=True, timeout=300, cwd=REPO_ROOT / "harness")
+    assert done.returncode == 0, done.stderr
+    for res in (8, 16, 32, 64):
+        assert f"\n| {res} | " in done.stdout
+    assert "nan" not in done.stdout.lower()

@@ -1,0 +1,149 @@
+"""Accuracy and speed of the hemisphere view kernel, as Markdown for BENCHMARKS.md.
+
+    .venv/bin/python -m nusselt_harness.bench_kernel [--quick]   (run from harness/ or with it on PYTHONPATH)
+
+Accuracy: irradiance from emitting polygons against Lambert's closed form (exact for the polygon
+the kernel sees), for a coaxial disk (the worst case for a pixel lattice: the silhouette is
+symmetric, so lattice errors add up in all eight octants) and for randomly placed quads. Speed:
+views per second of the whole dispatch (upload, dispatch, read-back) on a closed box.
+Both are measured in one run on one context, so ratios between rows are meaningful.
+"""
+from __future__ import annotations
+
+import argparse
+import platform
+import time
+
+import numpy as np
+
+from . import scene as sc
+from .gl import create_context
+from .hemisphere import HemisphereKernel
+from .layout import VIEW_RESOLUTIONS
+from .reference import polygon_irradiance
+from .scene import Scene
+
+UP = np.array([0.0, 1.0, 0.0])
+
+
+def receiver_scene():
+    s = Scene()
+    s.add_mesh(*sc.grid((0, 0, 0), UP, 0.5, 2), s.material(albedo=0.5))
+    return s, 4
+
+
+def coaxial_errors(kernel, sin_thetas):
+    errors = []
+    for st in sin_thetas:
+        height = np.sqrt(1 - st * st) / st
+        s, point = receiver_scene()
+        p, n, t = sc.disk((0, height, 0), -UP, 1.0, 128)
+        s.add_mesh(p, n, t, s.material(emission=1.0))
+        exact = polygon_irradiance(np.zeros(3), UP, p[1:], 1.0)
+        got = kernel.run(s, s.emission(), views=[point]).irradiance[point, 0]
+        errors.append((got - exact) / exact)
+    return np.array(errors)
+
+
+def random_quad_errors(kernel, rng, count):
+    errors = []
+    while len(errors) < count:
+        centre = rng.uniform(-1.5, 1.5, 3) * [1, 0, 1] + [0, rng.uniform(0.4, 2.0), 0]
+        normal = -centre / np.linalg.norm(centre) + rng.normal(scale=0.3, size=3)
+        p, n, t = sc.grid(centre, normal, rng.uniform(0.3, 1.5), 1)
+        a, b, c = p[t[0]]
+        if (p[:, 1] <= 0.05).any() or np.dot(np.cross(b - a, c - a), centre) >= 0:
+            continue  # keep quads entirely above the horizon and facing the receiver
+        s, point = receiver_scene()
+        s.add_mesh(p, n, t, s.material(emission=1.0))
+        corners = p[[0, 1, 3, 2]]
+        exact = polygon_irradiance(np.zeros(3), UP, corners, 1.0)
+        got = kernel.run(s, s.emission(), views=[point]).irradiance[point, 0]
+        errors.append((got - exact) / exact)
+    return np.array(errors)
+
+
+def moving_sun(kernel, steps, angular_radius):
+    """A small emitting sphere crossing the sky from 30 to 150 degrees elevation: E relative to
+    pi L (r/d)^2 cos(theta), and the largest change between consecutive steps."""
+    distance = 50.0
+    radius = distance * np.sin(angular_radius)
+    ratios = []
+    for angle in np.linspace(np.radians(30), np.radians(150), steps):
+        direction = np.array([np.cos(angle), np.sin(angle), 0.1])
+        direction /= np.linalg.norm(direction)
+        s, point = receiver_scene()
+        s.add_mesh(*sc.uv_sphere(direction * distance, radius, 8, 16), s.material(emission=1.0))
+        exact = np.pi * (radius / distance) ** 2 * direction[1]
+        ratios.append(kernel.run(s, s.emission(), views=[point]).irradiance[point, 0] / exact)
+    ratios = np.array(ratios)
+    return ratios, np.abs(np.diff(ratios)).max()
+
+
+def views_per_second(kernel, scene, views, repeats):
+    kernel.run(scene, scene.emission(), views=views[:16])  # compile and warm up
+    best = np.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        kernel.run(scene, scene.emission(), views=views)
+        best = min(best, time.perf_counter() - start)
+    return len(views) / best
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--quick", action="store_true", help="fewer cases (seconds instead of a minute)")
+    args = parser.parse_args()
+    ctx = create_context()
+    rng = np.random.default_rng(20261213)
+    sin_thetas = np.linspace(0.3, 0.95, 6 if args.quick else 27)
+    quads = 10 if args.quick else 60
+    boxes = [(12, 1728), (32, 12288)] if not args.quick else [(12, 1728)]
+
+    print(f"Machine: {platform.machine()}, {ctx.info['GL_RENDERER']}, {ctx.info['GL_VERSION']}.\n")
+    print("### Accuracy against closed forms (relative error of E, in %)\n")
+    print(f"Coaxial disk: {len(sin_thetas)} sizes, sin(theta) = 0.30 ... 0.95. "
+          f"Random quads: {quads} placements above the horizon.\n")
+    print("| R | disk mean abs | disk max abs | quads mean abs | quads max abs | quads mean (bias) |")
+    print("|---|---|---|---|---|---|")
+    for res in VIEW_RESOLUTIONS:
+        kernel = HemisphereKernel(ctx, res)
+        disk = np.abs(coaxial_errors(kernel, sin_thetas)) * 100
+        quad = random_quad_errors(kernel, np.random.default_rng(rng.integers(2**32)), quads) * 100
+        print(f"| {res} | {disk.mean():.2f} | {disk.max():.2f} | {np.abs(quad).mean():.2f} | "
+              f"{np.abs(quad).max():.2f} | {quad.mean():+.2f} |")
+        kernel.release()
+
+    print("\n### Small moving emitter (the sun problem, DESIGN-NOTES section 4)\n")
+    print("An emitting sphere of angular radius asin(1/32) (its image is about one pixel across at "
+          "R = 32) crosses the sky in 120 steps. Point sampling makes it pop: E / E_exact over the "
+          "path (E_exact = pi L (r/d)^2 cos theta), and the largest jump between consecutive steps.\n")
+    print("| R | min E/E_exact | max E/E_exact | largest step |")
+    print("|---|---|---|---|")
+    for res in VIEW_RESOLUTIONS:
+        kernel = HemisphereKernel(ctx, res)
+        ratios, jump = moving_sun(kernel, 30 if args.quick else 120, np.arcsin(1.0 / 32))
+        print(f"| {res} | {ratios.min():.2f} | {ratios.max():.2f} | {jump:.2f} |")
+        kernel.release()
+
+    print("\n### Speed (views per second, whole dispatch including upload and read-back)\n")
+    header = " | ".join(f"box {tris} tris" for _, tris in boxes)
+    print(f"| R | {header} |")
+    print("|---|" + "---|" * len(boxes))
+    scenes = []
+    for cells, _ in boxes:
+        s = Scene()
+        s.add_mesh(*sc.inward_box(2.0, cells), s.material(albedo=0.5, emission=1.0))
+        scenes.append(s)
+    for res in VIEW_RESOLUTIONS:
+        kernel = HemisphereKernel(ctx, res)
+        cells = []
+        for s in scenes:
+            views = np.arange(min(256 if not args.quick else 64, len(s.point_positions)))
+            cells.append(f"{views_per_second(kernel, s, views, 1 if args.quick else 3):,.0f}")
+        print(f"| {res} | " + " | ".join(cells) + " |")
+        kernel.release()
+
+
+if __name__ == "__main__":
+    main()
