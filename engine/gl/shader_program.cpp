@@ -7,20 +7,14 @@
 namespace nusselt::gl {
 namespace {
 
-std::string shader_log(GLuint shader) {
+// The info log of a shader or program (get_iv/get_log: glGetShaderiv/glGetShaderInfoLog or the
+// program pair).
+template <class GetIv, class GetLog>
+std::string info_log(GLuint object, GetIv get_iv, GetLog get_log) {
   GLint length = 0;
-  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+  get_iv(object, GL_INFO_LOG_LENGTH, &length);
   std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
-  glGetShaderInfoLog(shader, length, nullptr, log.data());
-  log.resize(std::char_traits<char>::length(log.c_str()));
-  return log;
-}
-
-std::string program_log(GLuint program) {
-  GLint length = 0;
-  glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-  std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
-  glGetProgramInfoLog(program, length, nullptr, log.data());
+  get_log(object, length, nullptr, log.data());
   log.resize(std::char_traits<char>::length(log.c_str()));
   return log;
 }
@@ -58,14 +52,14 @@ ShaderProgram::ShaderProgram(const std::vector<ShaderStage>& stages, const Shade
       glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
       if (!ok)
         throw ShaderError(fmt::format("shader {} failed to compile:\n{}", stage.name,
-                                      map_log_to_files(shader_log(shader), source)));
+                                      map_log_to_files(info_log(shader, glGetShaderiv, glGetShaderInfoLog), source)));
       glAttachShader(id_, shader);
       names += (names.empty() ? "" : " + ") + stage.name;
     }
     glLinkProgram(id_);
     GLint ok = GL_FALSE;
     glGetProgramiv(id_, GL_LINK_STATUS, &ok);
-    if (!ok) throw ShaderError(fmt::format("program {} failed to link:\n{}", names, program_log(id_)));
+    if (!ok) throw ShaderError(fmt::format("program {} failed to link:\n{}", names, info_log(id_, glGetProgramiv, glGetProgramInfoLog)));
   } catch (...) {
     release();
     glDeleteProgram(id_);
