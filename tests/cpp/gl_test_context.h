@@ -1,10 +1,16 @@
 // Test helper: a debug GL context (every GL error throws) of a chosen backend, made current.
 #pragma once
 #include <memory>
+#include <ostream>
 
 #include <gtest/gtest.h>
 
 #include "gl/context.h"
+
+namespace nusselt::gl {
+// How gtest prints a backend parameter (test names and ctest's listing).
+inline void PrintTo(Backend backend, std::ostream* os) { *os << backend_name(backend); }
+}  // namespace nusselt::gl
 
 namespace nusselt::test {
 

@@ -9,6 +9,8 @@ DEFINE_COMBINATIONS = [
     {},
     {"NUSSELT_HARNESS": ""},
     {"SELFTEST_SCALE": "7u", "ZZ_LAST": "1", "AA_FIRST": "0"},
+    {"NU_VIEW_RES": "8"},
+    {"NU_VIEW_RES": "64"},
 ]
 
 
