@@ -9,7 +9,7 @@ add_executable(nusselt_tests
   cpp/self_test_test.cpp
   cpp/shader_program_test.cpp
   cpp/shader_source_test.cpp)
-target_link_libraries(nusselt_tests PRIVATE nusselt_gl GTest::gtest_main)
+target_link_libraries(nusselt_tests PRIVATE nusselt_gl GTest::gtest_main GTest::gmock)
 target_compile_definitions(nusselt_tests PRIVATE NUSSELT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(nusselt_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "NUSSELT_GL_DEBUG=1")
 
