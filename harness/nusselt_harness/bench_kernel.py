@@ -115,14 +115,15 @@ def main():
         kernel.release()
 
     print("\n### Small moving emitter (the sun problem, DESIGN-NOTES section 4)\n")
+    steps = 30 if args.quick else 120
     print("An emitting sphere of angular radius asin(1/32) (its image is about one pixel across at "
-          "R = 32) crosses the sky in 120 steps. Point sampling makes it pop: E / E_exact over the "
+          f"R = 32) crosses the sky in {steps} steps. Point sampling makes it pop: E / E_exact over the "
           "path (E_exact = pi L (r/d)^2 cos theta), and the largest jump between consecutive steps.\n")
     print("| R | min E/E_exact | max E/E_exact | largest step |")
     print("|---|---|---|---|")
     for res in VIEW_RESOLUTIONS:
         kernel = HemisphereKernel(ctx, res)
-        ratios, jump = moving_sun(kernel, 30 if args.quick else 120, np.arcsin(1.0 / 32))
+        ratios, jump = moving_sun(kernel, steps, np.arcsin(1.0 / 32))
         print(f"| {res} | {ratios.min():.2f} | {ratios.max():.2f} | {jump:.2f} |")
         kernel.release()
 
