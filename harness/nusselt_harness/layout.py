@@ -11,8 +11,6 @@ GPU_VIEW_STATS = np.dtype([("triangles_visited", "<u4"), ("triangles_rasterized"
 assert GPU_POINT.itemsize == 32 and GPU_MATERIAL.itemsize == 32
 assert GPU_TRIANGLE.itemsize == 16 and GPU_VIEW_STATS.itemsize == 16
 
-NU_VIEW_THREADS = 64
-NU_MATERIAL_DIFFUSE = 0
 VIEW_RESOLUTIONS = (8, 16, 32, 64)
 
 

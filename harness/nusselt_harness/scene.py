@@ -76,10 +76,6 @@ class Scene:
         table = np.array([m.emission for m in self.materials] or [(0, 0, 0)], dtype=np.float64)
         return table[np.concatenate(self.point_materials)]
 
-    def albedo(self) -> np.ndarray:
-        table = np.array([m.albedo for m in self.materials] or [(0, 0, 0)], dtype=np.float64)
-        return table[np.concatenate(self.point_materials)]
-
 
 # ---- generators (front side counter-clockwise, normals towards the front) -----------------------
 def frame(normal):

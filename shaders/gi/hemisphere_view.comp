@@ -38,13 +38,18 @@ shared uint pixel_triangle[NU_DISK_PIXELS];  // winning triangle, NU_NO_TRIANGLE
 shared vec3 partial_sum[NU_VIEW_THREADS];
 shared uint rasterized;
 
-// Loads triangle `index` into view space; false when it cannot cover a pixel.
-bool load_triangle(uint index, mat3 to_view, vec3 origin, out SphericalTriangle t) {
+// Loads triangle `index` into view space and sets it up; false when it cannot cover a pixel.
+// With `want_bounds` it also computes the pixel bound the rasterizer walks (shading skips it).
+bool load_triangle(uint index, mat3 to_view, vec3 origin, bool want_bounds, out SphericalTriangle t,
+                   out vec4 bounds) {
   GpuTriangle tri = triangles[index];
   vec3 a = to_view_space(to_view, points[tri.a].position, origin, u_origin_offset);
   vec3 b = to_view_space(to_view, points[tri.b].position, origin, u_origin_offset);
   vec3 c = to_view_space(to_view, points[tri.c].position, origin, u_origin_offset);
-  return spherical_triangle_setup(a, b, c, t);
+  bounds = vec4(0.0);
+  if (!spherical_triangle_setup(a, b, c, t)) return false;
+  if (want_bounds) bounds = spherical_triangle_bounds(a, b, c, t);
+  return true;
 }
 
 // Pixel index range [lo, hi] of the centres inside the bound [xmin, xmax].
@@ -55,11 +60,11 @@ uvec2 pixel_range(float lo, float hi) {
   return uvec2(clamp(first, 0, NU_VIEW_RES - 1), clamp(last, -1, NU_VIEW_RES - 1));
 }
 
-// Visits every disk pixel of the triangle's bound that it covers. PASS 0 lowers the depth,
-// PASS 1 claims the pixel for the smallest triangle index at the final depth.
-void rasterize(uint index, SphericalTriangle t, int pass) {
-  uvec2 cols = pixel_range(t.bounds.x, t.bounds.z);
-  uvec2 rows = pixel_range(t.bounds.y, t.bounds.w);
+// Visits every disk pixel inside `bounds` that the triangle covers. Pass 0 lowers the depth,
+// pass 1 claims the pixel for the smallest triangle index at the final depth.
+void rasterize(uint index, SphericalTriangle t, vec4 bounds, int pass) {
+  uvec2 cols = pixel_range(bounds.x, bounds.z);
+  uvec2 rows = pixel_range(bounds.y, bounds.w);
   if (int(cols.y) < int(cols.x) || int(rows.y) < int(rows.x)) return;
   for (uint j = rows.x; j <= rows.y; ++j) {
     uint first = max(cols.x, disk_row_first[j]);
@@ -83,7 +88,8 @@ vec3 shade(uint k, vec3 d, mat3 to_view, vec3 origin) {
   uint index = pixel_triangle[k];
   if (index == NU_NO_TRIANGLE) return u_background;
   SphericalTriangle t;
-  load_triangle(index, to_view, origin, t);
+  vec4 unused;
+  load_triangle(index, to_view, origin, false, t, unused);
   if (dot(t.normal, d) >= 0.0) return vec3(0.0);
   GpuTriangle tri = triangles[index];
   vec3 w = spherical_triangle_barycentrics(t, d);
@@ -109,15 +115,17 @@ void main() {
   // Pass 0: depth.
   for (uint index = thread; index < u_triangle_count; index += NU_VIEW_THREADS) {
     SphericalTriangle t;
-    if (!load_triangle(index, to_view, origin, t)) continue;
+    vec4 bounds;
+    if (!load_triangle(index, to_view, origin, true, t, bounds)) continue;
     atomicAdd(rasterized, 1u);
-    rasterize(index, t, 0);
+    rasterize(index, t, bounds, 0);
   }
   barrier();
   // Pass 1: the winning triangle of every pixel.
   for (uint index = thread; index < u_triangle_count; index += NU_VIEW_THREADS) {
     SphericalTriangle t;
-    if (load_triangle(index, to_view, origin, t)) rasterize(index, t, 1);
+    vec4 bounds;
+    if (load_triangle(index, to_view, origin, true, t, bounds)) rasterize(index, t, bounds, 1);
   }
   barrier();
 

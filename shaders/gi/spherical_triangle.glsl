@@ -8,7 +8,6 @@ struct SphericalTriangle {
   vec3 edge[3];    // inward normals of the edge planes (b x c, c x a, a x b, oriented)
   vec3 normal;     // (b - a) x (c - a): front side is counter-clockwise
   float plane;     // normal . a (the ray distance along d is plane / (normal . d))
-  vec4 bounds;     // conservative (xmin, ymin, xmax, ymax) of the projection, in [-1, 1]
 };
 
 // An exact zero (d on an edge plane) belongs to one of the two triangles sharing the edge: the
@@ -50,11 +49,11 @@ void widen_by_arc(inout vec4 bounds, vec3 u, vec3 v) {
   }
 }
 
-// Sets up triangle (a, b, c); false when it cannot cover any pixel: entirely below the horizon,
-// degenerate, or seen exactly edge-on.
+// Sets up triangle (a, b, c) for coverage, depth and barycentrics; false when it cannot cover any
+// pixel: entirely below the horizon, degenerate, or seen exactly edge-on.
 bool spherical_triangle_setup(vec3 a, vec3 b, vec3 c, out SphericalTriangle t) {
   t.edge[0] = vec3(0.0); t.edge[1] = vec3(0.0); t.edge[2] = vec3(0.0);
-  t.normal = vec3(0.0); t.plane = 0.0; t.bounds = vec4(0.0);
+  t.normal = vec3(0.0); t.plane = 0.0;
   if (a.z <= 0.0 && b.z <= 0.0 && c.z <= 0.0) return false;
   precise vec3 bc = cross(b, c);
   precise vec3 ca = cross(c, a);
@@ -65,8 +64,12 @@ bool spherical_triangle_setup(vec3 a, vec3 b, vec3 c, out SphericalTriangle t) {
   t.edge[0] = s * bc; t.edge[1] = s * ca; t.edge[2] = s * ab;
   t.normal = cross(b - a, c - a);
   t.plane = dot(t.normal, a);
-  if (!(abs(t.plane) > 0.0) || any(isnan(t.normal)) || any(isinf(t.normal))) return false;
+  return abs(t.plane) > 0.0 && !any(isnan(t.normal)) && !any(isinf(t.normal));
+}
 
+// A conservative (xmin, ymin, xmax, ymax) of the projection of set-up triangle t = (a, b, c),
+// in [-1, 1]. Only the rasterizer needs it; shading a pixel needs just the setup.
+vec4 spherical_triangle_bounds(vec3 a, vec3 b, vec3 c, SphericalTriangle t) {
   vec3 na = normalize(a), nb = normalize(b), nc = normalize(c);
   vec4 bounds = vec4(min(na.xy, min(nb.xy, nc.xy)), max(na.xy, max(nb.xy, nc.xy)));
   widen_by_arc(bounds, na, nb);
@@ -78,6 +81,5 @@ bool spherical_triangle_setup(vec3 a, vec3 b, vec3 c, out SphericalTriangle t) {
   if (spherical_triangle_covers(t, vec3(0.0, 1.0, 0.0))) bounds.w = 1.0;
   if (spherical_triangle_covers(t, vec3(0.0, -1.0, 0.0))) bounds.y = -1.0;
   // Rounding margin: the bound only has to contain every covered pixel centre.
-  t.bounds = clamp(bounds + vec4(-1e-5, -1e-5, 1e-5, 1e-5), -1.0, 1.0);
-  return true;
+  return clamp(bounds + vec4(-1e-5, -1e-5, 1e-5, 1e-5), -1.0, 1.0);
 }
