@@ -20,17 +20,31 @@ if(NUSSELT_SANITIZE)
 endif()
 add_compile_options(-Wall -Wextra)
 
+# The fuzz build: clang with libFuzzer, ASan and UBSan, only the GL-free scene layer and the fuzz
+# targets of tests/fuzz (scripts/test configures it in build-fuzz/).
+option(NUSSELT_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
+
 # The shader tree the engine loads at run time (overridable with NUSSELT_SHADERS / --shaders).
 set(NUSSELT_SHADER_DIR ${CMAKE_SOURCE_DIR}/shaders)
+
+find_package(glm REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)
+if(NUSSELT_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(engine)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(glfw3 3.3 REQUIRED)
-find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 
 add_subdirectory(engine)

@@ -1,4 +1,28 @@
-# engine/: GL contexts and plumbing (gl/), and the nusselt command line (cli/).
+# engine/: GL contexts and plumbing (gl/), the scene graph and its file formats (scene/, io/),
+# and the nusselt command line (cli/).
+
+# The scene layer has no GL dependency: the fuzz build (tests/fuzz) compiles it alone.
+add_library(nusselt_scene STATIC
+  io/atomic_file.cpp
+  io/byte_cursor.cpp
+  scene/builtin_scenes.cpp
+  scene/flatten.cpp
+  scene/material.cpp
+  scene/mesh.cpp
+  scene/mesh_format.cpp
+  scene/param_set.cpp
+  scene/procedural.cpp
+  scene/scene.cpp
+  scene/scene_json.cpp
+  scene/scene_loader.cpp
+  scene/sun.cpp
+  scene/transform.cpp)
+target_include_directories(nusselt_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
+target_link_libraries(nusselt_scene PUBLIC glm::glm fmt::fmt PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
+
+if(NUSSELT_FUZZ)
+  return()
+endif()
 
 # glad's generated loader, in debug-wrapper mode. -fexceptions lets a GlError thrown by the
 # post-call hook unwind through the generated C wrappers (see gl/debug_output.h).
@@ -28,6 +52,7 @@ target_link_libraries(nusselt_gl PUBLIC nusselt_glad glm::glm fmt::fmt spdlog::s
 add_executable(nusselt
   cli/main.cpp
   cli/info_command.cpp
+  cli/scene_command.cpp
   cli/selftest_command.cpp
   cli/shader_command.cpp)
-target_link_libraries(nusselt PRIVATE nusselt_gl CLI11::CLI11)
+target_link_libraries(nusselt PRIVATE nusselt_gl nusselt_scene CLI11::CLI11)

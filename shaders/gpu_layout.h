@@ -71,6 +71,23 @@ struct GpuTriangle {
   uint material;
 };
 
+// One level of one mesh instance in the flattened triangle table. Level 0 is the coarsest; a
+// triangle of a non-finest level is replaced by its children when the view point is closer than
+// distance_threshold (DESIGN-NOTES section 3).
+struct GpuLodLevel {
+  uint first_triangle;       // index of the level's first triangle in the triangle table
+  uint triangle_count;
+  float distance_threshold;  // metres; refine closer than this (0 on the finest level)
+  float geometric_error;     // metres; largest distance of the finer surface from this level
+};
+
+// The children of one triangle of a non-finest level: a contiguous range of the next level, as
+// indices into the triangle table. Parallel to the triangle table (count 0 on finest levels).
+struct GpuChildRange {
+  uint first;
+  uint count;
+};
+
 // Counters one view writes for the host's statistics.
 struct GpuViewStats {
   uint triangles_visited;     // triangles tested against LOD thresholds
@@ -83,6 +100,8 @@ struct GpuViewStats {
 static_assert(sizeof(GpuPoint) == 32, "GpuPoint must match its std430 layout");
 static_assert(sizeof(GpuMaterial) == 32, "GpuMaterial must match its std430 layout");
 static_assert(sizeof(GpuTriangle) == 16, "GpuTriangle must match its std430 layout");
+static_assert(sizeof(GpuLodLevel) == 16, "GpuLodLevel must match its std430 layout");
+static_assert(sizeof(GpuChildRange) == 8, "GpuChildRange must match its std430 layout");
 static_assert(sizeof(GpuViewStats) == 16, "GpuViewStats must match its std430 layout");
 }  // namespace nusselt::gpu
 #endif

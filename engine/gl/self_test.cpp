@@ -83,6 +83,8 @@ void check_layouts(SelfTestReport& report) {
   using gpu::GpuPoint;
   using gpu::GpuTriangle;
   using gpu::GpuViewStats;
+  using gpu::GpuLodLevel;
+  using gpu::GpuChildRange;
   check_struct(report, probe.id(), "points", sizeof(GpuPoint),
                {{"position", offsetof(GpuPoint, position)},
                 {"material", offsetof(GpuPoint, material)},
@@ -98,6 +100,13 @@ void check_layouts(SelfTestReport& report) {
                 {"b", offsetof(GpuTriangle, b)},
                 {"c", offsetof(GpuTriangle, c)},
                 {"material", offsetof(GpuTriangle, material)}});
+  check_struct(report, probe.id(), "levels", sizeof(GpuLodLevel),
+               {{"first_triangle", offsetof(GpuLodLevel, first_triangle)},
+                {"triangle_count", offsetof(GpuLodLevel, triangle_count)},
+                {"distance_threshold", offsetof(GpuLodLevel, distance_threshold)},
+                {"geometric_error", offsetof(GpuLodLevel, geometric_error)}});
+  check_struct(report, probe.id(), "children", sizeof(GpuChildRange),
+               {{"first", offsetof(GpuChildRange, first)}, {"count", offsetof(GpuChildRange, count)}});
   check_struct(report, probe.id(), "stats", sizeof(GpuViewStats),
                {{"triangles_visited", offsetof(GpuViewStats, triangles_visited)},
                 {"triangles_rasterized", offsetof(GpuViewStats, triangles_rasterized)},

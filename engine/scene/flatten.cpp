@@ -1,0 +1,132 @@
+// Scene graph -> flat GPU tables.
+#include "scene/flatten.h"
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "scene/scene_error.h"
+
+namespace nusselt::scene {
+namespace {
+
+constexpr std::size_t kMaxIndex = std::numeric_limits<std::uint32_t>::max() - 1;
+
+class Flattener {
+ public:
+  explicit Flattener(const Scene& scene) {
+    for (const Material& m : scene.materials) add_material(m);
+    out_.background = scene.background;
+  }
+
+  void instance(const Mesh& mesh, const glm::mat4& world, const std::string& name) {
+    if (out_.points.size() + mesh.points.size() > kMaxIndex ||
+        out_.triangles.size() + mesh.triangle_count() > kMaxIndex)
+      throw SceneError(fmt::format("instance '{}': the scene exceeds 32-bit point or triangle indices", name));
+    std::vector<std::uint32_t> material_map;
+    for (const Material& m : mesh.materials) material_map.push_back(resolve(m));
+
+    FlatInstance inst;
+    inst.name = name;
+    inst.first_point = static_cast<std::uint32_t>(out_.points.size());
+    inst.point_count = static_cast<std::uint32_t>(mesh.points.size());
+    const glm::mat3 normals = normal_matrix(world);
+    for (std::size_t i = 0; i < mesh.points.size(); ++i) {
+      const glm::vec3 p = glm::vec3(world * glm::vec4(mesh.points.positions[i], 1.0f));
+      glm::vec3 n = normals * mesh.points.normals[i];
+      const float length = glm::length(n);
+      if (!(length > 0) || !std::isfinite(length))
+        throw SceneError(fmt::format("instance '{}' point {}: the transform maps its normal to zero length", name, i));
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        throw SceneError(fmt::format("instance '{}' point {}: the transform makes its position non-finite", name, i));
+      out_.points.push_back(gpu::GpuPoint{p, material_map[mesh.points.materials[i]], n / length, 0u});
+      out_.point_colours.emplace_back(mesh.points.colours[i], 1.0f);
+      out_.bounds.extend(p);
+    }
+    // A transform with negative determinant mirrors the mesh: swap two indices so that the front
+    // stays counter-clockwise.
+    const bool mirrored = glm::determinant(glm::mat3(world)) < 0;
+    inst.first_level = static_cast<std::uint32_t>(out_.levels.size());
+    inst.level_count = static_cast<std::uint32_t>(mesh.levels.size());
+    std::uint32_t level_first = static_cast<std::uint32_t>(out_.triangles.size());
+    for (std::size_t l = 0; l < mesh.levels.size(); ++l) {
+      const LodLevel& level = mesh.levels[l];
+      const std::uint32_t next_first = level_first + static_cast<std::uint32_t>(level.triangles.size());
+      // World-space distances: scale the level's metres by the transform's largest axis scale.
+      const float scale = max_scale(world);
+      out_.levels.push_back(gpu::GpuLodLevel{level_first, static_cast<std::uint32_t>(level.triangles.size()),
+                                             level.distance_threshold * scale, level.geometric_error * scale});
+      for (std::size_t t = 0; t < level.triangles.size(); ++t) {
+        const MeshTriangle& tri = level.triangles[t];
+        const std::uint32_t a = inst.first_point + tri.v[0], b = inst.first_point + tri.v[1],
+                            c = inst.first_point + tri.v[2];
+        out_.triangles.push_back(mirrored ? gpu::GpuTriangle{a, c, b, material_map[tri.material]}
+                                          : gpu::GpuTriangle{a, b, c, material_map[tri.material]});
+        out_.children.push_back(level.children.empty()
+                                    ? gpu::GpuChildRange{0, 0}
+                                    : gpu::GpuChildRange{next_first + level.children[t].first, level.children[t].count});
+      }
+      level_first = next_first;
+    }
+    out_.instances.push_back(std::move(inst));
+  }
+
+  FlatScene take() { return std::move(out_); }
+
+ private:
+  static float max_scale(const glm::mat4& m) {
+    return std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
+  }
+
+  std::uint32_t add_material(const Material& m) {
+    const auto index = static_cast<std::uint32_t>(out_.materials.size());
+    out_.materials.push_back(to_gpu(m));
+    out_.material_ids.push_back(m.id);
+    by_id_[m.id] = index;
+    return index;
+  }
+
+  // The scene's definition if it has one, else the mesh's own (first one met wins).
+  std::uint32_t resolve(const Material& m) {
+    if (auto it = by_id_.find(m.id); it != by_id_.end()) return it->second;
+    if (std::string why = validate(m); !why.empty()) throw SceneError(fmt::format("material '{}': {}", m.id, why));
+    return add_material(m);
+  }
+
+  FlatScene out_;
+  std::map<std::string, std::uint32_t> by_id_;
+};
+
+}  // namespace
+
+std::vector<gpu::GpuTriangle> FlatScene::finest_triangles() const {
+  std::vector<gpu::GpuTriangle> out;
+  for (const FlatInstance& inst : instances) {
+    const gpu::GpuLodLevel& finest = levels[inst.first_level + inst.level_count - 1];
+    out.insert(out.end(), triangles.begin() + finest.first_triangle,
+               triangles.begin() + finest.first_triangle + finest.triangle_count);
+  }
+  return out;
+}
+
+FlatScene flatten(const Scene& scene, double time) {
+  if (std::string why = validate(scene); !why.empty()) throw SceneError(fmt::format("scene '{}': {}", scene.name, why));
+  Flattener flat(scene);
+  std::function<void(const Node&, const glm::mat4&)> visit = [&](const Node& node, const glm::mat4& parent) {
+    const glm::mat4 world = parent * node.transform.matrix();
+    if (node.mesh) {
+      const SceneMesh& m = scene.meshes[*node.mesh];
+      flat.instance(*m.mesh, world, node.name.empty() ? m.name : node.name);
+    }
+    for (const Node& child : node.children) visit(child, world);
+  };
+  for (const Node& root : scene.nodes) visit(root, glm::mat4(1.0f));
+  for (const Sun& sun : scene.suns) flat.instance(sun.mesh(time), glm::mat4(1.0f), sun.name);
+  return flat.take();
+}
+
+}  // namespace nusselt::scene

@@ -1,0 +1,45 @@
+// Flattening: the scene graph turned into the GPU's buffers, in the std430 layouts of
+// shaders/gpu_layout.h. Points are world-space (positions by the node's matrix, normals by its
+// inverse transpose, renormalized); every LOD level of every instance goes into one triangle
+// table with global point indices, one level table and one child-range table parallel to the
+// triangles; materials are resolved by id (scene/scene.h) into one global table.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "gpu_layout.h"
+#include "scene/scene.h"
+
+namespace nusselt::scene {
+
+// One mesh instance in the flat buffers.
+struct FlatInstance {
+  std::string name;  // node name (mesh name for a sun)
+  std::uint32_t first_point = 0, point_count = 0;
+  std::uint32_t first_level = 0, level_count = 0;  // into FlatScene::levels
+};
+
+struct FlatScene {
+  std::vector<gpu::GpuPoint> points;
+  std::vector<glm::vec4> point_colours;       // parallel to points; w = 1
+  std::vector<gpu::GpuTriangle> triangles;    // every level of every instance
+  std::vector<gpu::GpuChildRange> children;   // parallel to triangles; count 0 on finest levels
+  std::vector<gpu::GpuLodLevel> levels;       // per instance, coarsest first
+  std::vector<gpu::GpuMaterial> materials;
+  std::vector<std::string> material_ids;      // parallel to materials
+  std::vector<FlatInstance> instances;
+  glm::vec3 background{0.0f};
+  Bounds bounds;  // of every point, suns included
+
+  // The finest level of every instance, concatenated: the triangle list of a kernel without LOD.
+  std::vector<gpu::GpuTriangle> finest_triangles() const;
+};
+
+// Flattens `scene` with its suns placed at `time` seconds. Throws SceneError if the scene fails
+// validate(Scene) or the flat tables would exceed 32-bit indices, or if a transform maps a
+// normal to zero length or a position to a non-finite value.
+FlatScene flatten(const Scene& scene, double time = 0.0);
+
+}  // namespace nusselt::scene

@@ -1,0 +1,52 @@
+// Materials: what a surface does with light. One struct serves every kind; the kind decides what
+// `param` means (the same table drives the JSON reader, the binary format and the GPU layout).
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <glm/vec3.hpp>
+
+#include "gpu_layout.h"
+
+namespace nusselt::scene {
+
+enum class MaterialKind : std::uint32_t {
+  Diffuse = NU_MATERIAL_DIFFUSE,          // opaque Lambertian surface
+  Card = NU_MATERIAL_CARD,                // two-sided translucent foliage card
+  Transparent = NU_MATERIAL_TRANSPARENT,  // blended surface
+  Cloud = NU_MATERIAL_CLOUD,              // cloud volume boundary
+  Atmosphere = NU_MATERIAL_ATMOSPHERE,    // atmosphere volume boundary
+};
+
+struct Material {
+  std::string id;  // unique within a scene; meshes refer to materials by id
+  MaterialKind kind = MaterialKind::Diffuse;
+  // Diffuse reflectance per channel in [0, 1); for an atmosphere, its scattering colour.
+  glm::vec3 albedo{0.5f};
+  glm::vec3 emission{0.0f};  // emitted radiance Le, W/(m^2 sr)
+  // Card: transmission in [0, 1]; transparent: opacity in [0, 1]; cloud and atmosphere:
+  // extinction per metre (>= 0); unused (0) for diffuse.
+  float param = 0.0f;
+
+  bool operator==(const Material& other) const;
+  bool operator!=(const Material& other) const { return !(*this == other); }
+};
+
+// Names as they appear in scene files: "diffuse", "card", "transparent", "cloud", "atmosphere".
+std::string_view kind_name(MaterialKind kind);
+std::optional<MaterialKind> kind_from_name(std::string_view name);
+// The scene-file name of `param` for a kind ("transmission", "opacity", "extinction"), or empty
+// for diffuse, which has none.
+std::string_view param_name(MaterialKind kind);
+// The scene-file name of `albedo` for a kind ("albedo", or "scattering_colour" for atmospheres).
+std::string_view albedo_name(MaterialKind kind);
+
+// Empty if the material is physically admissible, else what is wrong. Albedo must be below 1 in
+// every channel: with albedo >= 1 the bounce iteration would not converge (DESIGN-NOTES section 4).
+std::string validate(const Material& material);
+
+gpu::GpuMaterial to_gpu(const Material& material);
+
+}  // namespace nusselt::scene

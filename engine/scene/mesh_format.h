@@ -1,0 +1,63 @@
+// The binary mesh set: three files that together hold one Mesh (MISSION "Content").
+//
+//   NAME.nupoints  the shared point table: position, normal, colour, material per point
+//   NAME.nulod     per level: triangles into the point table, child ranges, threshold, error
+//   NAME.numeta    materials, bounds, counts, units, source, and the size and CRC-32 of the other
+//                  two files (the metadata file is what a scene file or a user names)
+//
+// Every file starts with an 8-byte magic and a u32 version; all numbers are little-endian; the
+// exact layout is in docs/mesh-format.md. Readers check every count, offset and index against
+// the file size and against the other files, and every invariant of validate(Mesh), and throw a
+// SceneError naming the file, the byte offset and what was wrong: they never read out of bounds
+// and never allocate more than the file's size justifies. Writers write each file atomically
+// (io/atomic_file.h), the metadata last, so an interrupted write leaves either the previous set
+// or a set whose checksums reveal the mismatch.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "scene/mesh.h"
+
+namespace nusselt::scene {
+
+inline constexpr std::uint32_t kMeshFormatVersion = 1;
+inline constexpr std::string_view kPointsExtension = ".nupoints";
+inline constexpr std::string_view kLodExtension = ".nulod";
+inline constexpr std::string_view kMetaExtension = ".numeta";
+
+// The three files' bytes.
+struct MeshSetBytes {
+  std::string meta, points, lod;
+};
+
+// What the metadata file says about the set (decoded before the other two are read).
+struct MeshMeta {
+  std::string name, source;
+  std::string points_file, lod_file;  // plain file names in the metadata file's folder
+  std::uint64_t points_bytes = 0, lod_bytes = 0;
+  std::uint32_t points_crc32 = 0, lod_crc32 = 0;
+  std::uint32_t point_count = 0, level_count = 0;
+  std::uint64_t triangle_count = 0;  // over all levels
+  float metres_per_unit = 1.0f;      // positions and distances are multiplied by this on reading
+  Bounds bounds;                     // of the positions as stored (before scaling)
+  std::vector<Material> materials;
+};
+
+// Encoding: `base_name` is the file name stem the metadata refers to ("terrain" gives
+// terrain.nupoints and terrain.nulod). Throws SceneError if the mesh fails validate(Mesh).
+MeshSetBytes encode_mesh_set(const Mesh& mesh, const std::string& base_name);
+
+// Decoding of each file on its own; `label` names it in messages.
+MeshMeta decode_mesh_meta(std::string_view bytes, const std::string& label);
+MeshPoints decode_mesh_points(std::string_view bytes, std::uint32_t material_count, const std::string& label);
+std::vector<LodLevel> decode_mesh_lod(std::string_view bytes, std::uint32_t point_count,
+                                      std::uint32_t material_count, const std::string& label);
+// All three together, with the cross-checks (sizes, checksums, counts, bounds, invariants).
+Mesh decode_mesh_set(const MeshSetBytes& bytes, const std::string& label);
+
+// Files: `meta_path` is NAME.numeta; the other two go beside it.
+void write_mesh_set(const Mesh& mesh, const std::filesystem::path& meta_path);
+Mesh read_mesh_set(const std::filesystem::path& meta_path);
+
+}  // namespace nusselt::scene

@@ -1,0 +1,419 @@
+// The procedural generators: quads, disks, boxes, spheres, a heightfield terrain with a true
+// triangle-linked LOD hierarchy, foliage cards and cloud blobs.
+#include "scene/procedural.h"
+
+#include <cmath>
+#include <cstdint>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
+
+namespace nusselt::scene {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kBig = 1e7;  // bound on coordinates generators accept (10,000 km)
+
+// ---- Deterministic randomness ----------------------------------------------------------------
+// splitmix64's finalizer: a well-mixed 64-bit hash of an integer.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+// Uniform in [0, 1) from (seed, a, b).
+double hash01(std::uint64_t seed, std::int64_t a, std::int64_t b = 0) {
+  std::uint64_t h = mix(seed ^ mix(static_cast<std::uint64_t>(a) ^ mix(static_cast<std::uint64_t>(b) + 0x632be5ab)));
+  return static_cast<double>(h >> 11) * 0x1.0p-53;
+}
+
+// ---- Shared helpers -------------------------------------------------------------------------
+// One material slot for the mesh, named by the 'material' parameter.
+std::uint32_t add_material(Mesh& mesh, const ParamSet& params, const std::string& fallback,
+                           std::string_view key = "material") {
+  Material m;
+  m.id = params.string(key, fallback);
+  if (m.id.empty()) throw ParamError(std::string(key), "a material id must not be empty");
+  mesh.materials.push_back(m);
+  return static_cast<std::uint32_t>(mesh.materials.size() - 1);
+}
+
+void add_triangle(LodLevel& level, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t material) {
+  level.triangles.push_back(MeshTriangle{{a, b, c}, material});
+}
+
+glm::vec3 checked_direction(const ParamSet& params, std::string_view key, const glm::vec3& fallback) {
+  glm::vec3 d = params.vec3(key, fallback);
+  if (glm::length(d) < 1e-6f) throw ParamError(std::string(key), "expected a non-zero direction");
+  return glm::normalize(d);
+}
+
+glm::vec3 checked_point(const ParamSet& params, std::string_view key, const glm::vec3& fallback) {
+  glm::vec3 p = params.vec3(key, fallback);
+  if (glm::length(p) > kBig) throw ParamError(std::string(key), fmt::format("coordinates beyond {} m", kBig));
+  return p;
+}
+
+// A unit vector perpendicular to n, and the third axis: a right-handed frame (t, b, n).
+void frame(const glm::vec3& n, glm::vec3& t, glm::vec3& b) {
+  t = glm::normalize(std::abs(n.x) < 0.9f ? glm::cross(glm::vec3(1, 0, 0), n) : glm::cross(glm::vec3(0, 1, 0), n));
+  b = glm::cross(n, t);
+}
+
+// A bilinear patch p(u, v) over corners p0..p3 (counter-clockwise from the front), n x n cells.
+void add_patch(Mesh& mesh, LodLevel& level, const glm::vec3 (&p)[4], int n, std::uint32_t material) {
+  glm::vec3 normal = glm::cross(p[2] - p[0], p[3] - p[1]);
+  if (glm::length(normal) < 1e-12f) throw ParamError("", "the quad's corners are degenerate (zero area)");
+  normal = glm::normalize(normal);
+  const std::uint32_t base = static_cast<std::uint32_t>(mesh.points.size());
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const float u = float(i) / float(n), v = float(j) / float(n);
+      glm::vec3 q = (1 - u) * (1 - v) * p[0] + u * (1 - v) * p[1] + u * v * p[2] + (1 - u) * v * p[3];
+      mesh.points.add(q, normal, material);
+    }
+  auto at = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      add_triangle(level, at(i, j), at(i + 1, j), at(i + 1, j + 1), material);
+      add_triangle(level, at(i, j), at(i + 1, j + 1), at(i, j + 1), material);
+    }
+}
+
+// A latitude-longitude ellipsoid (a sphere when radii are equal); normals outward, or inward
+// with reversed winding when `inward`.
+void add_ellipsoid(Mesh& mesh, LodLevel& level, const glm::vec3& centre, const glm::vec3& radii, int segments, int rings,
+                   bool inward, std::uint32_t material) {
+  const std::uint32_t base = static_cast<std::uint32_t>(mesh.points.size());
+  const float sign = inward ? -1.0f : 1.0f;
+  auto add_point = [&](double theta, double phi) {
+    glm::vec3 dir(float(std::sin(theta) * std::cos(phi)), float(std::cos(theta)), float(-std::sin(theta) * std::sin(phi)));
+    glm::vec3 normal = glm::normalize(dir / radii) * sign;  // ellipsoid normal: gradient of |x/r|^2
+    return mesh.points.add(centre + dir * radii, normal, material);
+  };
+  const std::uint32_t top = add_point(0.0, 0.0);
+  for (int r = 1; r < rings; ++r)
+    for (int s = 0; s < segments; ++s) add_point(kPi * r / rings, 2 * kPi * s / segments);
+  const std::uint32_t bottom = add_point(kPi, 0.0);
+  auto ring = [&](int r, int s) { return base + 1 + static_cast<std::uint32_t>((r - 1) * segments + (s % segments)); };
+  auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    if (inward) add_triangle(level, a, c, b, material);
+    else add_triangle(level, a, b, c, material);
+  };
+  for (int s = 0; s < segments; ++s) tri(top, ring(1, s), ring(1, s + 1));
+  for (int r = 1; r + 1 < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      tri(ring(r, s), ring(r + 1, s), ring(r + 1, s + 1));
+      tri(ring(r, s), ring(r + 1, s + 1), ring(r, s + 1));
+    }
+  for (int s = 0; s < segments; ++s) tri(bottom, ring(rings - 1, s + 1), ring(rings - 1, s));
+}
+
+// Generators check their triangle count before they allocate, so that a scene file cannot ask
+// for more memory than the caller allows.
+void check_budget(double triangles, std::size_t max_triangles) {
+  if (triangles > double(max_triangles))
+    throw ParamError("", fmt::format("these parameters make {:.0f} triangles, more than the limit of {}", triangles,
+                                     max_triangles));
+}
+
+Mesh single_level() {
+  Mesh mesh;
+  mesh.levels.emplace_back();
+  return mesh;
+}
+
+// ---- Generators -----------------------------------------------------------------------------
+Mesh make_quad(const ParamSet& params, std::size_t max_triangles) {
+  Mesh mesh = single_level();
+  const glm::vec3 p[4] = {checked_point(params, "p0", {-0.5f, 0, 0.5f}), checked_point(params, "p1", {0.5f, 0, 0.5f}),
+                          checked_point(params, "p2", {0.5f, 0, -0.5f}),
+                          checked_point(params, "p3", {-0.5f, 0, -0.5f})};
+  const int n = params.integer("subdivisions", 1, 1, 1024);
+  check_budget(2.0 * n * n, max_triangles);
+  const std::uint32_t material = add_material(mesh, params, "default");
+  add_patch(mesh, mesh.levels[0], p, n, material);
+  return mesh;
+}
+
+Mesh make_disk(const ParamSet& params, std::size_t max_triangles) {
+  Mesh mesh = single_level();
+  const glm::vec3 centre = checked_point(params, "centre", glm::vec3(0));
+  const glm::vec3 n = checked_direction(params, "normal", {0, 1, 0});
+  const double radius = params.number("radius", 1.0, 1e-6, kBig);
+  const int segments = params.integer("segments", 32, 3, 4096);
+  const int rings = params.integer("rings", 4, 1, 1024);
+  check_budget(double(segments) * (2 * rings - 1), max_triangles);
+  const std::uint32_t material = add_material(mesh, params, "default");
+  glm::vec3 t, b;
+  frame(n, t, b);
+  LodLevel& level = mesh.levels[0];
+  const std::uint32_t middle = mesh.points.add(centre, n, material);
+  for (int r = 1; r <= rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      const double rho = radius * r / rings, phi = 2 * kPi * s / segments;
+      mesh.points.add(centre + float(rho * std::cos(phi)) * t + float(rho * std::sin(phi)) * b, n, material);
+    }
+  auto at = [&](int r, int s) { return middle + 1 + static_cast<std::uint32_t>((r - 1) * segments + s % segments); };
+  // (t, b, n) is right-handed, so increasing phi is counter-clockwise seen from +n.
+  for (int s = 0; s < segments; ++s) add_triangle(level, middle, at(1, s), at(1, s + 1), material);
+  for (int r = 1; r < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      add_triangle(level, at(r, s), at(r + 1, s), at(r + 1, s + 1), material);
+      add_triangle(level, at(r, s), at(r + 1, s + 1), at(r, s + 1), material);
+    }
+  return mesh;
+}
+
+Mesh make_box(const ParamSet& params, std::size_t max_triangles) {
+  Mesh mesh = single_level();
+  const glm::vec3 lo = checked_point(params, "min", glm::vec3(-0.5f)), hi = checked_point(params, "max", glm::vec3(0.5f));
+  if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) throw ParamError("max", "expected max > min on every axis");
+  const int n = params.integer("subdivisions", 1, 1, 1024);
+  const bool inward = params.boolean("inward", false);
+  check_budget(12.0 * n * n, max_triangles);
+  const std::uint32_t material = add_material(mesh, params, "default");
+  auto corner = [&](int x, int y, int z) { return glm::vec3(x ? hi.x : lo.x, y ? hi.y : lo.y, z ? hi.z : lo.z); };
+  // Each face counter-clockwise seen from outside.
+  const int faces[6][4][3] = {{{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}, {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}},
+                              {{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}}, {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}},
+                              {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}, {{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}};
+  for (const auto& f : faces) {
+    glm::vec3 p[4];
+    for (int k = 0; k < 4; ++k) {
+      const auto& c = f[inward ? 3 - k : k];
+      p[k] = corner(c[0], c[1], c[2]);
+    }
+    add_patch(mesh, mesh.levels[0], p, n, material);
+  }
+  return mesh;
+}
+
+Mesh make_sphere(const ParamSet& params, std::size_t max_triangles) {
+  Mesh mesh = single_level();
+  const glm::vec3 centre = checked_point(params, "centre", glm::vec3(0));
+  const double radius = params.number("radius", 1.0, 1e-6, kBig);
+  const glm::vec3 scale = params.vec3("scale", glm::vec3(1));
+  if (!(scale.x > 0 && scale.y > 0 && scale.z > 0)) throw ParamError("scale", "expected a positive scale on every axis");
+  const int segments = params.integer("segments", 32, 3, 4096);
+  const int rings = params.integer("rings", 16, 2, 4096);
+  const bool inward = params.boolean("inward", false);
+  check_budget(2.0 * segments * (rings - 1), max_triangles);
+  const std::uint32_t material = add_material(mesh, params, "default");
+  add_ellipsoid(mesh, mesh.levels[0], centre, float(radius) * scale, segments, rings, inward, material);
+  return mesh;
+}
+
+// ---- Terrain --------------------------------------------------------------------------------
+struct Terrain {
+  double size, amplitude, valley_depth, feature;
+  std::uint64_t seed;
+  explicit Terrain(const ParamSet& p)
+      : size(p.number("size", 2000.0, 1.0, kBig)),
+        amplitude(p.number("amplitude", 120.0, 0.0, kBig)),
+        valley_depth(p.number("valley_depth", 150.0, 0.0, kBig)),
+        feature(p.number("feature_size", 400.0, 1e-3, kBig)),
+        seed(static_cast<std::uint64_t>(p.integer("seed", 1, 0, 1 << 30))) {}
+
+  // Smooth value noise on the integer lattice, quintic fade, in [0, 1).
+  double noise(double x, double z, std::uint64_t octave) const {
+    const double fx = std::floor(x), fz = std::floor(z);
+    const auto ix = static_cast<std::int64_t>(fx), iz = static_cast<std::int64_t>(fz);
+    auto fade = [](double t) { return t * t * t * (t * (t * 6 - 15) + 10); };
+    const double u = fade(x - fx), v = fade(z - fz);
+    auto h = [&](std::int64_t a, std::int64_t b) { return hash01(seed * 131 + octave, a, b); };
+    const double a = h(ix, iz) + (h(ix + 1, iz) - h(ix, iz)) * u;
+    const double b = h(ix, iz + 1) + (h(ix + 1, iz + 1) - h(ix, iz + 1)) * u;
+    return a + (b - a) * v;
+  }
+
+  // Five octaves of noise for hills, plus a parabolic valley running along x.
+  double height(double x, double z) const {
+    double h = 0, scale = 1.0 / feature, weight = 1.0, total = 0;
+    for (std::uint64_t o = 0; o < 5; ++o) {
+      h += weight * (noise(x * scale, z * scale, o) - 0.5);
+      total += weight;
+      weight *= 0.5;
+      scale *= 2.0;
+    }
+    const double across = 2.0 * z / size;  // -1 .. 1 over the terrain
+    return amplitude * 2.0 * h / total + valley_depth * (across * across - 1.0 / 3.0);
+  }
+};
+
+// Triangles of a grid of cells with a fixed diagonal: cell (i, j) spans x in [i, i+1], z in
+// [j, j+1] (in units of the level's step) and holds two triangles, 0 below and 1 above the
+// diagonal from (i, j) to (i+1, j+1). Splitting a cell at its edge midpoints maps each triangle
+// onto exactly four triangles of the finer grid, which gives the LOD links.
+struct GridTriangle {
+  int i, j, which;
+};
+void grid_children(const GridTriangle& t, GridTriangle out[4]) {
+  const int i = 2 * t.i, j = 2 * t.j;
+  if (t.which == 0) {
+    out[0] = {i, j, 0}, out[1] = {i + 1, j + 1, 0}, out[2] = {i + 1, j, 0}, out[3] = {i + 1, j, 1};
+  } else {
+    out[0] = {i, j, 1}, out[1] = {i + 1, j + 1, 1}, out[2] = {i, j + 1, 0}, out[3] = {i, j + 1, 1};
+  }
+}
+
+Mesh make_heightfield(const ParamSet& params, std::size_t max_triangles) {
+  const Terrain terrain(params);
+  const int base = params.integer("base_cells", 45, 1, 4096);
+  const int levels = params.integer("levels", 4, 1, int(NU_MAX_LOD_LEVELS));
+  const int fine = base << (levels - 1);  // cells per side of the finest level
+  if (fine > 8192) throw ParamError("levels", fmt::format("{} cells per side at the finest level, at most 8192", fine));
+  check_budget(2.0 * base * base * (std::pow(4.0, levels) - 1) / 3, max_triangles);
+  Mesh mesh;
+  const std::uint32_t material = add_material(mesh, params, "ground");
+
+  // Points: the finest grid, shared by every level.
+  const double cell = terrain.size / fine, half = terrain.size / 2;
+  auto height_at = [&](int i, int j) { return terrain.height(-half + i * cell, -half + j * cell); };
+  std::vector<double> heights(std::size_t(fine + 1) * (fine + 1));
+  for (int j = 0; j <= fine; ++j)
+    for (int i = 0; i <= fine; ++i) heights[std::size_t(j) * (fine + 1) + i] = height_at(i, j);
+  auto h = [&](int i, int j) { return heights[std::size_t(j) * (fine + 1) + i]; };
+  for (int j = 0; j <= fine; ++j)
+    for (int i = 0; i <= fine; ++i) {
+      // Central differences of the analytic height, so that borders get proper normals too.
+      const double dx = (terrain.height(-half + (i + 1) * cell, -half + j * cell) -
+                         terrain.height(-half + (i - 1) * cell, -half + j * cell)) / (2 * cell);
+      const double dz = (terrain.height(-half + i * cell, -half + (j + 1) * cell) -
+                         terrain.height(-half + i * cell, -half + (j - 1) * cell)) / (2 * cell);
+      const glm::vec3 n = glm::normalize(glm::vec3(float(-dx), 1.0f, float(-dz)));
+      mesh.points.add(glm::vec3(float(-half + i * cell), float(h(i, j)), float(-half + j * cell)), n, material);
+    }
+  auto index = [&](int i, int j) { return static_cast<std::uint32_t>(j * (fine + 1) + i); };
+
+  // Levels, coarsest first; each level's triangles are grouped by parent, in parent order.
+  std::vector<GridTriangle> current;
+  for (int j = 0; j < base; ++j)
+    for (int i = 0; i < base; ++i) current.push_back({i, j, 0}), current.push_back({i, j, 1});
+  mesh.levels.resize(levels);
+  for (int l = 0; l < levels; ++l) {
+    const int step = 1 << (levels - 1 - l);  // in finest cells
+    LodLevel& level = mesh.levels[l];
+    level.triangles.reserve(current.size());
+    for (const GridTriangle& t : current) {
+      const int i0 = t.i * step, j0 = t.j * step, i1 = i0 + step, j1 = j0 + step;
+      if (t.which == 0) add_triangle(level, index(i0, j0), index(i1, j1), index(i1, j0), material);
+      else add_triangle(level, index(i0, j0), index(i0, j1), index(i1, j1), material);
+    }
+    // Geometric error: the largest vertical distance of a finest-grid point from this level's
+    // surface (an upper bound on the true distance).
+    double error = 0;
+    if (step > 1)
+      for (int j = 0; j <= fine; ++j)
+        for (int i = 0; i <= fine; ++i) {
+          const int ci = std::min(i / step, fine / step - 1), cj = std::min(j / step, fine / step - 1);
+          const double u = double(i - ci * step) / step, v = double(j - cj * step) / step;
+          const double h00 = h(ci * step, cj * step), h11 = h((ci + 1) * step, (cj + 1) * step);
+          const double surface = u >= v ? h00 + u * (h((ci + 1) * step, cj * step) - h00) + v * (h11 - h((ci + 1) * step, cj * step))
+                                        : h00 + v * (h(ci * step, (cj + 1) * step) - h00) + u * (h11 - h(ci * step, (cj + 1) * step));
+          error = std::max(error, std::abs(h(i, j) - surface));
+        }
+    level.geometric_error = float(error);
+    level.distance_threshold = distance_threshold_for(level.geometric_error);
+    if (l + 1 == levels) break;
+    std::vector<GridTriangle> next;
+    next.reserve(current.size() * 4);
+    level.children.reserve(current.size());
+    for (const GridTriangle& t : current) {
+      GridTriangle kids[4];
+      grid_children(t, kids);
+      level.children.push_back(ChildRange{static_cast<std::uint32_t>(next.size()), 4});
+      next.insert(next.end(), kids, kids + 4);
+    }
+    current = std::move(next);
+  }
+  mesh.levels.back().distance_threshold = 0;
+  return mesh;
+}
+
+Mesh make_foliage(const ParamSet& params, std::size_t max_triangles) {
+  const Terrain terrain(params);  // reads (and marks used) the terrain's parameters
+  const int count = params.integer("count", 2000, 0, 1 << 20);
+  const double width = params.number("card_width", 1.5, 1e-3, 1e3);
+  const double height = params.number("card_height", 2.0, 1e-3, 1e3);
+  const double margin = params.number("margin", 50.0, 0.0, kBig);
+  const std::uint64_t seed = static_cast<std::uint64_t>(params.integer("placement_seed", 7, 0, 1 << 30));
+  check_budget(2.0 * count, max_triangles);
+  Mesh mesh = single_level();
+  const std::uint32_t material = add_material(mesh, params, "leaves");
+  const double span = std::max(0.0, terrain.size - 2 * margin);
+  for (int k = 0; k < count; ++k) {
+    const double x = -span / 2 + span * hash01(seed, k, 0), z = -span / 2 + span * hash01(seed, k, 1);
+    const double yaw = 2 * kPi * hash01(seed, k, 2);
+    const double scale = 0.7 + 0.6 * hash01(seed, k, 3);
+    const float ground = float(terrain.height(x, z));
+    const glm::vec3 along(float(std::cos(yaw) * width * scale / 2), 0, float(std::sin(yaw) * width * scale / 2));
+    const glm::vec3 foot(float(x), ground, float(z)), up(0, float(height * scale), 0);
+    const glm::vec3 p[4] = {foot - along, foot + along, foot + along + up, foot - along + up};
+    add_patch(mesh, mesh.levels[0], p, 1, material);
+  }
+  return mesh;
+}
+
+Mesh make_clouds(const ParamSet& params, std::size_t max_triangles) {
+  const int count = params.integer("count", 5, 0, 4096);
+  const double extent = params.number("extent", 1600.0, 0.0, kBig);
+  const double altitude = params.number("altitude", 450.0, -kBig, kBig);
+  const double min_radius = params.number("min_radius", 80.0, 1e-3, kBig);
+  const double max_radius = params.number("max_radius", 200.0, min_radius, kBig);
+  const int segments = params.integer("segments", 16, 4, 1024);
+  const std::uint64_t seed = static_cast<std::uint64_t>(params.integer("seed", 3, 0, 1 << 30));
+  check_budget(2.0 * count * segments * (segments / 2 - 1), max_triangles);
+  Mesh mesh = single_level();
+  const std::uint32_t material = add_material(mesh, params, "cloud");
+  for (int k = 0; k < count; ++k) {
+    const glm::vec3 centre(float(extent * (hash01(seed, k, 0) - 0.5)), float(altitude + 0.2 * max_radius * hash01(seed, k, 1)),
+                           float(extent * (hash01(seed, k, 2) - 0.5)));
+    const float r = float(min_radius + (max_radius - min_radius) * hash01(seed, k, 3));
+    add_ellipsoid(mesh, mesh.levels[0], centre, glm::vec3(r * 1.4f, r * 0.45f, r), segments, segments / 2, false, material);
+  }
+  return mesh;
+}
+
+}  // namespace
+
+const std::vector<Generator>& generators() {
+  static const std::vector<Generator> all{
+      {"quad", "p0..p3 (corners, counter-clockwise from the front), subdivisions=1, material", make_quad},
+      {"disk", "centre, normal=[0,1,0], radius=1, segments=32, rings=4, material", make_disk},
+      {"box", "min, max, subdivisions=1, inward=false, material", make_box},
+      {"sphere", "centre, radius=1, scale=[1,1,1], segments=32, rings=16, inward=false, material", make_sphere},
+      {"heightfield",
+       "size=2000, amplitude=120, valley_depth=150, feature_size=400, seed=1, base_cells=45, levels=4, material; "
+       "(base_cells * 2^(levels-1))^2 * 2 triangles at the finest level, a triangle-linked LOD hierarchy",
+       make_heightfield},
+      {"foliage",
+       "the heightfield's terrain parameters, count=2000, card_width=1.5, card_height=2, margin=50, "
+       "placement_seed=7, material",
+       make_foliage},
+      {"clouds", "count=5, extent=1600, altitude=450, min_radius=80, max_radius=200, segments=16, seed=3, material",
+       make_clouds},
+  };
+  return all;
+}
+
+Mesh generate(std::string_view name, const ParamSet& params, std::size_t max_triangles) {
+  for (const Generator& g : generators()) {
+    if (g.name != name) continue;
+    Mesh mesh = g.make(params, max_triangles);
+    params.reject_unused(fmt::format("generator '{}'", name));
+    mesh.source = fmt::format("generator:{}", name);
+    if (std::string why = validate(mesh); !why.empty())
+      throw SceneError(fmt::format("generator '{}' made an invalid mesh ({}): the parameters are out of its range", name, why));
+    return mesh;
+  }
+  std::string known;
+  for (const Generator& g : generators()) known += (known.empty() ? "" : ", ") + std::string(g.name);
+  throw SceneError(fmt::format("unknown generator '{}' (known: {})", name, known));
+}
+
+double terrain_height(const ParamSet& terrain_params, double x, double z) { return Terrain(terrain_params).height(x, z); }
+
+}  // namespace nusselt::scene

@@ -1,0 +1,435 @@
+// Strict JSON reading and exact writing of scenes.
+#include "scene/scene_json.h"
+
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.h"
+#include "scene/mesh_format.h"
+#include "scene/procedural.h"
+#include "scene/scene_error.h"
+
+namespace nusselt::scene {
+namespace {
+
+// Ordered objects: generator parameters keep the order they were written in, so that a scene
+// read and written back is the same text.
+using json = nlohmann::ordered_json;
+
+constexpr std::size_t kMaxSceneFileBytes = std::size_t(64) << 20;
+constexpr int kMaxNodeDepth = 64;
+
+std::string escape_pointer_token(std::string_view token) {
+  std::string out;
+  for (char c : token) out += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+  return out;
+}
+
+std::string_view type_of(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "an array";
+    case json::value_t::object: return "an object";
+    case json::value_t::discarded: return "nothing";
+    default: return "a number";
+  }
+}
+
+// A JSON value with its pointer, for messages.
+struct Located {
+  const json& value;
+  std::string pointer;
+  const std::string& file;
+
+  [[noreturn]] void fail(std::string_view message) const {
+    throw SceneError(fmt::format("{}: {}: {}", file, pointer.empty() ? "/" : pointer, message));
+  }
+  Located at(std::size_t index) const { return {value[index], pointer + "/" + std::to_string(index), file}; }
+};
+
+// Reads the fields of one JSON object; finish() rejects the fields nobody asked for.
+class ObjectReader {
+ public:
+  explicit ObjectReader(Located where) : where_(where) {
+    if (!where_.value.is_object()) where_.fail(fmt::format("expected an object, got {}", type_of(where_.value)));
+  }
+
+  bool has(const std::string& key) const { return where_.value.contains(key); }
+  // The field, which must exist.
+  Located field(const std::string& key) {
+    seen_.insert(key);
+    if (!has(key)) where_.fail(fmt::format("missing field '{}'", key));
+    return {where_.value.at(key), where_.pointer + "/" + escape_pointer_token(key), where_.file};
+  }
+
+  std::string string(const std::string& key) { return as_string(field(key)); }
+  std::string string(const std::string& key, const std::string& fallback) { return has(key) ? string(key) : fallback; }
+  double number(const std::string& key, double min, double max) { return as_number(field(key), min, max); }
+  double number(const std::string& key, double fallback, double min, double max) {
+    return has(key) ? number(key, min, max) : fallback;
+  }
+  glm::vec3 vec3(const std::string& key, const glm::vec3& fallback) { return has(key) ? as_vec3(field(key)) : fallback; }
+  glm::vec3 direction(const std::string& key, const glm::vec3& fallback) {
+    if (!has(key)) return fallback;
+    Located f = field(key);
+    glm::vec3 d = as_vec3(f);
+    const float length = glm::length(d);
+    if (!(length > 1e-12f)) f.fail("expected a non-zero direction");
+    // Normalize only what is not unit already, so that written directions read back bit for bit.
+    return std::abs(length - 1.0f) > 1e-6f ? d / length : d;
+  }
+  // An array field (absent: empty).
+  std::vector<Located> array(const std::string& key) {
+    std::vector<Located> out;
+    if (!has(key)) return out;
+    Located f = field(key);
+    if (!f.value.is_array()) f.fail(fmt::format("expected an array, got {}", type_of(f.value)));
+    for (std::size_t i = 0; i < f.value.size(); ++i) out.push_back(f.at(i));
+    return out;
+  }
+  void finish() const {
+    for (auto it = where_.value.begin(); it != where_.value.end(); ++it)
+      if (!seen_.count(it.key()))
+        Located{it.value(), where_.pointer + "/" + escape_pointer_token(it.key()), where_.file}.fail(
+            fmt::format("unknown field '{}'", it.key()));
+  }
+  const Located& where() const { return where_; }
+
+  static std::string as_string(const Located& f) {
+    if (!f.value.is_string()) f.fail(fmt::format("expected a string, got {}", type_of(f.value)));
+    return f.value.get<std::string>();
+  }
+  static double as_number(const Located& f, double min, double max) {
+    if (!f.value.is_number()) f.fail(fmt::format("expected a number, got {}", type_of(f.value)));
+    const double d = f.value.get<double>();
+    if (!std::isfinite(d) || d < min || d > max) f.fail(fmt::format("expected a number in [{}, {}], got {}", min, max, d));
+    return d;
+  }
+  static glm::vec3 as_vec3(const Located& f) {
+    if (!f.value.is_array() || f.value.size() != 3) f.fail(fmt::format("expected an array of 3 numbers, got {}", type_of(f.value)));
+    glm::vec3 v;
+    for (int i = 0; i < 3; ++i) {
+      const double d = as_number(f.at(i), -3.4e38, 3.4e38);
+      v[i] = float(d);
+    }
+    return v;
+  }
+
+ private:
+  Located where_;
+  std::set<std::string> seen_;
+};
+
+// ---- Reading --------------------------------------------------------------------------------
+Material read_material(const Located& where) {
+  ObjectReader r(where);
+  Material m;
+  m.id = r.string("id");
+  if (m.id.empty()) r.field("id").fail("expected a non-empty id");
+  const std::string kind = r.string("kind", "diffuse");
+  const auto parsed = kind_from_name(kind);
+  if (!parsed) r.field("kind").fail(fmt::format("unknown material kind '{}' (diffuse, card, transparent, cloud, atmosphere)", kind));
+  m.kind = *parsed;
+  const std::string albedo_key(albedo_name(m.kind)), param_key(param_name(m.kind));
+  m.albedo = r.vec3(albedo_key, m.albedo);
+  m.emission = r.vec3("emission", m.emission);
+  if (!param_key.empty()) m.param = float(r.number(param_key, m.kind == MaterialKind::Transparent ? 1.0 : 0.0, 0.0, 3.4e38));
+  r.finish();
+  if (std::string why = validate(m); !why.empty()) where.fail(why);
+  return m;
+}
+
+ParamSet read_params(const Located& where) {
+  ObjectReader r(where);
+  ParamSet params;
+  for (auto it = where.value.begin(); it != where.value.end(); ++it) {
+    Located f = r.field(it.key());
+    if (f.value.is_boolean()) params.set(it.key(), f.value.get<bool>());
+    else if (f.value.is_number()) params.set(it.key(), ObjectReader::as_number(f, -1.7e308, 1.7e308));
+    else if (f.value.is_string()) params.set(it.key(), f.value.get<std::string>());
+    else if (f.value.is_array()) params.set(it.key(), ObjectReader::as_vec3(f));
+    else f.fail(fmt::format("expected a boolean, number, string or array of 3 numbers, got {}", type_of(f.value)));
+  }
+  return params;
+}
+
+SceneMesh read_mesh(const Located& where, const SceneReadOptions& options) {
+  ObjectReader r(where);
+  SceneMesh m;
+  m.name = r.string("name");
+  if (m.name.empty()) r.field("name").fail("expected a non-empty name");
+  const bool generated = r.has("generator"), from_file = r.has("file");
+  if (generated == from_file) where.fail("expected exactly one of 'generator' or 'file'");
+  if (generated) {
+    GeneratorCall call{r.string("generator"), r.has("params") ? read_params(r.field("params")) : ParamSet{}};
+    try {
+      auto mesh = std::make_shared<Mesh>(generate(call.generator, call.params, options.max_generated_triangles));
+      mesh->name = m.name;
+      m.mesh = std::move(mesh);
+    } catch (const ParamError& e) {
+      // Point at the parameter itself where it was given, else at the params object.
+      if (r.has("params")) {
+        Located params = r.field("params");
+        if (!e.key().empty() && params.value.contains(e.key()))
+          Located{params.value.at(e.key()), params.pointer + "/" + escape_pointer_token(e.key()), where.file}.fail(e.what());
+        params.fail(e.what());
+      }
+      r.field("generator").fail(e.what());
+    } catch (const SceneError& e) {
+      r.field("generator").fail(e.what());
+    }
+    m.origin = std::move(call);
+  } else {
+    MeshFile file{r.string("file")};
+    Located f = r.field("file");
+    if (!options.allow_mesh_files) f.fail("mesh files are not allowed here");
+    std::filesystem::path path(file.path);
+    if (path.is_relative() && !options.base_dir.empty()) path = options.base_dir / path;
+    try {
+      auto mesh = std::make_shared<Mesh>(read_mesh_set(path));
+      mesh->name = m.name;
+      m.mesh = std::move(mesh);
+    } catch (const SceneError& e) {
+      f.fail(e.what());
+    }
+    m.origin = std::move(file);
+  }
+  r.finish();
+  return m;
+}
+
+Node read_node(const Located& where, const Scene& scene, int depth) {
+  if (depth > kMaxNodeDepth) where.fail(fmt::format("nodes nest deeper than {} levels", kMaxNodeDepth));
+  ObjectReader r(where);
+  Node node;
+  node.name = r.string("name", "");
+  node.transform.translation = r.vec3("translation", node.transform.translation);
+  if (r.has("rotation")) {
+    Located f = r.field("rotation");
+    if (!f.value.is_array() || f.value.size() != 4) f.fail("expected a quaternion [x, y, z, w]");
+    float q[4];
+    for (int i = 0; i < 4; ++i) q[i] = float(ObjectReader::as_number(f.at(i), -2.0, 2.0));
+    node.transform.rotation = glm::quat(q[3], q[0], q[1], q[2]);
+    if (std::abs(glm::length(node.transform.rotation) - 1.0f) > 1e-3f) f.fail("expected a unit quaternion");
+  }
+  if (r.has("scale")) {
+    Located f = r.field("scale");
+    node.transform.scale = ObjectReader::as_vec3(f);
+    const glm::vec3& s = node.transform.scale;
+    if (s.x == 0 || s.y == 0 || s.z == 0) f.fail("expected a non-zero scale on every axis");
+  }
+  if (r.has("mesh")) {
+    Located f = r.field("mesh");
+    const std::string name = ObjectReader::as_string(f);
+    const auto index = scene.find_mesh(name);
+    if (!index) f.fail(fmt::format("no mesh named '{}' in /meshes", name));
+    node.mesh = index;
+  }
+  for (const Located& child : r.array("children")) node.children.push_back(read_node(child, scene, depth + 1));
+  r.finish();
+  return node;
+}
+
+Camera read_camera(const Located& where) {
+  ObjectReader r(where);
+  Camera c;
+  c.name = r.string("name", c.name);
+  c.position = r.vec3("position", c.position);
+  c.target = r.vec3("target", c.target);
+  c.up = r.direction("up", c.up);
+  c.vertical_fov_deg = float(r.number("vertical_fov_deg", c.vertical_fov_deg, 1e-3, 179.0));
+  if (glm::length(c.target - c.position) == 0) r.field("target").fail("expected a target away from the position");
+  r.finish();
+  return c;
+}
+
+Sun read_sun(const Located& where) {
+  ObjectReader r(where);
+  Sun s;
+  s.name = r.string("name", s.name);
+  s.centre = r.vec3("centre", s.centre);
+  s.direction = r.direction("direction", s.direction);
+  s.axis = r.direction("axis", s.axis);
+  s.period_s = r.number("period_s", s.period_s, 0.0, 1e12);
+  s.phase_deg = r.number("phase_deg", s.phase_deg, -1e6, 1e6);
+  s.angular_diameter_deg = r.number("angular_diameter_deg", s.angular_diameter_deg, 1e-6, 89.0);
+  s.distance = r.number("distance", s.distance, 1e-3, 1e9);
+  s.radiance = r.vec3("radiance", s.radiance);
+  s.segments = int(r.number("segments", s.segments, 4, 1024));
+  if (r.has("segments") && std::floor(r.field("segments").value.get<double>()) != s.segments)
+    r.field("segments").fail("expected a whole number");
+  r.finish();
+  if (std::string why = validate(s); !why.empty()) where.fail(why);
+  return s;
+}
+
+// ---- Writing --------------------------------------------------------------------------------
+// Writing keeps the fields in a readable order and writes each float as its shortest decimal
+// form, which reads back to the same float.
+using ordered = json;
+
+double shortest(float f) { return std::stod(fmt::format("{}", f)); }
+ordered to_json(const glm::vec3& v) { return ordered::array({shortest(v.x), shortest(v.y), shortest(v.z)}); }
+
+ordered to_json(const ParamSet& params) {
+  ordered out = ordered::object();
+  for (const auto& [key, value] : params.values())
+    std::visit([&, &k = key](const auto& v) {
+      using T = std::decay_t<decltype(v)>;
+      if constexpr (std::is_same_v<T, glm::vec3>) out[k] = to_json(v);
+      else out[k] = v;
+    }, value);
+  return out;
+}
+
+ordered to_json(const Node& node, const Scene& scene) {
+  ordered out = ordered::object();
+  if (!node.name.empty()) out["name"] = node.name;
+  const Transform identity;
+  if (node.transform.translation != identity.translation) out["translation"] = to_json(node.transform.translation);
+  if (node.transform.rotation != identity.rotation) {
+    const glm::quat& q = node.transform.rotation;
+    out["rotation"] = ordered::array({shortest(q.x), shortest(q.y), shortest(q.z), shortest(q.w)});
+  }
+  if (node.transform.scale != identity.scale) out["scale"] = to_json(node.transform.scale);
+  if (node.mesh) out["mesh"] = scene.meshes.at(*node.mesh).name;
+  if (!node.children.empty()) {
+    ordered children = ordered::array();
+    for (const Node& c : node.children) children.push_back(to_json(c, scene));
+    out["children"] = std::move(children);
+  }
+  return out;
+}
+
+}  // namespace
+
+Scene parse_scene_json(std::string_view text, const std::string& label, const SceneReadOptions& options) {
+  json root;
+  try {
+    root = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    // Turn the byte position into line:column for the user.
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) text[i] == '\n' ? (++line, column = 1) : ++column;
+    throw SceneError(fmt::format("{}:{}:{}: not valid JSON: {}", label, line, column, e.what()));
+  }
+  ObjectReader r(Located{root, "", label});
+  if (r.string("format") != kSceneFormat) r.field("format").fail(fmt::format("expected \"{}\"", kSceneFormat));
+  const double version = r.number("version", 0, 1e9);
+  if (version != kSceneFormatVersion)
+    r.field("version").fail(fmt::format("version {} is not supported (this build reads {})", version, kSceneFormatVersion));
+  Scene scene;
+  scene.name = r.string("name", "");
+  scene.background = r.vec3("background", scene.background);
+  if (scene.background.x < 0 || scene.background.y < 0 || scene.background.z < 0)
+    r.field("background").fail("expected a radiance >= 0 per channel");
+  for (const Located& m : r.array("materials")) {
+    Material material = read_material(m);
+    if (scene.find_material(material.id)) m.fail(fmt::format("material id '{}' is defined twice", material.id));
+    scene.materials.push_back(std::move(material));
+  }
+  for (const Located& m : r.array("meshes")) {
+    SceneMesh mesh = read_mesh(m, options);
+    if (scene.find_mesh(mesh.name)) m.fail(fmt::format("mesh name '{}' is used twice", mesh.name));
+    if (std::holds_alternative<GeneratorCall>(mesh.origin))
+      for (const Material& mm : mesh.mesh->materials)
+        if (!scene.find_material(mm.id))
+          m.fail(fmt::format("the mesh uses material '{}', which /materials does not define", mm.id));
+    scene.meshes.push_back(std::move(mesh));
+  }
+  for (const Located& n : r.array("nodes")) scene.nodes.push_back(read_node(n, scene, 0));
+  for (const Located& c : r.array("cameras")) scene.cameras.push_back(read_camera(c));
+  for (const Located& s : r.array("suns")) {
+    Sun sun = read_sun(s);
+    for (const Sun& other : scene.suns)
+      if (other.name == sun.name) s.fail(fmt::format("sun name '{}' is used twice", sun.name));
+    if (scene.find_material(sun.material_id()))
+      s.fail(fmt::format("material id '{}' is reserved for this sun", sun.material_id()));
+    scene.suns.push_back(std::move(sun));
+  }
+  r.finish();
+  if (std::string why = validate(scene); !why.empty()) throw SceneError(fmt::format("{}: {}", label, why));
+  return scene;
+}
+
+Scene read_scene_json(const std::filesystem::path& file) {
+  std::string text;
+  try {
+    text = io::read_file(file, kMaxSceneFileBytes);
+  } catch (const io::IoError& e) {
+    throw SceneError(e.what());
+  }
+  SceneReadOptions options;
+  options.base_dir = file.parent_path();
+  return parse_scene_json(text, file.string(), options);
+}
+
+std::string scene_to_json(const Scene& scene) {
+  ordered out = ordered::object();
+  out["format"] = kSceneFormat;
+  out["version"] = kSceneFormatVersion;
+  out["name"] = scene.name;
+  out["background"] = to_json(scene.background);
+  ordered materials = ordered::array();
+  for (const Material& m : scene.materials) {
+    ordered j = {{"id", m.id}, {"kind", kind_name(m.kind)}};
+    j[std::string(albedo_name(m.kind))] = to_json(m.albedo);
+    j["emission"] = to_json(m.emission);
+    if (!param_name(m.kind).empty()) j[std::string(param_name(m.kind))] = shortest(m.param);
+    materials.push_back(std::move(j));
+  }
+  out["materials"] = std::move(materials);
+  ordered meshes = ordered::array();
+  for (const SceneMesh& m : scene.meshes) {
+    ordered j = {{"name", m.name}};
+    if (const auto* call = std::get_if<GeneratorCall>(&m.origin)) {
+      j["generator"] = call->generator;
+      j["params"] = to_json(call->params);
+    } else {
+      j["file"] = std::get<MeshFile>(m.origin).path;
+    }
+    meshes.push_back(std::move(j));
+  }
+  out["meshes"] = std::move(meshes);
+  ordered nodes = ordered::array();
+  for (const Node& n : scene.nodes) nodes.push_back(to_json(n, scene));
+  out["nodes"] = std::move(nodes);
+  ordered cameras = ordered::array();
+  for (const Camera& c : scene.cameras)
+    cameras.push_back({{"name", c.name},
+                       {"position", to_json(c.position)},
+                       {"target", to_json(c.target)},
+                       {"up", to_json(c.up)},
+                       {"vertical_fov_deg", shortest(c.vertical_fov_deg)}});
+  out["cameras"] = std::move(cameras);
+  ordered suns = ordered::array();
+  for (const Sun& s : scene.suns)
+    suns.push_back({{"name", s.name},
+                    {"centre", to_json(s.centre)},
+                    {"direction", to_json(s.direction)},
+                    {"axis", to_json(s.axis)},
+                    {"period_s", s.period_s},
+                    {"phase_deg", s.phase_deg},
+                    {"angular_diameter_deg", s.angular_diameter_deg},
+                    {"distance", s.distance},
+                    {"radiance", to_json(s.radiance)},
+                    {"segments", s.segments}});
+  out["suns"] = std::move(suns);
+  return out.dump(2) + "\n";
+}
+
+void write_scene_json(const Scene& scene, const std::filesystem::path& file) {
+  try {
+    io::write_file_atomically(file, scene_to_json(scene));
+  } catch (const io::IoError& e) {
+    throw SceneError(e.what());
+  }
+}
+
+}  // namespace nusselt::scene

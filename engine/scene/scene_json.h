@@ -1,0 +1,37 @@
+// Scene files: the scene graph as JSON (nlohmann/json). The format is documented field by field
+// in docs/scene-format.md. Reading is strict: every error names the file, the JSON pointer of
+// the bad field (RFC 6901, e.g. /nodes/2/scale) and what was expected; unknown fields are errors.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "scene/scene.h"
+
+namespace nusselt::scene {
+
+inline constexpr std::string_view kSceneFormat = "nusselt-scene";
+inline constexpr int kSceneFormatVersion = 1;
+
+struct SceneReadOptions {
+  // Folder that relative mesh-file paths start from (the scene file's folder when reading a
+  // file); empty: the working directory.
+  std::filesystem::path base_dir;
+  // Mesh-file references are read only if allowed (the fuzzer reads text alone).
+  bool allow_mesh_files = true;
+  // Most triangles any one generator call may make.
+  std::size_t max_generated_triangles = std::size_t(1) << 24;
+};
+
+// Parses scene JSON text; `label` names it in messages. Throws SceneError.
+Scene parse_scene_json(std::string_view text, const std::string& label, const SceneReadOptions& options = {});
+// Reads a scene file (relative mesh files are found beside it). Throws SceneError.
+Scene read_scene_json(const std::filesystem::path& file);
+
+// The scene as JSON text (2-space indent). Meshes are written as their origin (generator call
+// or mesh file), never as triangles; numbers round-trip exactly.
+std::string scene_to_json(const Scene& scene);
+// Writes scene_to_json atomically (io/atomic_file.h). Throws SceneError.
+void write_scene_json(const Scene& scene, const std::filesystem::path& file);
+
+}  // namespace nusselt::scene

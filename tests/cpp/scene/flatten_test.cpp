@@ -1,0 +1,153 @@
+// Flattening: world-space points and normals through nested TRS transforms, mirrored
+// transforms keep the front counter-clockwise, material resolution by id, LOD tables.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "scene/flatten.h"
+#include "scene/procedural.h"
+#include "scene_test_util.h"
+
+namespace nusselt::scene {
+namespace {
+
+Material diffuse(const std::string& id, float albedo) {
+  Material m;
+  m.id = id;
+  m.albedo = glm::vec3(albedo);
+  return m;
+}
+
+glm::vec3 face_normal(const FlatScene& f, const gpu::GpuTriangle& t) {
+  return glm::normalize(glm::cross(f.points[t.b].position - f.points[t.a].position,
+                                   f.points[t.c].position - f.points[t.a].position));
+}
+
+TEST(Flatten, NestedTransformsPlacePointsAndNormalsInWorldSpace) {
+  Scene s;
+  s.materials = {diffuse("m", 0.5f)};
+  const std::size_t quad = s.add_generated_mesh("quad", "quad", ParamSet{{"material", std::string("m")}});
+  Node parent;
+  parent.name = "parent";
+  parent.transform.translation = {10, 0, 0};
+  parent.transform.rotation = glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 0, 1));  // +y -> -x
+  Node child;
+  child.name = "child";
+  child.mesh = quad;
+  child.transform.scale = {2, 5, 2};  // non-uniform: normals need the inverse transpose
+  parent.children.push_back(child);
+  s.nodes.push_back(parent);
+  const FlatScene flat = flatten(s);
+  ASSERT_EQ(flat.points.size(), 4u);
+  for (const gpu::GpuPoint& p : flat.points) {
+    EXPECT_NEAR(p.position.x, 10.0f, 1e-5f);  // the quad lies in y = 0, which the rotation maps to x = 10
+    EXPECT_NEAR(p.normal.x, -1.0f, 1e-6f);
+    EXPECT_NEAR(std::abs(p.position.z), 1.0f, 1e-6f);  // half-size 0.5 scaled by 2
+  }
+  for (const gpu::GpuTriangle& t : flat.triangles) EXPECT_GT(glm::dot(face_normal(flat, t), flat.points[t.a].normal), 0.99f);
+}
+
+TEST(Flatten, MirroringKeepsTheFrontCounterClockwise) {
+  Scene s;
+  s.materials = {diffuse("m", 0.5f)};
+  s.add_instance(s.add_generated_mesh("sphere", "sphere", ParamSet{{"material", std::string("m")}, {"segments", 8.0}, {"rings", 4.0}}))
+      .transform.scale = {-1, 1, 1};
+  const FlatScene flat = flatten(s);
+  for (const gpu::GpuTriangle& t : flat.triangles) EXPECT_GT(glm::dot(face_normal(flat, t), flat.points[t.a].normal), 0.5f);
+}
+
+TEST(Flatten, SceneMaterialsOverrideMeshMaterialsById) {
+  Scene s;
+  s.materials = {diffuse("paint", 0.25f)};
+  auto mesh = std::make_shared<Mesh>(generate("quad", ParamSet{{"material", std::string("paint")}}));
+  Material own = diffuse("own", 0.75f);
+  mesh->materials.push_back(own);
+  mesh->materials[0].albedo = glm::vec3(0.9f);  // the file's idea of 'paint'; the scene's wins
+  mesh->points.materials[0] = 1;
+  s.meshes.push_back(SceneMesh{"m", MeshFile{"m.numeta"}, mesh});
+  s.add_instance(0);
+  const FlatScene flat = flatten(s);
+  EXPECT_THAT(flat.material_ids, ::testing::ElementsAre("paint", "own"));
+  EXPECT_EQ(flat.materials[0].albedo, glm::vec3(0.25f));
+  EXPECT_EQ(flat.materials[1].albedo, glm::vec3(0.75f));
+  EXPECT_EQ(flat.points[0].material, 1u);
+  EXPECT_EQ(flat.points[1].material, 0u);
+}
+
+TEST(Flatten, LodTablesLinkEachInstancesLevels) {
+  Scene s;
+  s.materials = {diffuse("ground", 0.3f)};
+  const std::size_t terrain = s.add_generated_mesh(
+      "terrain", "heightfield", ParamSet{{"size", 50.0}, {"base_cells", 2.0}, {"levels", 3.0}, {"material", std::string("ground")}});
+  s.add_instance(terrain);
+  s.add_instance(terrain).transform.scale = glm::vec3(2);
+  const FlatScene flat = flatten(s);
+  ASSERT_EQ(flat.levels.size(), 6u);
+  const Mesh& mesh = *s.meshes[terrain].mesh;
+  // The second instance's tables follow the first's, offsets shifted, distances scaled by 2.
+  EXPECT_EQ(flat.levels[3].first_triangle, mesh.triangle_count());
+  EXPECT_FLOAT_EQ(flat.levels[3].geometric_error, 2 * mesh.levels[0].geometric_error);
+  EXPECT_EQ(flat.children[flat.levels[3].first_triangle].first, flat.levels[4].first_triangle);
+  EXPECT_EQ(flat.finest_triangles().size(), 2 * mesh.finest().triangles.size());
+  EXPECT_EQ(flat.triangles[flat.levels[4].first_triangle].a, flat.instances[1].first_point + mesh.levels[1].triangles[0].v[0]);
+}
+
+TEST(Flatten, RefusesAnInvalidScene) {
+  Scene s;
+  s.materials = {diffuse("m", 1.0f)};
+  EXPECT_THAT([&] { flatten(s); }, ::testing::ThrowsMessage<SceneError>(::testing::HasSubstr("albedo must lie in [0, 1)")));
+}
+
+TEST(Generators, AreDeterministicAndValid) {
+  for (const Generator& g : generators()) {
+    const ParamSet params{{"material", std::string("x")}};
+    ParamSet small = params;
+    if (g.name == "heightfield") small = ParamSet{{"base_cells", 3.0}, {"levels", 3.0}, {"material", std::string("x")}};
+    if (g.name == "foliage") small = ParamSet{{"count", 50.0}, {"material", std::string("x")}};
+    const Mesh a = generate(g.name, small), b = generate(g.name, small);
+    EXPECT_EQ(validate(a), "") << g.name;
+    test::expect_same_mesh(a, b);
+    EXPECT_GT(a.finest().triangles.size(), 0u) << g.name;
+  }
+}
+
+TEST(Generators, FrontFacesAgreeWithPointNormals) {
+  for (const char* name : {"quad", "disk", "box", "sphere", "heightfield", "clouds"}) {
+    ParamSet p{{"material", std::string("x")}};
+    if (std::string(name) == "heightfield") p.set("base_cells", 4.0);
+    Mesh m = generate(name, p);
+    if (std::string(name) == "sphere") m = generate(name, ParamSet{{"material", std::string("x")}, {"inward", true}});
+    for (const LodLevel& level : m.levels)
+      for (const MeshTriangle& t : level.triangles) {
+        const glm::vec3 a = m.points.positions[t.v[0]], b = m.points.positions[t.v[1]], c = m.points.positions[t.v[2]];
+        const glm::vec3 n = glm::cross(b - a, c - a);
+        ASSERT_GT(glm::dot(n, m.points.normals[t.v[0]] + m.points.normals[t.v[1]] + m.points.normals[t.v[2]]), 0.0f) << name;
+      }
+  }
+}
+
+TEST(Generators, TerrainLevelsShareItsPointsAndNestExactly) {
+  const Mesh m = generate("heightfield", ParamSet{{"base_cells", 3.0}, {"levels", 4.0}, {"material", std::string("g")}});
+  ASSERT_EQ(validate(m), "");
+  // Every child lies inside its parent's footprint (x-z), the property the LOD links promise.
+  for (std::size_t l = 0; l + 1 < m.levels.size(); ++l)
+    for (std::size_t t = 0; t < m.levels[l].triangles.size(); ++t) {
+      const MeshTriangle& parent = m.levels[l].triangles[t];
+      auto xz = [&](std::uint32_t v) { return glm::dvec2(m.points.positions[v].x, m.points.positions[v].z); };
+      const glm::dvec2 a = xz(parent.v[0]), b = xz(parent.v[1]), c = xz(parent.v[2]);
+      auto edge = [](glm::dvec2 u, glm::dvec2 v, glm::dvec2 q) { return (v.x - u.x) * (q.y - u.y) - (v.y - u.y) * (q.x - u.x); };
+      const double tolerance = 1e-5 * std::abs(edge(a, b, c));  // float positions, relative to the area
+      auto inside = [&](glm::dvec2 p) {
+        const double e0 = edge(a, b, p), e1 = edge(b, c, p), e2 = edge(c, a, p);
+        return (e0 >= -tolerance && e1 >= -tolerance && e2 >= -tolerance) ||
+               (e0 <= tolerance && e1 <= tolerance && e2 <= tolerance);
+      };
+      const ChildRange r = m.levels[l].children[t];
+      for (std::uint32_t k = r.first; k < r.first + r.count; ++k)
+        for (std::uint32_t v : m.levels[l + 1].triangles[k].v) ASSERT_TRUE(inside(xz(v))) << "level " << l << " triangle " << t;
+    }
+}
+
+}  // namespace
+}  // namespace nusselt::scene
