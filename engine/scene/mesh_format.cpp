@@ -1,4 +1,4 @@
-// Encoding and validated decoding of the binary mesh set (layout: docs/mesh-format.md).
+// Encoding and validated decoding of the binary mesh set (layout: engine/scene/mesh-format.md).
 #include "scene/mesh_format.h"
 
 #include <zlib.h>
@@ -229,6 +229,9 @@ std::vector<LodLevel> decode_mesh_lod(std::string_view bytes, std::uint32_t poin
   if (materials != material_count)
     in.fail("material count", fmt::format("{} materials, but the metadata has {}", materials, material_count));
 
+  if (std::uint64_t(level_count) * kLevelRecordBytes > in.remaining())
+    in.fail("level table", fmt::format("the data ends early: {} levels need {} bytes, {} left", level_count,
+                                       std::uint64_t(level_count) * kLevelRecordBytes, in.remaining()));
   std::vector<LodLevel> levels(level_count);
   std::vector<std::uint32_t> counts(level_count);
   std::uint64_t payload = 0;

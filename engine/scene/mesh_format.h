@@ -6,7 +6,7 @@
 //                  two files (the metadata file is what a scene file or a user names)
 //
 // Every file starts with an 8-byte magic and a u32 version; all numbers are little-endian; the
-// exact layout is in docs/mesh-format.md. Readers check every count, offset and index against
+// exact layout is in engine/scene/mesh-format.md. Readers check every count, offset and index against
 // the file size and against the other files, and every invariant of validate(Mesh), and throw a
 // SceneError naming the file, the byte offset and what was wrong: they never read out of bounds
 // and never allocate more than the file's size justifies. Writers write each file atomically

@@ -1,5 +1,5 @@
 // Scene files: the scene graph as JSON (nlohmann/json). The format is documented field by field
-// in docs/scene-format.md. Reading is strict: every error names the file, the JSON pointer of
+// in engine/scene/scene-format.md. Reading is strict: every error names the file, the JSON pointer of
 // the bad field (RFC 6901, e.g. /nodes/2/scale) and what was expected; unknown fields are errors.
 #pragma once
 #include <filesystem>

@@ -38,7 +38,7 @@ TEST(MeshFormat, RoundTripsEveryFieldExactly) {
   ASSERT_EQ(m.levels.size(), 3u);
   const MeshSetBytes bytes = encode_mesh_set(m, "terrain");
   test::expect_same_mesh(m, decode_mesh_set(bytes, "terrain.numeta"));
-  // Sizes follow the documented layout (docs/mesh-format.md).
+  // Sizes follow the documented layout (engine/scene/mesh-format.md).
   EXPECT_EQ(bytes.points.size(), 20 + 40 * m.points.size());
   EXPECT_EQ(bytes.lod.size(), 24 + 16 * 3 + 16 * m.triangle_count() + 8 * (m.levels[0].triangles.size() + m.levels[1].triangles.size()));
 }
