@@ -47,8 +47,11 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(glfw3 3.3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(OpenMesh REQUIRED)
+find_package(TinyGLTF REQUIRED)
 
 add_subdirectory(engine)
+add_subdirectory(content)
 add_subdirectory(gi)
 
 include(CTest)

@@ -14,7 +14,6 @@ add_library(nusselt_scene STATIC
   scene/procedural.cpp
   scene/scene.cpp
   scene/scene_json.cpp
-  scene/scene_loader.cpp
   scene/sun.cpp
   scene/transform.cpp)
 target_include_directories(nusselt_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
@@ -55,4 +54,4 @@ add_executable(nusselt
   cli/scene_command.cpp
   cli/selftest_command.cpp
   cli/shader_command.cpp)
-target_link_libraries(nusselt PRIVATE nusselt_gl nusselt_scene CLI11::CLI11)
+target_link_libraries(nusselt PRIVATE nusselt_gl nusselt_scene nusselt_content CLI11::CLI11)

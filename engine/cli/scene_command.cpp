@@ -6,7 +6,8 @@
 #include "scene/builtin_scenes.h"
 #include "scene/flatten.h"
 #include "scene/procedural.h"
-#include "scene/scene_loader.h"
+#include "scene/scene_json.h"
+#include "scene_loader.h"
 
 namespace nusselt::cli {
 namespace {
@@ -47,19 +48,19 @@ void add_scene_command(CLI::App& app, int& /*status*/) {
   auto* info = cmd->add_subcommand("info", "Load, validate and flatten a scene; print its counts");
   auto spec = std::make_shared<std::string>();
   auto time = std::make_shared<double>(0.0);
-  info->add_option("SCENE", *spec, "Built-in scene name, scene .json or .numeta mesh set")->required();
+  info->add_option("SCENE", *spec, "Built-in scene name, scene .json, .numeta mesh set or mesh file")->required();
   info->add_option("--time", *time, "Seconds since the start (places the suns)");
-  info->callback([spec, time] { print_info(scene::load_scene(*spec), *time); });
+  info->callback([spec, time] { print_info(content::load_scene(*spec), *time); });
 
   auto* out = cmd->add_subcommand("export", "Write a scene as a scene file (and mesh sets)");
   auto source = std::make_shared<std::string>();
   auto target = std::make_shared<std::string>();
   auto mesh_sets = std::make_shared<bool>(false);
-  out->add_option("SCENE", *source, "Built-in scene name, scene .json or .numeta mesh set")->required();
+  out->add_option("SCENE", *source, "Built-in scene name, scene .json, .numeta mesh set or mesh file")->required();
   out->add_option("OUT", *target, "The scene file to write (.json)")->required();
   out->add_flag("--mesh-sets", *mesh_sets, "Also write every mesh as a binary mesh set and refer to it");
   out->callback([source, target, mesh_sets] {
-    scene::export_scene(scene::load_scene(*source), *target, *mesh_sets);
+    scene::export_scene(content::load_scene(*source), *target, *mesh_sets);
     fmt::print("wrote {}{}\n", *target, *mesh_sets ? " and its mesh sets" : "");
   });
 }

@@ -1,6 +1,7 @@
 // Strict JSON reading and exact writing of scenes.
 #include "scene/scene_json.h"
 
+#include <cctype>
 #include <cmath>
 #include <set>
 
@@ -191,8 +192,11 @@ SceneMesh read_mesh(const Located& where, const SceneReadOptions& options) {
     if (!options.allow_mesh_files) f.fail("mesh files are not allowed here");
     std::filesystem::path path(file.path);
     if (path.is_relative() && !options.base_dir.empty()) path = options.base_dir / path;
+    const bool mesh_set = path.extension() == kMetaExtension;
+    if (!mesh_set && !options.import_mesh)
+      f.fail(fmt::format("'{}' is not a {} mesh set, and no importer is available here", file.path, kMetaExtension));
     try {
-      auto mesh = std::make_shared<Mesh>(read_mesh_set(path));
+      auto mesh = std::make_shared<Mesh>(mesh_set ? read_mesh_set(path) : options.import_mesh(path));
       mesh->name = m.name;
       m.mesh = std::move(mesh);
     } catch (const SceneError& e) {
@@ -318,6 +322,9 @@ Scene parse_scene_json(std::string_view text, const std::string& label, const Sc
     std::size_t line = 1, column = 1;
     for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) text[i] == '\n' ? (++line, column = 1) : ++column;
     throw SceneError(fmt::format("{}:{}:{}: not valid JSON: {}", label, line, column, e.what()));
+  } catch (const json::exception& e) {
+    // Found by the fuzzer: a number too large for a double is an out_of_range, not a parse_error.
+    throw SceneError(fmt::format("{}: not valid JSON: {}", label, e.what()));
   }
   ObjectReader r(Located{root, "", label});
   if (r.string("format") != kSceneFormat) r.field("format").fail(fmt::format("expected \"{}\"", kSceneFormat));
@@ -358,14 +365,13 @@ Scene parse_scene_json(std::string_view text, const std::string& label, const Sc
   return scene;
 }
 
-Scene read_scene_json(const std::filesystem::path& file) {
+Scene read_scene_json(const std::filesystem::path& file, SceneReadOptions options) {
   std::string text;
   try {
     text = io::read_file(file, kMaxSceneFileBytes);
   } catch (const io::IoError& e) {
     throw SceneError(e.what());
   }
-  SceneReadOptions options;
   options.base_dir = file.parent_path();
   return parse_scene_json(text, file.string(), options);
 }
@@ -430,6 +436,32 @@ void write_scene_json(const Scene& scene, const std::filesystem::path& file) {
   } catch (const io::IoError& e) {
     throw SceneError(e.what());
   }
+}
+
+void export_scene(const Scene& scene, const std::filesystem::path& json_path, bool mesh_sets) {
+  Scene out = scene;
+  if (mesh_sets) {
+    const std::string folder_name = json_path.stem().string() + "_meshes";
+    const std::filesystem::path folder = json_path.parent_path() / folder_name;
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (ec) throw SceneError(fmt::format("{}: cannot create the folder: {}", folder.string(), ec.message()));
+    std::set<std::string> used;
+    for (SceneMesh& m : out.meshes) {
+      std::string stem;
+      for (char c : m.name) stem += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+      // Distinct names can sanitize to the same stem: number the later ones.
+      for (std::string base = stem; !used.insert(stem).second;) stem = fmt::format("{}_{}", base, used.size());
+      const std::string file = stem + std::string(kMetaExtension);
+      try {
+        write_mesh_set(*m.mesh, folder / file);
+      } catch (const std::exception& e) {
+        throw SceneError(fmt::format("writing mesh '{}': {}", m.name, e.what()));
+      }
+      m.origin = MeshFile{folder_name + "/" + file};
+    }
+  }
+  write_scene_json(out, json_path);
 }
 
 }  // namespace nusselt::scene

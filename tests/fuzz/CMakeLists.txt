@@ -29,7 +29,8 @@ foreach(target IN LISTS fuzz_targets)
   file(MAKE_DIRECTORY ${corpus})
   add_test(NAME fuzz.${target}
            COMMAND fuzz_${target} -max_total_time=${NUSSELT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
-                   -print_final_stats=1 ${corpus} ${seeds}/${target})
+                   -print_final_stats=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash-${target}-
+                   ${corpus} ${seeds}/${target})
   set_tests_properties(fuzz.${target} PROPERTIES FIXTURES_REQUIRED fuzz_seeds
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
 endforeach()

@@ -10,7 +10,6 @@
 #include "scene/flatten.h"
 #include "scene/mesh_format.h"
 #include "scene/scene_json.h"
-#include "scene/scene_loader.h"
 #include "scene_test_util.h"
 
 namespace nusselt::scene {
@@ -77,7 +76,7 @@ TEST_P(BuiltinScene, ExportsWithMeshSetsAndLoadsBackToTheSameBuffers) {
   const Scene original = make_builtin_scene(GetParam());
   const auto file = dir.path() / (GetParam() + ".json");
   export_scene(original, file, /*mesh_sets=*/true);
-  const Scene loaded = load_scene(file.string());
+  const Scene loaded = read_scene_json(file);
   for (const SceneMesh& m : loaded.meshes) EXPECT_TRUE(std::holds_alternative<MeshFile>(m.origin)) << m.name;
   test::expect_same_flat_scene(flatten(original), flatten(loaded));
 }

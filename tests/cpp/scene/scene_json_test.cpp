@@ -9,7 +9,6 @@
 #include "scene/flatten.h"
 #include "scene/mesh_format.h"
 #include "scene/scene_json.h"
-#include "scene/scene_loader.h"
 #include "scene_test_util.h"
 
 namespace nusselt::scene {
@@ -87,6 +86,8 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, SceneJsonError,
     ::testing::Values(
         ErrorCase{"invalid JSON", replaced(R"("name": "small",)", R"("name": "small",,)"), "small.json:2:"},
+        ErrorCase{"number beyond double (found by the fuzzer)", replaced(R"("version": 1)", R"("version": 1E99999)"),
+                  "not valid JSON: [json.exception.out_of_range.406] number overflow"},
         ErrorCase{"unknown top-level field", replaced(R"("name": "small")", R"("name": "small", "colour": 1)"),
                   "/colour: unknown field 'colour'"},
         ErrorCase{"wrong format", replaced("nusselt-scene", "other"), "/format: expected \"nusselt-scene\""},
@@ -178,19 +179,6 @@ TEST(SceneJson, MeshFilesAreFoundBesideTheSceneFile) {
     ++files;
   }
   EXPECT_EQ(files, 4);  // scene.json and the three files of the mesh set
-}
-
-TEST(SceneLoader, TakesBuiltinNamesSceneFilesAndMeshSets) {
-  test::TempDir dir;
-  const Scene cornell = load_scene("cornell");
-  EXPECT_EQ(cornell.name, "cornell");
-  write_mesh_set(*cornell.meshes[0].mesh, dir.path() / "floor.numeta");
-  const Scene floor = load_scene((dir.path() / "floor.numeta").string());
-  ASSERT_EQ(floor.meshes.size(), 1u);
-  EXPECT_EQ(flatten(floor).points.size(), cornell.meshes[0].mesh->points.size());
-  EXPECT_THAT([] { load_scene("model.obj"); }, ::testing::ThrowsMessage<SceneError>(HasSubstr("content import tool")));
-  EXPECT_THAT([] { load_scene("missing.json"); }, ::testing::ThrowsMessage<SceneError>(HasSubstr("cannot open")));
-  EXPECT_THAT([] { load_scene("cornel"); }, ::testing::ThrowsMessage<SceneError>(HasSubstr("no built-in scene named")));
 }
 
 }  // namespace

@@ -1,0 +1,214 @@
+// glTF 2.0 reading with tinygltf. The only file that includes tiny_gltf.h.
+#include "import/gltf_reader.h"
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+
+#include <fmt/format.h>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat4x4.hpp>
+#include <tiny_gltf.h>
+
+#include "scene/scene_error.h"
+
+namespace nusselt::content {
+namespace {
+
+// Nusselt lights geometry, it does not texture it: image payloads are kept undecoded.
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+  return true;
+}
+
+class Reader {
+ public:
+  Reader(const tinygltf::Model& model, std::string label) : model_(model), label_(std::move(label)) {}
+
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw scene::SceneError(fmt::format("{}: {}: {}", label_, where, what));
+  }
+
+  // The bytes of accessor `index`, checked: element k starts at base + k * stride and
+  // element_bytes of it lie inside the buffer view and the buffer.
+  struct View {
+    const unsigned char* base;
+    std::size_t stride, count;
+    int component_type, components;
+  };
+  View view(int index, const std::string& what) const {
+    const std::string where = fmt::format("accessor {} ({})", index, what);
+    if (index < 0 || std::size_t(index) >= model_.accessors.size()) fail(where, "no such accessor");
+    const tinygltf::Accessor& a = model_.accessors[index];
+    if (a.sparse.isSparse) fail(where, "sparse accessors are not supported");
+    if (a.bufferView < 0 || std::size_t(a.bufferView) >= model_.bufferViews.size()) fail(where, "no buffer view");
+    const tinygltf::BufferView& bv = model_.bufferViews[a.bufferView];
+    if (bv.buffer < 0 || std::size_t(bv.buffer) >= model_.buffers.size()) fail(where, "its buffer view has no buffer");
+    const tinygltf::Buffer& buffer = model_.buffers[bv.buffer];
+    const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
+    const int component_bytes = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
+    if (components <= 0 || component_bytes <= 0) fail(where, "unknown type or component type");
+    const std::uint64_t element = std::uint64_t(components) * component_bytes;
+    const std::uint64_t stride = bv.byteStride ? bv.byteStride : element;
+    if (stride < element) fail(where, "byte stride smaller than an element");
+    if (std::uint64_t(bv.byteOffset) + bv.byteLength > buffer.data.size()) fail(where, "buffer view beyond its buffer");
+    if (a.count > 0 && std::uint64_t(a.byteOffset) + stride * (a.count - 1) + element > bv.byteLength)
+      fail(where, "elements beyond the buffer view");
+    return {buffer.data.data() + bv.byteOffset + a.byteOffset, std::size_t(stride), a.count, a.componentType, components};
+  }
+
+  std::vector<glm::vec3> vec3s(int index, const std::string& what) const {
+    const View v = view(index, what);
+    if (v.components != 3 || v.component_type != TINYGLTF_COMPONENT_TYPE_FLOAT)
+      fail(fmt::format("accessor {} ({})", index, what), "expected VEC3 of FLOAT");
+    std::vector<glm::vec3> out(v.count);
+    for (std::size_t k = 0; k < v.count; ++k) std::memcpy(&out[k], v.base + k * v.stride, 12);
+    return out;
+  }
+
+  std::vector<std::uint32_t> indices(int index) const {
+    const View v = view(index, "indices");
+    if (v.components != 1) fail(fmt::format("accessor {} (indices)", index), "expected SCALAR");
+    std::vector<std::uint32_t> out(v.count);
+    for (std::size_t k = 0; k < v.count; ++k) {
+      const unsigned char* p = v.base + k * v.stride;
+      switch (v.component_type) {
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: out[k] = *p; break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t s; std::memcpy(&s, p, 2); out[k] = s; break; }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: std::memcpy(&out[k], p, 4); break;
+        default: fail(fmt::format("accessor {} (indices)", index), "expected unsigned byte, short or int components");
+      }
+    }
+    return out;
+  }
+
+  const tinygltf::Model& model() const { return model_; }
+
+ private:
+  const tinygltf::Model& model_;
+  std::string label_;
+};
+
+glm::mat4 local_matrix(const tinygltf::Node& node) {
+  if (node.matrix.size() == 16) {
+    glm::mat4 m;
+    for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = float(node.matrix[i]);  // column-major, as glTF
+    return m;
+  }
+  glm::mat4 m(1.0f);
+  if (node.translation.size() == 3)
+    m = glm::translate(m, glm::vec3(float(node.translation[0]), float(node.translation[1]), float(node.translation[2])));
+  if (node.rotation.size() == 4)
+    m *= glm::mat4_cast(glm::quat(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]),
+                                  float(node.rotation[2])));
+  if (node.scale.size() == 3) m = glm::scale(m, glm::vec3(float(node.scale[0]), float(node.scale[1]), float(node.scale[2])));
+  return m;
+}
+
+scene::Material to_material(const tinygltf::Material& g, int index) {
+  scene::Material m;
+  m.id = g.name.empty() ? fmt::format("material_{}", index) : g.name;
+  const auto& base = g.pbrMetallicRoughness.baseColorFactor;
+  if (base.size() == 4) m.albedo = glm::vec3(float(base[0]), float(base[1]), float(base[2]));
+  if (g.emissiveFactor.size() == 3) {
+    float strength = 1.0f;
+    auto ext = g.extensions.find("KHR_materials_emissive_strength");
+    if (ext != g.extensions.end() && ext->second.Has("emissiveStrength") && ext->second.Get("emissiveStrength").IsNumber())
+      strength = float(ext->second.Get("emissiveStrength").GetNumberAsDouble());
+    m.emission = strength * glm::vec3(float(g.emissiveFactor[0]), float(g.emissiveFactor[1]), float(g.emissiveFactor[2]));
+  }
+  if (g.alphaMode == "BLEND" && base.size() == 4) {
+    m.kind = scene::MaterialKind::Transparent;
+    m.param = float(base[3]);
+  }
+  return m;
+}
+
+}  // namespace
+
+ImportedMesh read_gltf(const std::filesystem::path& file) {
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(skip_image, nullptr);
+  tinygltf::Model model;
+  std::string error, warning;
+  const bool binary = file.extension() == ".glb";
+  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &error, &warning, file.string())
+                         : loader.LoadASCIIFromFile(&model, &error, &warning, file.string());
+  if (!ok) throw scene::SceneError(fmt::format("{}: not a readable glTF 2.0 file: {}", file.string(), error));
+
+  Reader reader(model, file.string());
+  ImportedMesh out;
+  if (!warning.empty()) out.warnings.push_back("tinygltf: " + warning);
+  for (std::size_t i = 0; i < model.materials.size(); ++i) out.materials.push_back(to_material(model.materials[i], int(i)));
+  const auto default_material = static_cast<std::uint32_t>(out.materials.size());
+  scene::Material fallback;
+  fallback.id = "default";
+  out.materials.push_back(fallback);
+
+  std::vector<int> roots;
+  if (!model.scenes.empty()) {
+    const int s = model.defaultScene >= 0 && std::size_t(model.defaultScene) < model.scenes.size() ? model.defaultScene : 0;
+    roots = model.scenes[s].nodes;
+  } else {
+    for (std::size_t i = 0; i < model.nodes.size(); ++i) roots.push_back(int(i));
+  }
+  int depth_guard = 0;
+  std::function<void(int, const glm::mat4&)> visit = [&](int index, const glm::mat4& parent) {
+    if (index < 0 || std::size_t(index) >= model.nodes.size()) reader.fail(fmt::format("node {}", index), "no such node");
+    if (++depth_guard > 100000) reader.fail("nodes", "the node graph has a cycle or is too large");
+    const tinygltf::Node& node = model.nodes[index];
+    const glm::mat4 world = parent * local_matrix(node);
+    if (node.mesh >= 0) {
+      if (std::size_t(node.mesh) >= model.meshes.size()) reader.fail(fmt::format("node {}", index), "no such mesh");
+      const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(world));
+      const bool mirrored = glm::determinant(glm::mat3(world)) < 0;
+      for (const tinygltf::Primitive& prim : model.meshes[node.mesh].primitives) {
+        if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
+          out.warnings.push_back(fmt::format("mesh {}: a primitive of mode {} (not triangles) was skipped", node.mesh, prim.mode));
+          continue;
+        }
+        auto position = prim.attributes.find("POSITION");
+        if (position == prim.attributes.end()) reader.fail(fmt::format("mesh {}", node.mesh), "a primitive without POSITION");
+        const std::vector<glm::vec3> positions = reader.vec3s(position->second, "POSITION");
+        std::vector<glm::vec3> normals;
+        if (auto n = prim.attributes.find("NORMAL"); n != prim.attributes.end()) {
+          normals = reader.vec3s(n->second, "NORMAL");
+          if (normals.size() != positions.size()) reader.fail(fmt::format("mesh {}", node.mesh), "NORMAL and POSITION counts differ");
+        }
+        std::vector<std::uint32_t> idx;
+        if (prim.indices >= 0) {
+          idx = reader.indices(prim.indices);
+        } else {
+          for (std::uint32_t k = 0; k < positions.size(); ++k) idx.push_back(k);
+        }
+        if (idx.size() % 3 != 0) reader.fail(fmt::format("mesh {}", node.mesh), "index count is not a multiple of 3");
+        const std::uint32_t material =
+            prim.material >= 0 && std::size_t(prim.material) < model.materials.size() ? std::uint32_t(prim.material)
+                                                                                         : default_material;
+        const auto base = static_cast<std::uint32_t>(out.positions.size());
+        // Normals stay parallel to positions; a primitive without them gets zeros, which the
+        // importer replaces by face normals.
+        for (std::size_t k = 0; k < positions.size(); ++k) {
+          out.positions.push_back(glm::vec3(world * glm::vec4(positions[k], 1.0f)));
+          out.normals.push_back(normals.empty() ? glm::vec3(0.0f) : normal_matrix * normals[k]);
+        }
+        for (std::size_t k = 0; k < idx.size(); k += 3) {
+          for (int j = 0; j < 3; ++j)
+            if (idx[k + j] >= positions.size())
+              reader.fail(fmt::format("mesh {}", node.mesh), fmt::format("index {} beyond {} vertices", idx[k + j], positions.size()));
+          std::array<std::uint32_t, 3> tri{base + idx[k], base + idx[k + 1], base + idx[k + 2]};
+          if (mirrored) std::swap(tri[1], tri[2]);
+          out.triangles.push_back(tri);
+          out.triangle_materials.push_back(material);
+        }
+      }
+    }
+    for (int child : node.children) visit(child, world);
+  };
+  for (int root : roots) visit(root, glm::mat4(1.0f));
+  return out;
+}
+
+}  // namespace nusselt::content

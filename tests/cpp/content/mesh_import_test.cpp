@@ -1,0 +1,175 @@
+// The importer on small real files of each format written by the test: geometry, winding,
+// normals, colours and materials come through; bad files give clear errors; a scene file can
+// refer to a mesh file; load_scene takes every kind of SCENE argument.
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include "import/imported_mesh.h"
+#include "import/mesh_import.h"
+#include "scene/builtin_scenes.h"
+#include "scene/flatten.h"
+#include "scene/mesh_format.h"
+#include "scene/scene_error.h"
+#include "scene/scene_json.h"
+#include "scene/scene_test_util.h"
+#include "scene_loader.h"
+
+namespace nusselt::content {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+using scene::SceneError;
+
+void write(const std::filesystem::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+// Every triangle's geometric normal agrees with its points' normals.
+void expect_consistent_winding(const scene::Mesh& m) {
+  for (const scene::MeshTriangle& t : m.finest().triangles) {
+    const glm::vec3 a = m.points.positions[t.v[0]], b = m.points.positions[t.v[1]], c = m.points.positions[t.v[2]];
+    EXPECT_GT(glm::dot(glm::normalize(glm::cross(b - a, c - a)), m.points.normals[t.v[0]]), 0.99f);
+  }
+}
+
+TEST(MeshImport, ObjWithTwoMaterialsSplitsPointsWhereTheyMeet) {
+  test::TempDir dir;
+  write(dir.path() / "two.mtl", "newmtl red\nKd 0.8 0.1 0.1\nnewmtl white\nKd 1.0 1.0 1.0\n");
+  // Two quads side by side in the x-z plane facing +y, sharing the edge x = 1.
+  write(dir.path() / "two.obj",
+        "mtllib two.mtl\n"
+        "v 0 0 0\nv 1 0 0\nv 1 0 -1\nv 0 0 -1\nv 2 0 0\nv 2 0 -1\n"
+        "usemtl red\nf 1 2 3 4\nusemtl white\nf 2 5 6 3\n");
+  const ImportResult r = import_mesh_file(dir.path() / "two.obj");
+  const scene::Mesh& m = r.mesh;
+  EXPECT_EQ(scene::validate(m), "");
+  ASSERT_EQ(m.finest().triangles.size(), 4u);
+  EXPECT_EQ(m.points.size(), 8u);  // 6 vertices, the 2 on the shared edge split by material
+  ASSERT_EQ(m.materials.size(), 2u);
+  for (const glm::vec3& n : m.points.normals) EXPECT_NEAR(n.y, 1.0f, 1e-6f);
+  expect_consistent_winding(m);
+  // Kd 1.0 is clamped below 1, with a warning.
+  bool clamped = false;
+  for (const scene::Material& mat : m.materials) clamped |= mat.albedo.x == 0.99f;
+  EXPECT_TRUE(clamped);
+  EXPECT_THAT(r.warnings, ::testing::Contains(HasSubstr("clamped to [0, 0.99]")));
+}
+
+TEST(MeshImport, PlyVertexColoursAreLinearized) {
+  test::TempDir dir;
+  write(dir.path() / "tri.ply",
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 1\n"
+        "property list uchar int vertex_indices\nend_header\n"
+        "0 0 0 255 128 0\n1 0 0 255 128 0\n0 1 0 255 128 0\n3 0 1 2\n");
+  const scene::Mesh m = import_mesh_file(dir.path() / "tri.ply").mesh;
+  ASSERT_EQ(m.points.size(), 3u);
+  EXPECT_NEAR(m.points.colours[0].x, 1.0f, 1e-6f);
+  EXPECT_NEAR(m.points.colours[0].y, srgb_to_linear(128 / 255.0f), 1e-6f);  // about 0.216
+  EXPECT_NEAR(m.points.normals[0].z, 1.0f, 1e-6f);
+}
+
+TEST(MeshImport, StlAndOffAreRead) {
+  test::TempDir dir;
+  write(dir.path() / "t.stl",
+        "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n");
+  write(dir.path() / "t.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+  EXPECT_EQ(import_mesh_file(dir.path() / "t.stl").mesh.finest().triangles.size(), 1u);
+  const scene::Mesh off = import_mesh_file(dir.path() / "t.off").mesh;
+  EXPECT_EQ(off.finest().triangles.size(), 2u);  // the quad, triangulated
+  expect_consistent_winding(off);
+}
+
+TEST(MeshImport, ScaleAndDegenerateTriangles) {
+  test::TempDir dir;
+  write(dir.path() / "d.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 1 2 4\n");  // the second is flat
+  ImportOptions options;
+  options.metres_per_unit = 0.01f;  // centimetres
+  const ImportResult r = import_mesh_file(dir.path() / "d.obj", options);
+  EXPECT_EQ(r.mesh.finest().triangles.size(), 1u);
+  EXPECT_EQ(r.mesh.points.size(), 3u);  // the unused vertex is gone
+  EXPECT_FLOAT_EQ(r.mesh.bounds().max.x, 0.01f);
+  EXPECT_THAT(r.warnings, ::testing::Contains(HasSubstr("1 degenerate triangles")));
+}
+
+// A glTF file with an embedded buffer: one triangle (3 float positions + 3 u16 indices, padded),
+// under a node that mirrors and moves it, with an emissive material.
+std::string gltf_text(std::size_t accessor_count = 3) {
+  // Positions (0,0,0) (1,0,0) (0,1,0), indices 0 1 2: 36 + 6 bytes, padded to 44.
+  const std::string base64 =
+      "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIAAAA=";
+  return R"({"asset": {"version": "2.0"},
+  "buffers": [{"byteLength": 44, "uri": "data:application/octet-stream;base64,)" + base64 + R"("}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 6}],
+  "accessors": [
+    {"bufferView": 0, "componentType": 5126, "count": )" + std::to_string(accessor_count) + R"(, "type": "VEC3", "min": [0,0,0], "max": [1,1,0]},
+    {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}],
+  "materials": [{"name": "lamp", "pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.5, 0.5, 1]},
+                 "emissiveFactor": [1, 0.5, 0.25], "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}}}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
+  "nodes": [{"children": [1], "translation": [0, 0, 5]}, {"mesh": 0, "scale": [-2, 2, 2]}],
+  "scenes": [{"nodes": [0]}], "scene": 0})";
+}
+
+TEST(MeshImport, GltfNodesMaterialsAndMirroring) {
+  test::TempDir dir;
+  write(dir.path() / "lamp.gltf", gltf_text());
+  const scene::Mesh m = import_mesh_file(dir.path() / "lamp.gltf").mesh;
+  ASSERT_EQ(m.finest().triangles.size(), 1u);
+  const scene::Bounds b = m.bounds();
+  EXPECT_FLOAT_EQ(b.min.x, -2.0f);  // mirrored and scaled by 2
+  EXPECT_FLOAT_EQ(b.max.y, 2.0f);
+  EXPECT_FLOAT_EQ(b.min.z, 5.0f);  // the parent's translation
+  // Mirroring flips the winding back so that the face and its computed normals agree.
+  expect_consistent_winding(m);
+  const scene::Material& lamp = m.materials[m.finest().triangles[0].material];
+  EXPECT_EQ(lamp.id, "lamp");
+  EXPECT_EQ(lamp.emission, glm::vec3(4.0f, 2.0f, 1.0f));
+  EXPECT_EQ(lamp.albedo, glm::vec3(0.5f));
+}
+
+TEST(MeshImport, GltfAccessorBeyondItsBufferIsAClearError) {
+  test::TempDir dir;
+  write(dir.path() / "bad.gltf", gltf_text(100));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "bad.gltf"); },
+              ThrowsMessage<SceneError>(HasSubstr("accessor 0 (POSITION): elements beyond the buffer view")));
+}
+
+TEST(MeshImport, BadFilesAreClearErrors) {
+  test::TempDir dir;
+  write(dir.path() / "junk.ply", "this is not a ply file\n");
+  write(dir.path() / "junk.gltf", "{ not json");
+  write(dir.path() / "empty.obj", "# nothing\n");
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "junk.ply"); }, ThrowsMessage<SceneError>(HasSubstr("OpenMesh could not read it")));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "junk.gltf"); }, ThrowsMessage<SceneError>(HasSubstr("not a readable glTF 2.0 file")));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "empty.obj"); }, ThrowsMessage<SceneError>(HasSubstr("no triangle with a non-zero area")));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "missing.obj"); }, ThrowsMessage<SceneError>(HasSubstr("missing.obj: no such file")));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "model.fbx"); }, ThrowsMessage<SceneError>(HasSubstr("not a mesh format")));
+}
+
+TEST(SceneLoader, TakesEveryKindOfSceneArgument) {
+  test::TempDir dir;
+  const scene::Scene cornell = load_scene("cornell");
+  EXPECT_EQ(cornell.name, "cornell");
+  scene::write_mesh_set(*cornell.meshes[0].mesh, dir.path() / "floor.numeta");
+  EXPECT_EQ(scene::flatten(load_scene((dir.path() / "floor.numeta").string())).points.size(),
+            cornell.meshes[0].mesh->points.size());
+  write(dir.path() / "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(scene::flatten(load_scene((dir.path() / "tri.obj").string())).triangles.size(), 1u);
+  // A scene file that refers to the OBJ file beside it, and overrides its default material.
+  write(dir.path() / "scene.json", R"({"format": "nusselt-scene", "version": 1,
+    "materials": [{"id": "default", "albedo": [0.25, 0.25, 0.25]}],
+    "meshes": [{"name": "tri", "file": "tri.obj"}], "nodes": [{"mesh": "tri", "translation": [0, 3, 0]}]})");
+  const scene::FlatScene flat = scene::flatten(load_scene((dir.path() / "scene.json").string()));
+  EXPECT_EQ(flat.materials.at(flat.points[0].material).albedo, glm::vec3(0.25f));
+  EXPECT_FLOAT_EQ(flat.bounds.min.y, 3.0f);
+  EXPECT_THAT([] { load_scene("missing.json"); }, ThrowsMessage<SceneError>(HasSubstr("cannot open")));
+  EXPECT_THAT([] { load_scene("cornel"); }, ThrowsMessage<SceneError>(HasSubstr("no built-in scene named 'cornel'")));
+  EXPECT_THAT([] { load_scene("notes.txt"); }, ThrowsMessage<SceneError>(HasSubstr("not a scene")));
+}
+
+}  // namespace
+}  // namespace nusselt::content
