@@ -37,6 +37,13 @@ using glm::vec4;
 #define NU_DISK_PIXELS_16 208u
 #define NU_DISK_PIXELS_32 812u
 #define NU_DISK_PIXELS_64 3228u
+// How a view turns pixels into irradiance (NU_COVERAGE, a kernel define):
+// point-sampled: every disk pixel centre sees one triangle and weighs 1/N_disk of the disk;
+// area-weighted: every visible triangle weighs its exact cosine-weighted solid angle, times the
+// share of its covered pixel centres that it wins; triangles that cover no pixel centre (a far
+// sun) are depth-tested at their centroid instead of vanishing (DESIGN-NOTES section 4).
+#define NU_COVERAGE_POINT 0
+#define NU_COVERAGE_AREA 1
 // Triangle id of a pixel that sees no triangle (it shows the background radiance).
 #define NU_NO_TRIANGLE 0xffffffffu
 

@@ -2,11 +2,13 @@
 
     .venv/bin/python -m nusselt_harness.bench_kernel [--quick]   (run from harness/ or with it on PYTHONPATH)
 
+Both coverage modes of the kernel (NU_COVERAGE: point-sampled and area-weighted) side by side.
 Accuracy: irradiance from emitting polygons against Lambert's closed form (exact for the polygon
 the kernel sees), for a coaxial disk (the worst case for a pixel lattice: the silhouette is
-symmetric, so lattice errors add up in all eight octants) and for randomly placed quads. Speed:
-views per second of the whole dispatch (upload, dispatch, read-back) on a closed box.
-Both are measured in one run on one context, so ratios between rows are meaningful.
+symmetric, so lattice errors add up in all eight octants) and for randomly placed quads; a
+small sphere crossing the sky (the sun problem). Speed: views per second of the whole dispatch
+(upload, dispatch, read-back) on a closed box. Everything is measured in one run on one
+context, so ratios between rows are meaningful.
 """
 from __future__ import annotations
 
@@ -24,6 +26,7 @@ from .reference import polygon_irradiance
 from .scene import Scene
 
 UP = np.array([0.0, 1.0, 0.0])
+MODES = ("point", "area")
 
 
 def receiver_scene():
@@ -104,46 +107,51 @@ def main():
     print("### Accuracy against closed forms (relative error of E, in %)\n")
     print(f"Coaxial disk: {len(sin_thetas)} sizes, sin(theta) = 0.30 ... 0.95. "
           f"Random quads: {quads} placements above the horizon.\n")
-    print("| R | disk mean abs | disk max abs | quads mean abs | quads max abs | quads mean (bias) |")
-    print("|---|---|---|---|---|---|")
-    for res in VIEW_RESOLUTIONS:
-        kernel = HemisphereKernel(ctx, res)
-        disk = np.abs(coaxial_errors(kernel, sin_thetas)) * 100
-        quad = random_quad_errors(kernel, np.random.default_rng(rng.integers(2**32)), quads) * 100
-        print(f"| {res} | {disk.mean():.2f} | {disk.max():.2f} | {np.abs(quad).mean():.2f} | "
-              f"{np.abs(quad).max():.2f} | {quad.mean():+.2f} |")
-        kernel.release()
+    print("| coverage | R | disk mean abs | disk max abs | quads mean abs | quads max abs | quads mean (bias) |")
+    print("|---|---|---|---|---|---|---|")
+    quad_seed = rng.integers(2**32)
+    for mode in MODES:
+        for res in VIEW_RESOLUTIONS:
+            kernel = HemisphereKernel(ctx, res, mode)
+            disk = np.abs(coaxial_errors(kernel, sin_thetas)) * 100
+            quad = random_quad_errors(kernel, np.random.default_rng(quad_seed), quads) * 100
+            print(f"| {mode} | {res} | {disk.mean():.4f} | {disk.max():.4f} | {np.abs(quad).mean():.4f} | "
+                  f"{np.abs(quad).max():.4f} | {quad.mean():+.4f} |")
+            kernel.release()
 
     print("\n### Small moving emitter (the sun problem, DESIGN-NOTES section 4)\n")
     steps = 30 if args.quick else 120
     print("An emitting sphere of angular radius asin(1/32) (its image is about one pixel across at "
-          f"R = 32) crosses the sky in {steps} steps. Point sampling makes it pop: E / E_exact over the "
-          "path (E_exact = pi L (r/d)^2 cos theta), and the largest jump between consecutive steps.\n")
-    print("| R | min E/E_exact | max E/E_exact | largest step |")
-    print("|---|---|---|---|")
-    for res in VIEW_RESOLUTIONS:
-        kernel = HemisphereKernel(ctx, res)
-        ratios, jump = moving_sun(kernel, steps, np.arcsin(1.0 / 32))
-        print(f"| {res} | {ratios.min():.2f} | {ratios.max():.2f} | {jump:.2f} |")
-        kernel.release()
+          f"R = 32) crosses the sky in {steps} steps: E / E_exact over the path (E_exact = pi L (r/d)^2 "
+          "cos theta, a true sphere; the 16 x 8 tessellation is about 4 % smaller), and the largest jump "
+          "between consecutive steps.\n")
+    print("| coverage | R | min E/E_exact | max E/E_exact | largest step |")
+    print("|---|---|---|---|---|")
+    for mode in MODES:
+        for res in VIEW_RESOLUTIONS:
+            kernel = HemisphereKernel(ctx, res, mode)
+            ratios, jump = moving_sun(kernel, steps, np.arcsin(1.0 / 32))
+            print(f"| {mode} | {res} | {ratios.min():.3f} | {ratios.max():.3f} | {jump:.3f} |")
+            kernel.release()
 
     print("\n### Speed (views per second, whole dispatch including upload and read-back)\n")
     header = " | ".join(f"box {tris} tris" for _, tris in boxes)
-    print(f"| R | {header} |")
-    print("|---|" + "---|" * len(boxes))
+    print(f"| coverage | R | {header} |")
+    print("|---|---|" + "---|" * len(boxes))
     scenes = []
     for cells, _ in boxes:
         s = Scene()
         s.add_mesh(*sc.inward_box(2.0, cells), s.material(albedo=0.5, emission=1.0))
         scenes.append(s)
-    for res in VIEW_RESOLUTIONS:
-        kernel = HemisphereKernel(ctx, res)
-        cells = []
-        for s in scenes:
-            views = np.arange(min(256 if not args.quick else 64, len(s.point_positions)))
-            cells.append(f"{views_per_second(kernel, s, views, 1 if args.quick else 3):,.0f}")
-        print(f"| {res} | " + " | ".join(cells) + " |")
-        kernel.release()
+    for mode in MODES:
+        for res in VIEW_RESOLUTIONS:
+            kernel = HemisphereKernel(ctx, res, mode)
+            cells = []
+            for s in scenes:
+                views = np.arange(min(256 if not args.quick else 64, len(s.point_positions)))
+                cells.append(f"{views_per_second(kernel, s, views, 1 if args.quick else 3):,.0f}")
+            print(f"| {mode} | {res} | " + " | ".join(cells) + " |")
+            kernel.release()
 
 
 if __name__ == "__main__":

@@ -23,11 +23,17 @@ class ViewResult:
     stats: np.ndarray       # GPU_VIEW_STATS per view
 
 
+# Kernel coverage modes (NU_COVERAGE in shaders/gpu_layout.h).
+COVERAGE_MODES = {"point": "NU_COVERAGE_POINT", "area": "NU_COVERAGE_AREA"}
+
+
 class HemisphereKernel:
-    def __init__(self, ctx: moderngl.Context, res: int = 32):
+    def __init__(self, ctx: moderngl.Context, res: int = 32, coverage: str = "area"):
         self.ctx = ctx
         self.res = res
-        self.shader = compile_compute(ctx, "gi/hemisphere_view.comp", {"NU_VIEW_RES": str(res)})
+        self.coverage = coverage
+        self.shader = compile_compute(ctx, "gi/hemisphere_view.comp",
+                                      {"NU_VIEW_RES": str(res), "NU_COVERAGE": COVERAGE_MODES[coverage]})
 
     def release(self):
         self.shader.release()

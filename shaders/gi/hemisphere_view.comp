@@ -1,21 +1,39 @@
 #version 430
 // The hemisphere view kernel: one workgroup renders the Nusselt-projected hemisphere above one
-// point and writes the point's irradiance E = pi * sum(L) / N_disk and outgoing radiance
-// L = Le + albedo * E / pi. Visibility is deterministic (DESIGN-NOTES section 2): a depth pass
-// (atomicMin on the bits of positive float distances, which order like the floats), an id pass
-// (the smallest triangle index among those at the winning depth), then a shade pass per pixel
-// and a fixed-order reduction. The same input gives bit-identical output.
+// point and writes the point's irradiance E and outgoing radiance L = Le + albedo * E / pi.
+// Visibility is deterministic (DESIGN-NOTES section 2): a depth pass (atomicMin on the bits of
+// positive float distances, which order like the floats), an id pass (the smallest triangle
+// index among those at the winning depth), a shade pass and a fixed-order reduction. The same
+// input gives bit-identical output.
 //
-// Defines: NU_VIEW_RES (8, 16, 32, 64; default 32).
+// Shading (NU_COVERAGE, see gpu_layout.h):
+// - point-sampled: per pixel, E = pi * sum(L) / N_disk;
+// - area-weighted (default): per triangle T, with a_T its exact projected solid angle in pixel
+//   units (projected_solid_angle.glsl), c_T the pixel centres it covers and w_T those it wins,
+//   T adds a_T * (sum of L over its won pixels) / c_T: its exact size, times the share of it
+//   the pixels see. A triangle that covers no pixel centre (a sun at R = 32) adds a_T * L at its
+//   centroid if it is in front of the surface its centroid's pixel shows there. With W the sum
+//   of the triangles' weights a_T w_T / c_T: where some pixel sees the background, the rest of
+//   the disk, max(0, N_disk - W), sees it, E = pi * (sum_T contributions + rest * background)
+//   / N_disk; where every pixel sees a triangle, E = pi * sum_T contributions / W, so that a
+//   closed surface of uniform radiance (a furnace) gives pi * L to rounding whatever the float
+//   error of the areas. Unoccluded emitters are exact at any resolution, a uniform environment
+//   stays exactly pi * L, and a moving sun changes smoothly instead of popping at pixel centres.
+//
+// Defines: NU_VIEW_RES (8, 16, 32, 64; default 32), NU_COVERAGE (default NU_COVERAGE_AREA).
 #include "gpu_layout.h"
 
 #ifndef NU_VIEW_RES
 #define NU_VIEW_RES 32
 #endif
+#ifndef NU_COVERAGE
+#define NU_COVERAGE NU_COVERAGE_AREA
+#endif
 
 #include "gi/view_frame.glsl"
 #include "gi/disk_pixels.glsl"
 #include "gi/spherical_triangle.glsl"
+#include "gi/projected_solid_angle.glsl"
 
 layout(local_size_x = NU_VIEW_THREADS) in;
 
@@ -36,7 +54,9 @@ uniform float u_origin_offset;   // metres between the point and its view origin
 shared uint pixel_depth[NU_DISK_PIXELS];     // float bits of the nearest distance
 shared uint pixel_triangle[NU_DISK_PIXELS];  // winning triangle, NU_NO_TRIANGLE for background
 shared vec3 partial_sum[NU_VIEW_THREADS];
+shared float partial_weight[NU_VIEW_THREADS];  // area mode: disk share the triangles took, in pixels
 shared uint rasterized;
+shared uint background_pixels;  // area mode: pixel centres that see no triangle
 
 // Loads triangle `index` into view space and sets it up; false when it cannot cover a pixel.
 // With `want_bounds` it also computes the pixel bound the rasterizer walks (shading skips it).
@@ -82,6 +102,12 @@ void rasterize(uint index, SphericalTriangle t, vec4 bounds, int pass) {
   }
 }
 
+vec3 interpolate_radiance(uint index, SphericalTriangle t, vec3 d) {
+  GpuTriangle tri = triangles[index];
+  vec3 w = spherical_triangle_barycentrics(t, d);
+  return w.x * radiance_in[tri.a].rgb + w.y * radiance_in[tri.b].rgb + w.z * radiance_in[tri.c].rgb;
+}
+
 // Radiance the pixel sees: the triangle's vertex radiance interpolated at the hit (front side),
 // black from the back of an opaque one-sided surface, the background where nothing is hit.
 vec3 shade(uint k, vec3 d, mat3 to_view, vec3 origin) {
@@ -91,9 +117,82 @@ vec3 shade(uint k, vec3 d, mat3 to_view, vec3 origin) {
   vec4 unused;
   load_triangle(index, to_view, origin, false, t, unused);
   if (dot(t.normal, d) >= 0.0) return vec3(0.0);
+  return interpolate_radiance(index, t, d);
+}
+
+// The disk pixel nearest to unit direction d (its column clamped into d's row of the disk).
+uint nearest_disk_pixel(vec3 d) {
+  int i = clamp(int(floor((d.x + 1.0) * 0.5 * float(NU_VIEW_RES))), 0, NU_VIEW_RES - 1);
+  uint j = uint(clamp(int(floor((d.y + 1.0) * 0.5 * float(NU_VIEW_RES))), 0, NU_VIEW_RES - 1));
+  uint first = disk_row_first[j];
+  return disk_index(clamp(uint(i), first, uint(NU_VIEW_RES) - 1u - first), j);
+}
+
+// Area-weighted shading of triangle `index` (see the header): adds its radiance contribution to
+// `sum` and the disk share it takes, in pixels, to `weight`.
+void shade_triangle(uint index, mat3 to_view, vec3 origin, inout vec3 sum, inout float weight) {
   GpuTriangle tri = triangles[index];
-  vec3 w = spherical_triangle_barycentrics(t, d);
-  return w.x * radiance_in[tri.a].rgb + w.y * radiance_in[tri.b].rgb + w.z * radiance_in[tri.c].rgb;
+  vec3 a = to_view_space(to_view, points[tri.a].position, origin, u_origin_offset);
+  vec3 b = to_view_space(to_view, points[tri.b].position, origin, u_origin_offset);
+  vec3 c = to_view_space(to_view, points[tri.c].position, origin, u_origin_offset);
+  SphericalTriangle t;
+  if (!spherical_triangle_setup(a, b, c, t)) return;
+  float area = projected_solid_angle(a, b, c) * (float(NU_DISK_PIXELS) / 3.14159265358979);
+  if (!(area > 0.0)) return;
+  vec4 bounds = spherical_triangle_bounds(a, b, c, t);
+  uvec2 cols = pixel_range(bounds.x, bounds.z);
+  uvec2 rows = pixel_range(bounds.y, bounds.w);
+  uint covered = 0u, won = 0u;
+  vec3 seen = vec3(0.0);
+  for (uint j = rows.x; int(j) <= int(rows.y); ++j) {
+    uint first = max(cols.x, disk_row_first[j]);
+    uint last = min(cols.y, uint(NU_VIEW_RES) - 1u - disk_row_first[j]);
+    for (uint i = first; int(i) <= int(last); ++i) {
+      vec3 d = disk_direction(i, j);
+      if (!spherical_triangle_covers(t, d)) continue;
+      ++covered;
+      if (pixel_triangle[disk_index(i, j)] != index) continue;
+      ++won;
+      if (dot(t.normal, d) < 0.0) seen += interpolate_radiance(index, t, d);  // back faces are black
+    }
+  }
+  if (covered > 0u) {
+    sum += seen * (area / float(covered));
+    weight += area * (float(won) / float(covered));
+    return;
+  }
+  // Smaller than a pixel: depth-tested along its centroid direction d against the triangle that
+  // d's nearest pixel shows. That triangle hides it if it covers d and is in front there (exact
+  // along d), or if, by its plane taken no nearer than its nearest vertex, it stands more than
+  // 1.5 times nearer. The second rule catches occluders that do not cover d exactly (their
+  // tessellation is as fine as the pixel) without letting a curved surface hide its own far
+  // side: on a sphere of radius r at distance D the depths differ by at most a factor
+  // D / (D - r), and a tangent plane there passes in front of the surface. A neighbour sharing
+  // a vertex never hides it. Back faces of a sub-pixel triangle are left out: on a closed
+  // object its front faces stand in front of them.
+  vec3 d = normalize(normalize(a) + normalize(b) + normalize(c));
+  d.z = max(d.z, 1e-6);
+  if (dot(t.normal, d) >= 0.0) return;
+  uint shown = pixel_triangle[nearest_disk_pixel(d)];
+  if (shown != NU_NO_TRIANGLE) {
+    GpuTriangle other = triangles[shown];
+    bool neighbour = any(equal(uvec3(other.a, other.b, other.c), uvec3(tri.a))) ||
+                     any(equal(uvec3(other.a, other.b, other.c), uvec3(tri.b))) ||
+                     any(equal(uvec3(other.a, other.b, other.c), uvec3(tri.c)));
+    vec3 oa = to_view_space(to_view, points[other.a].position, origin, u_origin_offset);
+    vec3 ob = to_view_space(to_view, points[other.b].position, origin, u_origin_offset);
+    vec3 oc = to_view_space(to_view, points[other.c].position, origin, u_origin_offset);
+    SphericalTriangle s;
+    if (!neighbour && spherical_triangle_setup(oa, ob, oc, s)) {
+      float own = spherical_triangle_depth(t, d);
+      float in_front = spherical_triangle_depth(s, d);
+      float occluder = max(in_front, min(min(length(oa), length(ob)), length(oc)));
+      if (in_front > 0.0 && ((spherical_triangle_covers(s, d) && in_front < own) || own > 1.5 * occluder)) return;
+    }
+  }
+  // Its radiance: the mean of its vertices' (it is smaller than a pixel).
+  sum += area * (radiance_in[tri.a].rgb + radiance_in[tri.b].rgb + radiance_in[tri.c].rgb) / 3.0;
+  weight += area;
 }
 
 void main() {
@@ -109,7 +208,10 @@ void main() {
     pixel_depth[k] = 0xffffffffu;
     pixel_triangle[k] = NU_NO_TRIANGLE;
   }
-  if (thread == 0u) rasterized = 0u;
+  if (thread == 0u) {
+    rasterized = 0u;
+    background_pixels = 0u;
+  }
   barrier();
 
   // Pass 0: depth.
@@ -129,23 +231,44 @@ void main() {
   }
   barrier();
 
-  // Shade and sum: thread `thread` owns pixels thread, thread + T, ... of the R x R square (in
-  // a fixed order), then a tree reduction: the summation order never changes.
+  // Shade and sum in a fixed order per thread, then a tree reduction: the summation order never
+  // changes. Point-sampled, thread `thread` owns pixels thread, thread + T, ... of the R x R
+  // square; area-weighted, it owns the triangles it rasterized.
   vec3 sum = vec3(0.0);
+  float weight = 0.0;
+#if NU_COVERAGE == NU_COVERAGE_AREA
+  for (uint index = thread; index < u_triangle_count; index += NU_VIEW_THREADS)
+    shade_triangle(index, to_view, origin, sum, weight);
+  uint open_sky = 0u;
+  for (uint k = thread; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS) open_sky += uint(pixel_triangle[k] == NU_NO_TRIANGLE);
+  if (open_sky > 0u) atomicAdd(background_pixels, open_sky);
+#else
   for (uint p = thread; p < uint(NU_VIEW_RES * NU_VIEW_RES); p += NU_VIEW_THREADS) {
     uint i = p % uint(NU_VIEW_RES), j = p / uint(NU_VIEW_RES);
     if (disk_contains(i, j)) sum += shade(disk_index(i, j), disk_direction(i, j), to_view, origin);
   }
+#endif
   partial_sum[thread] = sum;
+  partial_weight[thread] = weight;
   barrier();
   for (uint stride = NU_VIEW_THREADS / 2u; stride > 0u; stride /= 2u) {
-    if (thread < stride) partial_sum[thread] += partial_sum[thread + stride];
+    if (thread < stride) {
+      partial_sum[thread] += partial_sum[thread + stride];
+      partial_weight[thread] += partial_weight[thread + stride];
+    }
     barrier();
   }
 
   if (thread == 0u) {
-    uint disk_pixels = disk_row_start[NU_VIEW_RES - 1] + disk_row_width(NU_VIEW_RES - 1);
-    vec3 mean = partial_sum[0] / float(disk_pixels);  // = E / pi
+    float disk_pixels = float(NU_DISK_PIXELS);
+#if NU_COVERAGE == NU_COVERAGE_AREA
+    float taken = partial_weight[0];
+    vec3 mean = background_pixels == 0u && taken > 0.0
+                    ? partial_sum[0] / taken
+                    : (partial_sum[0] + max(0.0, disk_pixels - taken) * u_background) / disk_pixels;
+#else
+    vec3 mean = partial_sum[0] / disk_pixels;  // = E / pi
+#endif
     GpuMaterial material = materials[point.material];
     irradiance_out[point_index] = vec4(3.14159265358979 * mean, 0.0);
     radiance_out[point_index] = vec4(material.emission + material.albedo * mean, 0.0);

@@ -26,10 +26,14 @@ bool spherical_triangle_covers(SphericalTriangle t, vec3 d) {
 
 float spherical_triangle_depth(SphericalTriangle t, vec3 d) { return t.plane / dot(t.normal, d); }
 
-// Weights of a, b, c for the point the ray d hits: perspective-correct by construction.
+// Weights of a, b, c for the point the ray d hits: perspective-correct by construction. Always
+// a convex combination: rounding can push a weight of a d on an edge (or of a far, tiny
+// triangle) below zero, and the sum towards zero, so negatives are clamped and a vanishing sum
+// falls back to the centroid.
 vec3 spherical_triangle_barycentrics(SphericalTriangle t, vec3 d) {
-  vec3 w = vec3(dot(t.edge[0], d), dot(t.edge[1], d), dot(t.edge[2], d));
-  return w / max(w.x + w.y + w.z, 1e-30);
+  vec3 w = max(vec3(dot(t.edge[0], d), dot(t.edge[1], d), dot(t.edge[2], d)), vec3(0.0));
+  float sum = w.x + w.y + w.z;
+  return sum > 0.0 && !isinf(sum) ? w / sum : vec3(1.0 / 3.0);
 }
 
 // Widens `bounds` with the extreme points of the short great-circle arc from unit u to unit v in
