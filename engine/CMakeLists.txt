@@ -5,6 +5,7 @@
 add_library(nusselt_scene STATIC
   io/atomic_file.cpp
   io/byte_cursor.cpp
+  io/npy_writer.cpp
   scene/builtin_scenes.cpp
   scene/flatten.cpp
   scene/material.cpp
@@ -51,7 +52,8 @@ target_link_libraries(nusselt_gl PUBLIC nusselt_glad glm::glm fmt::fmt spdlog::s
 add_executable(nusselt
   cli/main.cpp
   cli/info_command.cpp
+  cli/irradiance_command.cpp
   cli/scene_command.cpp
   cli/selftest_command.cpp
   cli/shader_command.cpp)
-target_link_libraries(nusselt PRIVATE nusselt_gl nusselt_scene nusselt_content CLI11::CLI11)
+target_link_libraries(nusselt PRIVATE nusselt_gl nusselt_scene nusselt_content nusselt_gi CLI11::CLI11)

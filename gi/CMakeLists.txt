@@ -1,2 +1,9 @@
-# gi/: the host side of the GI kernel (buffers, dispatch, bounce iteration). Empty until the
-# hemisphere rasterizer lands (issue 5); the directory exists so the layout is fixed from day one.
+# gi/: the host side of the GI kernel: compiling and dispatching the hemisphere view kernel
+# (hemisphere_kernel), the bounce iteration over a flattened scene (irradiance_solver), and the
+# per-point output table (irradiance_table).
+add_library(nusselt_gi STATIC
+  hemisphere_kernel.cpp
+  irradiance_solver.cpp
+  irradiance_table.cpp)
+target_include_directories(nusselt_gi PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nusselt_gi PUBLIC nusselt_gl nusselt_scene)

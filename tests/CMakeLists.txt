@@ -10,13 +10,14 @@ add_executable(nusselt_tests
   cpp/shader_program_test.cpp
   cpp/shader_source_test.cpp
   cpp/content/mesh_import_test.cpp
+  cpp/gi/irradiance_solver_test.cpp
   cpp/scene/builtin_scenes_test.cpp
   cpp/scene/flatten_gpu_test.cpp
   cpp/scene/flatten_test.cpp
   cpp/scene/mesh_format_test.cpp
   cpp/scene/scene_json_test.cpp)
 target_include_directories(nusselt_tests PRIVATE cpp)
-target_link_libraries(nusselt_tests PRIVATE nusselt_gl nusselt_scene nusselt_content ZLIB::ZLIB GTest::gtest_main GTest::gmock)
+target_link_libraries(nusselt_tests PRIVATE nusselt_gl nusselt_scene nusselt_content nusselt_gi ZLIB::ZLIB GTest::gtest_main GTest::gmock)
 target_compile_definitions(nusselt_tests PRIVATE NUSSELT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(nusselt_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "NUSSELT_GL_DEBUG=1")
 

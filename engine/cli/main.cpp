@@ -1,4 +1,4 @@
-// nusselt: the one program of the project. Subcommands: info, scene, selftest, shader (more arrive
+// nusselt: the one program of the project. Subcommands: info, irradiance, scene, selftest, shader (more arrive
 // with import, irradiance, trace, reference, game and bench).
 #include <exception>
 
@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", verbose, "Log GL debug messages and details");
   int status = 0;
   nusselt::cli::add_info_command(app, status);
+  nusselt::cli::add_irradiance_command(app, status);
   nusselt::cli::add_scene_command(app, status);
   nusselt::cli::add_selftest_command(app, status);
   nusselt::cli::add_shader_command(app, status);

@@ -50,6 +50,7 @@ class Flattener {
     // A transform with negative determinant mirrors the mesh: swap two indices so that the front
     // stays counter-clockwise.
     const bool mirrored = glm::determinant(glm::mat3(world)) < 0;
+    add_view_nudges(mesh.finest(), inst.first_point, inst.point_count);
     inst.first_level = static_cast<std::uint32_t>(out_.levels.size());
     inst.level_count = static_cast<std::uint32_t>(mesh.levels.size());
     std::uint32_t level_first = static_cast<std::uint32_t>(out_.triangles.size());
@@ -78,6 +79,36 @@ class Flattener {
   FlatScene take() { return std::move(out_); }
 
  private:
+  // Per point: the sum of the unit directions to the centroids of its triangles, made tangent
+  // (a slightly non-planar fan must not push the origin through the surface), 1/1000 of its
+  // shortest incident edge long (world space, after the transform). Around an interior point
+  // the directions cancel and it stays put; on an edge or a corner they all point into the
+  // face, and the sum is at least about one unit long.
+  void add_view_nudges(const LodLevel& finest, std::uint32_t first, std::uint32_t count) {
+    std::vector<glm::vec3> towards(count, glm::vec3(0.0f));
+    std::vector<float> shortest(count, std::numeric_limits<float>::infinity());
+    for (const MeshTriangle& t : finest.triangles) {
+      glm::vec3 p[3];
+      for (int k = 0; k < 3; ++k) p[k] = out_.points[first + t.v[k]].position;
+      const glm::vec3 centroid = (p[0] + p[1] + p[2]) / 3.0f;
+      for (int k = 0; k < 3; ++k) {
+        const float edge = std::min(glm::length(p[(k + 1) % 3] - p[k]), glm::length(p[(k + 2) % 3] - p[k]));
+        if (!(edge > 0)) continue;  // a degenerate triangle says nothing about the direction
+        const glm::vec3 to = centroid - p[k];
+        const float length = glm::length(to);
+        if (length > 0) towards[t.v[k]] += to / length;
+        shortest[t.v[k]] = std::min(shortest[t.v[k]], edge);
+      }
+    }
+    for (std::uint32_t i = 0; i < count; ++i) {
+      const glm::vec3 n = out_.points[first + i].normal;
+      const glm::vec3 tangent = towards[i] - glm::dot(towards[i], n) * n;
+      const float length = glm::length(tangent);
+      const bool usable = length > 0.5f && std::isfinite(shortest[i]);
+      out_.view_nudges.emplace_back(usable ? tangent * (1e-3f * shortest[i] / length) : glm::vec3(0.0f), 0.0f);
+    }
+  }
+
   static float max_scale(const glm::mat4& m) {
     return std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
   }

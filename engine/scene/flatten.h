@@ -24,6 +24,11 @@ struct FlatInstance {
 struct FlatScene {
   std::vector<gpu::GpuPoint> points;
   std::vector<glm::vec4> point_colours;       // parallel to points; w = 1
+  // Parallel to points, world space (w = 0): where a view's origin moves into the point's own
+  // finest-level triangles, 1/1000 of its shortest incident edge towards their centroids, so
+  // that a point on the edge of a face is not in the plane of the adjacent face
+  // (shaders/gi/view_frame.glsl).
+  std::vector<glm::vec4> view_nudges;
   std::vector<gpu::GpuTriangle> triangles;    // every level of every instance
   std::vector<gpu::GpuChildRange> children;   // parallel to triangles; count 0 on finest levels
   std::vector<gpu::GpuLodLevel> levels;       // per instance, coarsest first

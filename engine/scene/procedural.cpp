@@ -68,10 +68,13 @@ void add_patch(Mesh& mesh, LodLevel& level, const glm::vec3 (&p)[4], int n, std:
   if (glm::length(normal) < 1e-12f) throw ParamError("", "the quad's corners are degenerate (zero area)");
   normal = glm::normalize(normal);
   const std::uint32_t base = static_cast<std::uint32_t>(mesh.points.size());
+  // Weights from integers, so that two patches sharing an edge (in either direction, with the
+  // same subdivision) compute bit-identical points along it: the mesh is then watertight there.
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) {
-      const float u = float(i) / float(n), v = float(j) / float(n);
-      glm::vec3 q = (1 - u) * (1 - v) * p[0] + u * (1 - v) * p[1] + u * v * p[2] + (1 - u) * v * p[3];
+      const float u0 = float(n - i) / float(n), u1 = float(i) / float(n);
+      const float v0 = float(n - j) / float(n), v1 = float(j) / float(n);
+      const glm::vec3 q = v0 * (u0 * p[0] + u1 * p[1]) + v1 * (u0 * p[3] + u1 * p[2]);
       mesh.points.add(q, normal, material);
     }
   auto at = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (n + 1) + i); };

@@ -40,13 +40,19 @@ class HemisphereKernel:
 
     def run(self, scene: Scene, radiance_in: np.ndarray, views: np.ndarray | None = None,
             background=(0.0, 0.0, 0.0), origin_offset: float = DEFAULT_ORIGIN_OFFSET,
-            chunk: int = 4096) -> ViewResult:
+            chunk: int = 4096, nudges: np.ndarray | None = None) -> ViewResult:
+        """Renders `views` (default: every point). `nudges` (points x 3, world space) moves each
+        view origin into the point's own triangles, as the engine's flattener does for edge
+        points; the harness's scenes default to none."""
         points = scene.gpu_points()
         triangles = scene.gpu_triangles()
         count = len(points)
         views = np.arange(count, dtype=np.uint32) if views is None else np.asarray(views, dtype=np.uint32)
         radiance4 = np.zeros((count, 4), dtype=np.float32)
         radiance4[:, :3] = radiance_in
+        nudge4 = np.zeros((count, 4), dtype=np.float32)
+        if nudges is not None:
+            nudge4[:, :3] = nudges
         buffers = [
             storage_buffer(self.ctx, points, binding=0),
             storage_buffer(self.ctx, triangles if len(triangles) else np.zeros(1, triangles.dtype), binding=1),
@@ -56,6 +62,7 @@ class HemisphereKernel:
             storage_buffer(self.ctx, nbytes=16 * count, binding=5),
             storage_buffer(self.ctx, nbytes=16 * count, binding=6),
             storage_buffer(self.ctx, nbytes=16 * max(1, len(views)), binding=7),
+            storage_buffer(self.ctx, nudge4, binding=8),
         ]
         self.shader["u_triangle_count"] = len(triangles)
         self.shader["u_background"] = tuple(float(x) for x in np.broadcast_to(background, 3))

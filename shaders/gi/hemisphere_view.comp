@@ -45,11 +45,22 @@ layout(std430, binding = 4) readonly buffer Views { uint view_points[]; };      
 layout(std430, binding = 5) writeonly buffer IrradianceOut { vec4 irradiance_out[]; };  // per point
 layout(std430, binding = 6) writeonly buffer RadianceOut { vec4 radiance_out[]; };      // per point
 layout(std430, binding = 7) writeonly buffer Stats { GpuViewStats stats[]; };           // per view
+// Per point, world space: how far the view origin moves into the point's own triangles (w unused).
+layout(std430, binding = 8) readonly buffer Nudges { vec4 point_nudge[]; };
 
 uniform uint u_view_base;        // index into view_points of this dispatch's first view
 uniform uint u_triangle_count;
 uniform vec3 u_background;       // radiance seen where no triangle is
 uniform float u_origin_offset;   // metres between the point and its view origin, along the normal
+
+// This invocation's view: world -> view rotation, the point, and the origin's offset from it in
+// view space (set once in main).
+mat3 view_rotation;
+vec3 view_point;
+vec3 view_offset;
+
+// Corner `v` of a triangle in view space.
+vec3 view_corner(uint v) { return to_view_space(view_rotation, points[v].position, view_point, view_offset); }
 
 shared uint pixel_depth[NU_DISK_PIXELS];     // float bits of the nearest distance
 shared uint pixel_triangle[NU_DISK_PIXELS];  // winning triangle, NU_NO_TRIANGLE for background
@@ -60,12 +71,9 @@ shared uint background_pixels;  // area mode: pixel centres that see no triangle
 
 // Loads triangle `index` into view space and sets it up; false when it cannot cover a pixel.
 // With `want_bounds` it also computes the pixel bound the rasterizer walks (shading skips it).
-bool load_triangle(uint index, mat3 to_view, vec3 origin, bool want_bounds, out SphericalTriangle t,
-                   out vec4 bounds) {
+bool load_triangle(uint index, bool want_bounds, out SphericalTriangle t, out vec4 bounds) {
   GpuTriangle tri = triangles[index];
-  vec3 a = to_view_space(to_view, points[tri.a].position, origin, u_origin_offset);
-  vec3 b = to_view_space(to_view, points[tri.b].position, origin, u_origin_offset);
-  vec3 c = to_view_space(to_view, points[tri.c].position, origin, u_origin_offset);
+  vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
   bounds = vec4(0.0);
   if (!spherical_triangle_setup(a, b, c, t)) return false;
   if (want_bounds) bounds = spherical_triangle_bounds(a, b, c, t);
@@ -110,12 +118,12 @@ vec3 interpolate_radiance(uint index, SphericalTriangle t, vec3 d) {
 
 // Radiance the pixel sees: the triangle's vertex radiance interpolated at the hit (front side),
 // black from the back of an opaque one-sided surface, the background where nothing is hit.
-vec3 shade(uint k, vec3 d, mat3 to_view, vec3 origin) {
+vec3 shade(uint k, vec3 d) {
   uint index = pixel_triangle[k];
   if (index == NU_NO_TRIANGLE) return u_background;
   SphericalTriangle t;
   vec4 unused;
-  load_triangle(index, to_view, origin, false, t, unused);
+  load_triangle(index, false, t, unused);
   if (dot(t.normal, d) >= 0.0) return vec3(0.0);
   return interpolate_radiance(index, t, d);
 }
@@ -130,11 +138,9 @@ uint nearest_disk_pixel(vec3 d) {
 
 // Area-weighted shading of triangle `index` (see the header): adds its radiance contribution to
 // `sum` and the disk share it takes, in pixels, to `weight`.
-void shade_triangle(uint index, mat3 to_view, vec3 origin, inout vec3 sum, inout float weight) {
+void shade_triangle(uint index, inout vec3 sum, inout float weight) {
   GpuTriangle tri = triangles[index];
-  vec3 a = to_view_space(to_view, points[tri.a].position, origin, u_origin_offset);
-  vec3 b = to_view_space(to_view, points[tri.b].position, origin, u_origin_offset);
-  vec3 c = to_view_space(to_view, points[tri.c].position, origin, u_origin_offset);
+  vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
   SphericalTriangle t;
   if (!spherical_triangle_setup(a, b, c, t)) return;
   float area = projected_solid_angle(a, b, c) * (float(NU_DISK_PIXELS) / 3.14159265358979);
@@ -179,9 +185,7 @@ void shade_triangle(uint index, mat3 to_view, vec3 origin, inout vec3 sum, inout
     bool neighbour = any(equal(uvec3(other.a, other.b, other.c), uvec3(tri.a))) ||
                      any(equal(uvec3(other.a, other.b, other.c), uvec3(tri.b))) ||
                      any(equal(uvec3(other.a, other.b, other.c), uvec3(tri.c)));
-    vec3 oa = to_view_space(to_view, points[other.a].position, origin, u_origin_offset);
-    vec3 ob = to_view_space(to_view, points[other.b].position, origin, u_origin_offset);
-    vec3 oc = to_view_space(to_view, points[other.c].position, origin, u_origin_offset);
+    vec3 oa = view_corner(other.a), ob = view_corner(other.b), oc = view_corner(other.c);
     SphericalTriangle s;
     if (!neighbour && spherical_triangle_setup(oa, ob, oc, s)) {
       float own = spherical_triangle_depth(t, d);
@@ -200,8 +204,9 @@ void main() {
   uint view = u_view_base + gl_WorkGroupID.x;
   uint point_index = view_points[view];
   GpuPoint point = points[point_index];
-  mat3 to_view = view_basis(point.normal);
-  vec3 origin = point.position;
+  view_rotation = view_basis(point.normal);
+  view_point = point.position;
+  view_offset = view_rotation * point_nudge[point_index].xyz + vec3(0.0, 0.0, u_origin_offset);
 
   disk_build_rows(thread, NU_VIEW_THREADS);
   for (uint k = thread; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS) {
@@ -218,7 +223,7 @@ void main() {
   for (uint index = thread; index < u_triangle_count; index += NU_VIEW_THREADS) {
     SphericalTriangle t;
     vec4 bounds;
-    if (!load_triangle(index, to_view, origin, true, t, bounds)) continue;
+    if (!load_triangle(index, true, t, bounds)) continue;
     atomicAdd(rasterized, 1u);
     rasterize(index, t, bounds, 0);
   }
@@ -227,7 +232,7 @@ void main() {
   for (uint index = thread; index < u_triangle_count; index += NU_VIEW_THREADS) {
     SphericalTriangle t;
     vec4 bounds;
-    if (load_triangle(index, to_view, origin, true, t, bounds)) rasterize(index, t, bounds, 1);
+    if (load_triangle(index, true, t, bounds)) rasterize(index, t, bounds, 1);
   }
   barrier();
 
@@ -238,14 +243,14 @@ void main() {
   float weight = 0.0;
 #if NU_COVERAGE == NU_COVERAGE_AREA
   for (uint index = thread; index < u_triangle_count; index += NU_VIEW_THREADS)
-    shade_triangle(index, to_view, origin, sum, weight);
+    shade_triangle(index, sum, weight);
   uint open_sky = 0u;
   for (uint k = thread; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS) open_sky += uint(pixel_triangle[k] == NU_NO_TRIANGLE);
   if (open_sky > 0u) atomicAdd(background_pixels, open_sky);
 #else
   for (uint p = thread; p < uint(NU_VIEW_RES * NU_VIEW_RES); p += NU_VIEW_THREADS) {
     uint i = p % uint(NU_VIEW_RES), j = p / uint(NU_VIEW_RES);
-    if (disk_contains(i, j)) sum += shade(disk_index(i, j), disk_direction(i, j), to_view, origin);
+    if (disk_contains(i, j)) sum += shade(disk_index(i, j), disk_direction(i, j));
   }
 #endif
   partial_sum[thread] = sum;

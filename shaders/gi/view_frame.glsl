@@ -13,11 +13,13 @@ mat3 view_basis(vec3 n) {
   return transpose(mat3(t, u, n));
 }
 
-// The view origin sits `offset` metres above the point along its normal, applied in view space
-// (after subtracting the point's world position) so that it survives at any distance from the
-// world origin: at 10 km a world-space offset below ~1 mm would round away. The offset puts the
-// point's own and coplanar triangles strictly below the horizon and lets a point on a crease
-// (normal = bisector of two walls) see both walls instead of looking along their planes.
-vec3 to_view_space(mat3 to_view, vec3 world, vec3 point, float offset) {
-  return to_view * (world - point) - vec3(0.0, 0.0, offset);
+// The view origin sits `offset` (view space) from the point: along the normal, so that the
+// point's own and coplanar triangles lie strictly below the horizon and a point on a crease
+// (normal = bisector of two walls) sees both walls; and a little into the point's own
+// triangles (the host's per-point nudge), so that a point on the edge of a face does not sit in
+// the plane of the adjacent face, which it would then see edge-on and look past. The offset is
+// applied in view space, after subtracting the point's world position, so that it survives at
+// any distance from the world origin: at 10 km a world-space offset below ~1 mm rounds away.
+vec3 to_view_space(mat3 to_view, vec3 world, vec3 point, vec3 offset) {
+  return to_view * (world - point) - offset;
 }

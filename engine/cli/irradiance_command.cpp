@@ -1,0 +1,74 @@
+// `nusselt irradiance SCENE --res 32 --bounces B --out FILE`: per-point irradiance of any scene
+// (built-in, scene file, mesh set or mesh file), written as .npy or .csv, with timing and view
+// statistics per pass.
+#include <chrono>
+
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "gi/irradiance_solver.h"
+#include "gi/irradiance_table.h"
+#include "gl/context.h"
+#include "scene/flatten.h"
+#include "scene_loader.h"
+
+namespace nusselt::cli {
+namespace {
+
+struct IrradianceArgs {
+  std::string scene, out, backend, coverage = "area", mode = "jacobi";
+  int res = 32, bounces = 0;
+  double tolerance = 0.0, time = 0.0;
+  std::uint32_t chunk = 1024;
+  bool float64 = false;
+};
+
+void run(const IrradianceArgs& a) {
+  const auto start = std::chrono::steady_clock::now();
+  const scene::FlatScene flat = scene::flatten(content::load_scene(a.scene), a.time);
+  auto context = gl::create_context(a.backend.empty() ? gl::default_backend() : gl::parse_backend(a.backend));
+  gi::SolveOptions options;
+  options.kernel.resolution = a.res;
+  options.kernel.coverage = a.coverage == "point" ? gi::Coverage::Point : gi::Coverage::Area;
+  options.bounces = a.bounces;
+  options.mode = a.mode == "in-place" ? gi::BounceMode::InPlace : gi::BounceMode::Jacobi;
+  options.tolerance = a.tolerance;
+  options.chunk = a.chunk;
+  const gi::Solution solution = gi::solve_irradiance(flat, options);
+  gi::write_irradiance_table(a.out, flat, solution, a.float64 ? gi::Precision::Float64 : gi::Precision::Float32);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  fmt::print("{}: {} points, {} triangles per view, R = {}, {} coverage, {} bounces ({})\n", a.scene, flat.points.size(),
+             solution.triangles_per_view, a.res, a.coverage, a.bounces, a.mode);
+  fmt::print("| pass | relative change | GPU ms | views/s | rasterized per view | queue overflows |\n");
+  fmt::print("|---|---|---|---|---|---|\n");
+  for (const gi::PassStats& p : solution.passes)
+    fmt::print("| {} | {:.3e} | {:.1f} | {:.0f} | {:.1f} | {} |\n", p.pass, p.relative_change, p.gpu_ms,
+               p.gpu_ms > 0 ? flat.points.size() / (p.gpu_ms / 1000) : 0.0, p.triangles_rasterized_per_view,
+               p.queue_overflows);
+  if (a.tolerance > 0)
+    fmt::print("{} (tolerance {:g})\n", solution.converged ? "converged" : "not converged", a.tolerance);
+  fmt::print("wrote {} ({} rows: {}) in {:.2f} s\n", a.out, flat.points.size(), gi::kIrradianceColumns, seconds);
+}
+
+}  // namespace
+
+void add_irradiance_command(CLI::App& app, int& /*status*/) {
+  auto* cmd = app.add_subcommand("irradiance", "Per-point irradiance of a scene, written as .npy or .csv");
+  auto a = std::make_shared<IrradianceArgs>();
+  cmd->add_option("SCENE", a->scene, "Built-in scene name, scene .json, .numeta mesh set or mesh file")->required();
+  cmd->add_option("--out", a->out, "Output table (.npy or .csv)")->required();
+  cmd->add_option("--res", a->res, "View resolution")->check(CLI::IsMember({8, 16, 32, 64}));
+  cmd->add_option("--bounces", a->bounces, "Bounces B (B + 1 passes; 0: emitters only)")->check(CLI::Range(0, 1000));
+  cmd->add_option("--tolerance", a->tolerance, "Stop once the relative change per pass is below this")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--mode", a->mode, "Bounce iteration")->check(CLI::IsMember({"jacobi", "in-place"}));
+  cmd->add_option("--coverage", a->coverage, "Kernel coverage")->check(CLI::IsMember({"area", "point"}));
+  cmd->add_option("--chunk", a->chunk, "Views per dispatch")->check(CLI::Range(1u, 1u << 20));
+  cmd->add_option("--time", a->time, "Seconds since the start (places the suns)");
+  cmd->add_option("--backend", a->backend, "GL backend (egl, osmesa, glfw); default NUSSELT_GL_BACKEND or egl");
+  cmd->add_flag("--float64", a->float64, "Write .npy as float64 (default float32)");
+  cmd->callback([a] { run(*a); });
+}
+
+}  // namespace nusselt::cli

@@ -1,0 +1,44 @@
+// Compiling and dispatching the hemisphere view kernel.
+#include "gi/hemisphere_kernel.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace nusselt::gi {
+
+HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config) {
+  const int r = config.resolution;
+  if (r != 8 && r != 16 && r != 32 && r != 64)
+    throw std::invalid_argument(fmt::format("view resolution {} is not one of 8, 16, 32, 64", r));
+  program_ = gl::ShaderProgram::compute(
+      "gi/hemisphere_view.comp",
+      {{"NU_VIEW_RES", std::to_string(r)},
+       {"NU_COVERAGE", config.coverage == Coverage::Area ? "NU_COVERAGE_AREA" : "NU_COVERAGE_POINT"}});
+  view_base_ = glGetUniformLocation(program_.id(), "u_view_base");
+  triangle_count_ = glGetUniformLocation(program_.id(), "u_triangle_count");
+  background_ = glGetUniformLocation(program_.id(), "u_background");
+  origin_offset_ = glGetUniformLocation(program_.id(), "u_origin_offset");
+}
+
+void HemisphereKernel::run(const KernelBuffers& b, std::uint32_t triangle_count, std::uint32_t first,
+                           std::uint32_t count, std::uint32_t chunk, const glm::vec3& background,
+                           float origin_offset) const {
+  if (chunk == 0) throw std::invalid_argument("chunk must be at least one view");
+  const gl::Buffer* bound[] = {b.points, b.triangles, b.materials, b.radiance_in, b.views,
+                               b.irradiance, b.radiance_out, b.stats, b.nudges};
+  for (GLuint i = 0; i < 9; ++i) bound[i]->bind_storage(i);
+  program_.use();
+  glUniform1ui(triangle_count_, triangle_count);
+  glUniform3f(background_, background.x, background.y, background.z);
+  glUniform1f(origin_offset_, origin_offset);
+  for (std::uint32_t done = 0; done < count; done += chunk) {
+    glUniform1ui(view_base_, first + done);
+    glDispatchCompute(std::min(chunk, count - done), 1, 1);
+    glFlush();
+  }
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+}
+
+}  // namespace nusselt::gi

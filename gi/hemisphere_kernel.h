@@ -1,0 +1,58 @@
+// The hemisphere view kernel (shaders/gi/hemisphere_view.comp) on the C++ side: one compiled
+// program per resolution and coverage mode, and one pass over a set of views, dispatched in
+// chunks so that no single submission runs long (a GPU watchdog, or llvmpipe's latency).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "gl/buffer.h"
+#include "gl/shader_program.h"
+#include "gpu_layout.h"
+
+namespace nusselt::gi {
+
+enum class Coverage { Area, Point };  // NU_COVERAGE_AREA, NU_COVERAGE_POINT
+
+struct KernelConfig {
+  int resolution = 32;  // 8, 16, 32 or 64
+  Coverage coverage = Coverage::Area;
+};
+
+// The buffers a pass reads and writes, bound to the kernel's bindings 0-8.
+struct KernelBuffers {
+  const gl::Buffer* points;        // GpuPoint per point
+  const gl::Buffer* triangles;     // GpuTriangle, the triangles every view rasterizes
+  const gl::Buffer* materials;     // GpuMaterial
+  const gl::Buffer* radiance_in;   // vec4 per point: what each point sends out now
+  const gl::Buffer* views;         // uint per view: the points to render
+  const gl::Buffer* irradiance;    // vec4 per point, written for the rendered points
+  const gl::Buffer* radiance_out;  // vec4 per point, written for the rendered points
+  const gl::Buffer* stats;         // GpuViewStats per view
+  const gl::Buffer* nudges;        // vec4 per point: the view origin's move into its triangles
+};
+
+class HemisphereKernel {
+ public:
+  // Compiles the kernel; throws ShaderError, or std::invalid_argument for a bad resolution.
+  explicit HemisphereKernel(const KernelConfig& config);
+
+  // Renders views [first, first + count) of `buffers.views`, `chunk` views per dispatch. Each
+  // chunk is flushed to the GPU before the next is recorded.
+  void run(const KernelBuffers& buffers, std::uint32_t triangle_count, std::uint32_t first, std::uint32_t count,
+           std::uint32_t chunk, const glm::vec3& background, float origin_offset) const;
+
+  const KernelConfig& config() const { return config_; }
+
+ private:
+  KernelConfig config_;
+  gl::ShaderProgram program_;
+  GLint view_base_, triangle_count_, background_, origin_offset_;
+};
+
+// Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).
+inline constexpr float kDefaultOriginOffset = 1e-5f;
+
+}  // namespace nusselt::gi

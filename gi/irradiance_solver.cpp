@@ -1,0 +1,119 @@
+// Bounce iteration around the hemisphere kernel.
+#include "gi/irradiance_solver.h"
+
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <glm/vec4.hpp>
+
+#include "gl/gpu_timer.h"
+
+namespace nusselt::gi {
+namespace {
+
+std::vector<glm::vec3> xyz(const std::vector<glm::vec4>& v) {
+  std::vector<glm::vec3> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = glm::vec3(v[i]);
+  return out;
+}
+
+void require_finite(const std::vector<glm::vec4>& values, const char* what, int pass) {
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i].x) || !std::isfinite(values[i].y) || !std::isfinite(values[i].z))
+      throw std::runtime_error(fmt::format("pass {}: the kernel wrote a non-finite {} for point {}", pass, what, i));
+}
+
+double relative_change(const std::vector<glm::vec4>& now, const std::vector<glm::vec4>& before) {
+  double diff = 0, total = 0;
+  for (std::size_t i = 0; i < now.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      diff += std::abs(double(now[i][c]) - double(before[i][c]));
+      total += std::abs(double(now[i][c]));
+    }
+  return total > 0 ? diff / total : 0.0;
+}
+
+}  // namespace
+
+Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& options) {
+  if (options.bounces < 0) throw std::invalid_argument("bounces must be >= 0");
+  if (!(options.tolerance >= 0)) throw std::invalid_argument("tolerance must be >= 0");
+  const auto point_count = static_cast<std::uint32_t>(scene.points.size());
+  Solution solution;
+  if (point_count == 0) return solution;
+
+  const std::vector<gpu::GpuTriangle> triangles = scene.finest_triangles();
+  solution.triangles_per_view = static_cast<std::uint32_t>(triangles.size());
+  std::vector<glm::vec4> emission(point_count);
+  for (std::uint32_t i = 0; i < point_count; ++i)
+    emission[i] = glm::vec4(scene.materials[scene.points[i].material].emission, 0.0f);
+  std::vector<std::uint32_t> views(point_count);
+  std::iota(views.begin(), views.end(), 0u);
+
+  const HemisphereKernel kernel(options.kernel);
+  const gl::Buffer points = gl::Buffer::from(scene.points);
+  // A zero-sized SSBO cannot be bound: a scene without triangles gets one unused triangle.
+  const gl::Buffer tris = triangles.empty() ? gl::Buffer(sizeof(gpu::GpuTriangle)) : gl::Buffer::from(triangles);
+  const gl::Buffer materials = gl::Buffer::from(scene.materials);
+  const gl::Buffer view_buffer = gl::Buffer::from(views);
+  gl::Buffer radiance[2] = {gl::Buffer::from(emission), gl::Buffer::from(emission)};
+  const gl::Buffer irradiance(point_count * sizeof(glm::vec4));
+  const gl::Buffer stats(point_count * sizeof(gpu::GpuViewStats));
+  const gl::Buffer nudges = gl::Buffer::from(scene.view_nudges);
+
+  std::vector<glm::vec4> previous = emission, now, e;
+  int in = 0;
+  for (int pass = 0; pass <= options.bounces; ++pass) {
+    const int out = 1 - in;
+    const KernelBuffers buffers{&points, &tris, &materials, &radiance[in], &view_buffer, &irradiance, &radiance[out], &stats, &nudges};
+    gl::GpuTimer timer;
+    timer.begin();
+    if (options.mode == BounceMode::Jacobi) {
+      kernel.run(buffers, solution.triangles_per_view, 0, point_count, options.chunk, scene.background,
+                 options.origin_offset);
+    } else {
+      // In place: each chunk's new radiance is copied into the input before the next chunk.
+      for (std::uint32_t first = 0; first < point_count; first += options.chunk) {
+        const std::uint32_t count = std::min(options.chunk, point_count - first);
+        kernel.run(buffers, solution.triangles_per_view, first, count, count, scene.background, options.origin_offset);
+        glBindBuffer(GL_COPY_READ_BUFFER, radiance[out].id());
+        glBindBuffer(GL_COPY_WRITE_BUFFER, radiance[in].id());
+        glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, GLintptr(first) * 16, GLintptr(first) * 16,
+                            GLsizeiptr(count) * 16);
+      }
+      glBindBuffer(GL_COPY_READ_BUFFER, 0);
+      glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+    }
+    timer.end();
+
+    PassStats ps;
+    ps.pass = pass;
+    ps.gpu_ms = timer.elapsed_ms();
+    now = radiance[out].read_all<glm::vec4>();
+    e = irradiance.read_all<glm::vec4>();
+    require_finite(now, "radiance", pass);
+    require_finite(e, "irradiance", pass);
+    const auto view_stats = stats.read_all<gpu::GpuViewStats>();
+    double rasterized = 0;
+    for (const auto& s : view_stats) {
+      rasterized += s.triangles_rasterized;
+      ps.queue_overflows += s.queue_overflows;
+    }
+    ps.triangles_rasterized_per_view = rasterized / point_count;
+    ps.relative_change = pass == 0 ? 1.0 : relative_change(now, previous);
+    solution.passes.push_back(ps);
+    previous = now;
+    if (options.mode == BounceMode::Jacobi) in = out;
+    if (pass > 0 && ps.relative_change < options.tolerance) {
+      solution.converged = true;
+      break;
+    }
+  }
+  solution.irradiance = xyz(e);
+  solution.radiance = xyz(now);
+  return solution;
+}
+
+}  // namespace nusselt::gi

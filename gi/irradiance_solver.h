@@ -1,0 +1,53 @@
+// Per-point irradiance of a flattened scene: the hemisphere kernel over every point, iterated
+// for bounces (DESIGN-NOTES section 4). Pass 0 sees the emitters only; pass k sees the radiance
+// L = Le + albedo * E / pi of pass k - 1, so "B bounces" takes B + 1 passes.
+// - Jacobi: every view of a pass reads the previous pass's radiance (two buffers, ping-pong):
+//   reproducible bounce counts.
+// - In place: after each chunk of views the new radiance replaces the old, so later chunks of
+//   the same pass already see it ("infinite bounces" converge in fewer passes). Deterministic
+//   for a given chunk size.
+// The relative change of the radiance, sum |L_k - L_k-1| / sum |L_k| over points and channels,
+// is reported per pass; iteration stops early once it falls below the tolerance.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "gi/hemisphere_kernel.h"
+#include "scene/flatten.h"
+
+namespace nusselt::gi {
+
+enum class BounceMode { Jacobi, InPlace };
+
+struct SolveOptions {
+  KernelConfig kernel;
+  int bounces = 0;                     // B >= 0
+  BounceMode mode = BounceMode::Jacobi;
+  double tolerance = 0.0;              // stop when the relative change is below it (0: never)
+  std::uint32_t chunk = 1024;          // views per dispatch
+  float origin_offset = kDefaultOriginOffset;
+};
+
+struct PassStats {
+  int pass = 0;
+  double relative_change = 1.0;  // 1 for pass 0 (everything is new)
+  double gpu_ms = 0.0;
+  double triangles_rasterized_per_view = 0.0;
+  std::uint64_t queue_overflows = 0;
+};
+
+struct Solution {
+  std::vector<glm::vec3> irradiance;  // E per point
+  std::vector<glm::vec3> radiance;    // L = Le + albedo * E / pi per point
+  std::vector<PassStats> passes;
+  std::uint32_t triangles_per_view = 0;  // the triangles every view visits (no LOD yet: all of them)
+  bool converged = false;                // the tolerance stopped the iteration
+};
+
+// Needs a current GL 4.3 context. Throws std::invalid_argument for bad options and
+// std::runtime_error if the kernel ever produced a non-finite value (it must not).
+Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& options);
+
+}  // namespace nusselt::gi

@@ -1,0 +1,50 @@
+"""Views per second of the C++ GI path (`nusselt irradiance`) on built-in scenes, at every view
+resolution and both coverage modes, as Markdown for BENCHMARKS.md.
+
+    .venv/bin/python -m nusselt_harness.bench_irradiance [--scenes cornell furnace] [--bin build/bin/nusselt]
+
+Each row is one run of `nusselt irradiance SCENE --res R --coverage C` (emitters only: one pass
+over every point); views/s is the pass's point count over its GPU time (GL timestamp queries),
+so start-up, scene building and file output are not in it. One run, one machine: compare rows
+with each other, not with other runs.
+"""
+from __future__ import annotations
+
+import argparse
+import re
+import subprocess
+import tempfile
+from pathlib import Path
+
+from .paths import REPO_ROOT
+
+ROW = re.compile(r"^\| 0 \| [^|]+ \| ([0-9.]+) \| ([0-9]+) \| ([0-9.]+) \|", re.M)
+HEAD = re.compile(r"^(\S+): (\d+) points, (\d+) triangles per view", re.M)
+
+
+def run(binary: Path, scene: str, res: int, coverage: str) -> tuple[int, int, float, float]:
+    with tempfile.TemporaryDirectory() as tmp:
+        out = subprocess.run([str(binary), "irradiance", scene, "--res", str(res), "--coverage", coverage,
+                              "--out", str(Path(tmp) / "e.npy")], capture_output=True, text=True, check=True,
+                             timeout=3600).stdout
+    head, row = HEAD.search(out), ROW.search(out)
+    return int(head.group(2)), int(head.group(3)), float(row.group(2)), float(row.group(3))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--scenes", nargs="+", default=["cornell"])
+    parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
+    args = parser.parse_args()
+    for scene in args.scenes:
+        print(f"\n`nusselt irradiance {scene}`:\n")
+        print("| coverage | R | points | triangles per view | views/s | rasterized per view |")
+        print("|---|---|---|---|---|---|")
+        for coverage in ("point", "area"):
+            for res in (8, 16, 32, 64):
+                points, triangles, views, rasterized = run(args.bin, scene, res, coverage)
+                print(f"| {coverage} | {res} | {points} | {triangles} | {views:,.0f} | {rasterized:.0f} |")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,160 @@
+// The C++ GI path end to end: built-in scenes flattened, the kernel dispatched in chunks, bounce
+// iteration, against the closed forms of DESIGN-NOTES section 7, and the output table.
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "gi/irradiance_solver.h"
+#include "gi/irradiance_table.h"
+#include "gl_test_context.h"
+#include "io/atomic_file.h"
+#include "scene/builtin_scenes.h"
+#include "scene/flatten.h"
+#include "scene/scene_test_util.h"
+
+namespace nusselt::gi {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+class Solver : public ::testing::Test {
+ protected:
+  void SetUp() override { context_ = test::debug_context(gl::Backend::Egl); }
+  std::unique_ptr<gl::Context> context_;
+};
+
+// Lambert's closed form: irradiance at the origin (normal +y) from a polygon of radiance 1.
+double polygon_irradiance(const std::vector<glm::dvec3>& polygon) {
+  double total = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const glm::dvec3 a = glm::normalize(polygon[i]), b = glm::normalize(polygon[(i + 1) % polygon.size()]);
+    const glm::dvec3 g = glm::cross(a, b);
+    total += std::atan2(glm::length(g), glm::dot(a, b)) * glm::normalize(g).y;
+  }
+  return std::abs(total) / 2;
+}
+
+// The index of the point at `position` with normal `normal`.
+std::size_t find_point(const scene::FlatScene& flat, glm::vec3 position, glm::vec3 normal) {
+  for (std::size_t i = 0; i < flat.points.size(); ++i)
+    if (glm::length(flat.points[i].position - position) < 1e-6f && glm::dot(flat.points[i].normal, normal) > 0.999f)
+      return i;
+  ADD_FAILURE() << "no such point";
+  return 0;
+}
+
+TEST_F(Solver, FurnaceFollowsTheGeometricSeriesAtEveryPoint) {
+  const scene::FlatScene flat = scene::flatten(scene::make_builtin_scene("furnace"));  // Le = 1, albedo 0.5
+  for (int bounces : {0, 1, 3}) {
+    SolveOptions options;
+    options.bounces = bounces;
+    options.chunk = 100;  // several dispatches per pass
+    const Solution s = solve_irradiance(flat, options);
+    ASSERT_EQ(s.passes.size(), std::size_t(bounces + 1));
+    double expected = 0;
+    for (int k = 0; k <= bounces; ++k) expected += kPi * std::pow(0.5, k);
+    // Every point, edges and corners included: those see the adjacent face through the view
+    // origin's nudge instead of looking along its plane.
+    for (std::size_t i = 0; i < flat.points.size(); ++i) ASSERT_NEAR(s.irradiance[i].x, expected, 1e-5 * expected) << i;
+    for (std::size_t k = 2; k < s.passes.size(); ++k) EXPECT_LT(s.passes[k].relative_change, s.passes[k - 1].relative_change);
+  }
+}
+
+TEST_F(Solver, InPlaceIterationConvergesInFewerPasses) {
+  const scene::FlatScene flat = scene::flatten(scene::make_builtin_scene("furnace"));
+  SolveOptions options;
+  options.bounces = 60;
+  options.tolerance = 1e-4;
+  options.chunk = 50;
+  const Solution jacobi = solve_irradiance(flat, options);
+  options.mode = BounceMode::InPlace;
+  const Solution in_place = solve_irradiance(flat, options);
+  ASSERT_TRUE(jacobi.converged && in_place.converged);
+  EXPECT_LT(in_place.passes.size(), jacobi.passes.size());
+  // Both approach pi Le / (1 - albedo) = 2 pi.
+  EXPECT_NEAR(jacobi.irradiance[0].x, 2 * kPi, 1e-3 * 2 * kPi);
+  EXPECT_NEAR(in_place.irradiance[0].x, 2 * kPi, 1e-3 * 2 * kPi);
+}
+
+TEST_F(Solver, CoaxialDiskAndItsHalfOccludedTwin) {
+  const scene::FlatScene disk = scene::flatten(scene::make_builtin_scene("coaxial_disk"));
+  const scene::FlatScene half = scene::flatten(scene::make_builtin_scene("half_occluded_disk"));
+  const Solution full_solution = solve_irradiance(disk, {});
+  const Solution half_solution = solve_irradiance(half, {});
+  const std::size_t centre = find_point(disk, glm::vec3(0), glm::vec3(0, 1, 0));
+  // Unit disk of radiance 1 at height 1 (pi/2 for a true disk), as the generator's 128-gon.
+  std::vector<glm::dvec3> polygon;
+  for (int s = 0; s < 128; ++s) polygon.emplace_back(std::cos(2 * kPi * s / 128), 1.0, std::sin(2 * kPi * s / 128));
+  const double exact = polygon_irradiance(polygon);
+  EXPECT_NEAR(exact, kPi / 2, 1e-3);
+  EXPECT_NEAR(full_solution.irradiance[centre].x, exact, 1e-4 * exact);
+  const std::size_t half_centre = find_point(half, glm::vec3(0), glm::vec3(0, 1, 0));
+  EXPECT_NEAR(half_solution.irradiance[half_centre].x, exact / 2, 1e-4 * exact);
+  // The receiver is black: L = Le + 0 * E = 0 there.
+  EXPECT_EQ(full_solution.radiance[centre], glm::vec3(0.0f));
+}
+
+TEST_F(Solver, SameInputGivesBitIdenticalOutputWhateverTheChunking) {
+  const scene::FlatScene flat = scene::flatten(scene::make_builtin_scene("cornell"));
+  SolveOptions options;
+  options.bounces = 1;
+  options.kernel.resolution = 16;
+  const Solution a = solve_irradiance(flat, options);
+  options.chunk = 97;
+  const Solution b = solve_irradiance(flat, options);
+  ASSERT_EQ(a.irradiance.size(), b.irradiance.size());
+  EXPECT_EQ(std::memcmp(a.irradiance.data(), b.irradiance.data(), a.irradiance.size() * sizeof(glm::vec3)), 0);
+  EXPECT_EQ(std::memcmp(a.radiance.data(), b.radiance.data(), a.radiance.size() * sizeof(glm::vec3)), 0);
+  // Light reaches every point of the walls after one bounce; only the ceiling right above the
+  // light (which sees the light's back) and the floor under the blocks stay dark.
+  std::size_t dark = 0;
+  for (std::size_t i = 0; i < flat.points.size(); ++i) {
+    const glm::vec3 n = flat.points[i].normal, e = a.irradiance[i];
+    if (std::abs(n.y) < 0.5f && flat.points[i].position.y > 0.0f && flat.points[i].position.y < 0.5488f &&
+        (flat.points[i].position.x < 0.001f || flat.points[i].position.x > 0.549f || flat.points[i].position.z > 0.559f))
+      EXPECT_GT(e.x + e.y + e.z, 0.0f) << i;
+    dark += e.x + e.y + e.z == 0.0f;
+  }
+  EXPECT_LT(dark, flat.points.size() / 50);
+}
+
+TEST_F(Solver, RejectsBadOptions) {
+  const scene::FlatScene flat = scene::flatten(scene::make_builtin_scene("furnace"));
+  SolveOptions options;
+  options.kernel.resolution = 24;
+  EXPECT_THROW(solve_irradiance(flat, options), std::invalid_argument);
+  options.kernel.resolution = 32;
+  options.bounces = -1;
+  EXPECT_THROW(solve_irradiance(flat, options), std::invalid_argument);
+}
+
+TEST_F(Solver, TablesAreWrittenAsNpyAndCsv) {
+  const scene::FlatScene flat = scene::flatten(scene::make_builtin_scene("furnace"));
+  const Solution s = solve_irradiance(flat, {});
+  test::TempDir dir;
+  write_irradiance_table(dir.path() / "e.npy", flat, s);
+  write_irradiance_table(dir.path() / "e64.npy", flat, s, Precision::Float64);
+  write_irradiance_table(dir.path() / "e.csv", flat, s);
+  const std::string npy = io::read_file(dir.path() / "e.npy", 1 << 24);
+  ASSERT_EQ(npy.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
+  const std::size_t header = std::uint8_t(npy[8]) | (std::uint8_t(npy[9]) << 8);
+  EXPECT_EQ((10 + header) % 64, 0u);
+  EXPECT_THAT(npy.substr(10, header), ::testing::HasSubstr(fmt::format("'descr': '<f4', 'fortran_order': False, 'shape': ({}, 12)", flat.points.size())));
+  EXPECT_EQ(npy.size(), 10 + header + flat.points.size() * 12 * 4);
+  float e0;
+  std::memcpy(&e0, npy.data() + 10 + header + 6 * 4, 4);  // row 0, column Er
+  EXPECT_EQ(e0, s.irradiance[0].x);
+  EXPECT_EQ(io::read_file(dir.path() / "e64.npy", 1 << 24).size(), 10 + header + flat.points.size() * 12 * 8);
+  std::ifstream csv(dir.path() / "e.csv");
+  std::string first;
+  std::getline(csv, first);
+  EXPECT_EQ(first, kIrradianceColumns);
+  EXPECT_THROW(write_irradiance_table(dir.path() / "e.txt", flat, s), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace nusselt::gi

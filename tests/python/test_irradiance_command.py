@@ -1,0 +1,83 @@
+"""`nusselt irradiance` on every kind of SCENE (built-in name, scene JSON, binary mesh set, mesh
+file), read back with numpy: the table's shape and columns, the closed forms it must reproduce,
+and the C++ path agreeing with the harness running the same kernel."""
+import subprocess
+
+import numpy as np
+import pytest
+
+from nusselt_harness import HemisphereKernel, Scene
+from nusselt_harness import scene as sc
+
+COLUMNS = "x y z nx ny nz Er Eg Eb Lr Lg Lb"
+
+
+def centre_row(table):
+    """The receiver's centre point (origin, normal +y)."""
+    hits = np.nonzero((np.abs(table[:, :3]).sum(axis=1) < 1e-6) & (table[:, 4] > 0.999))[0]
+    assert len(hits) == 1
+    return table[hits[0]]
+
+
+def test_builtin_scene_to_npy(run_nusselt, tmp_path):
+    out = tmp_path / "disk.npy"
+    printed = run_nusselt("irradiance", "coaxial_disk", "--res", "32", "--out", str(out)).decode()
+    table = np.load(out)
+    assert table.dtype == np.float32 and table.shape[1] == 12
+    assert "| pass | relative change | GPU ms |" in printed and COLUMNS in printed
+    # Unit disk of radiance 1 at height 1: pi/2 for a disk, 0.9996 of it for the 128-gon.
+    assert centre_row(table)[6] == pytest.approx(np.pi / 2 * 0.9996, rel=2e-4)
+
+
+def test_csv_and_float64_and_bounces(run_nusselt, tmp_path):
+    csv, npy = tmp_path / "f.csv", tmp_path / "f.npy"
+    run_nusselt("irradiance", "furnace", "--bounces", "3", "--out", str(csv))
+    run_nusselt("irradiance", "furnace", "--bounces", "3", "--float64", "--out", str(npy))
+    assert csv.read_text().splitlines()[0] == COLUMNS
+    from_csv, from_npy = np.loadtxt(csv, skiprows=1), np.load(npy)
+    assert from_npy.dtype == np.float64
+    # The CSV holds the shortest decimals of the same float32 values.
+    np.testing.assert_array_equal(from_csv.astype(np.float32), from_npy.astype(np.float32))
+    expected = np.pi * (1 + 0.5 + 0.25 + 0.125)
+    np.testing.assert_allclose(from_npy[:, 6:9], expected, rtol=1e-5)
+    np.testing.assert_allclose(from_npy[:, 9:12], 1 + 0.5 * expected / np.pi, rtol=1e-5)  # L = Le + rho E / pi
+
+
+def test_scene_file_mesh_set_and_mesh_file(run_nusselt, tmp_path):
+    run_nusselt("scene", "export", "coaxial_disk", str(tmp_path / "disk.json"), "--mesh-sets")
+    run_nusselt("irradiance", str(tmp_path / "disk.json"), "--out", str(tmp_path / "a.npy"))
+    reference = np.load(tmp_path / "a.npy")
+    assert centre_row(reference)[6] == pytest.approx(np.pi / 2 * 0.9996, rel=2e-4)
+    # A mesh set alone is one instance at the origin: the receiver by itself sees nothing.
+    run_nusselt("irradiance", str(tmp_path / "disk_meshes" / "receiver.numeta"), "--out", str(tmp_path / "r.npy"))
+    assert (np.load(tmp_path / "r.npy")[:, 6:] == 0).all()
+    # An OBJ file: an emitting quad needs a material, so use a plain one and check the geometry.
+    (tmp_path / "tri.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    run_nusselt("irradiance", str(tmp_path / "tri.obj"), "--out", str(tmp_path / "t.csv"))
+    tri = np.loadtxt(tmp_path / "t.csv", skiprows=1)
+    assert tri.shape == (3, 12)
+    np.testing.assert_allclose(tri[:, 3:6], [[0, 0, 1]] * 3)
+
+
+def test_agrees_with_the_harness(run_nusselt, tmp_path, gl_session):
+    """The C++ path and the harness run the same kernel on the same geometry: the receiver's
+    centre gets the same irradiance from the scene the engine built and from its own copy."""
+    run_nusselt("irradiance", "coaxial_disk", "--res", "16", "--coverage", "point", "--out", str(tmp_path / "d.npy"))
+    engine = centre_row(np.load(tmp_path / "d.npy"))[6]
+    s = Scene()
+    s.add_mesh(*sc.grid((0, 0, 0), np.array([0, 1.0, 0]), 2.0, 8), s.material(albedo=0.0))
+    s.add_mesh(*sc.disk((0, 1, 0), np.array([0, -1.0, 0]), 1.0, 128), s.material(emission=1.0))
+    kernel = HemisphereKernel(gl_session, 16, "point")
+    centre = int(np.argmin(np.linalg.norm(s.point_positions, axis=1)))
+    harness = kernel.run(s, s.emission(), views=[centre]).irradiance[centre, 0]
+    kernel.release()
+    assert engine == pytest.approx(harness, abs=2 * np.pi / 208)  # a tie pixel or two (disk orientations differ)
+
+
+def test_bad_arguments_fail_cleanly(nusselt_bin, tmp_path):
+    for args, message in [(["irradiance", "nowhere.json", "--out", str(tmp_path / "x.npy")], "cannot open"),
+                          (["irradiance", "furnace", "--out", str(tmp_path / "x.txt")], "must end in .npy or .csv"),
+                          (["irradiance", "furnace", "--res", "24", "--out", str(tmp_path / "x.npy")], "24")]:
+        done = subprocess.run([str(nusselt_bin), *args], capture_output=True, text=True, timeout=60)
+        assert done.returncode != 0 and message in done.stderr + done.stdout, (args, done.stderr)
+        assert not (tmp_path / "x.npy").exists() and not (tmp_path / "x.txt").exists()
