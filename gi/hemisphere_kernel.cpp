@@ -17,20 +17,19 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
       {{"NU_VIEW_RES", std::to_string(r)},
        {"NU_COVERAGE", config.coverage == Coverage::Area ? "NU_COVERAGE_AREA" : "NU_COVERAGE_POINT"}});
   view_base_ = glGetUniformLocation(program_.id(), "u_view_base");
-  triangle_count_ = glGetUniformLocation(program_.id(), "u_triangle_count");
+  root_count_ = glGetUniformLocation(program_.id(), "u_root_count");
   background_ = glGetUniformLocation(program_.id(), "u_background");
   origin_offset_ = glGetUniformLocation(program_.id(), "u_origin_offset");
 }
 
-void HemisphereKernel::run(const KernelBuffers& b, std::uint32_t triangle_count, std::uint32_t first,
-                           std::uint32_t count, std::uint32_t chunk, const glm::vec3& background,
-                           float origin_offset) const {
+void HemisphereKernel::run(const KernelBuffers& b, std::uint32_t first, std::uint32_t count, std::uint32_t chunk,
+                           const glm::vec3& background, float origin_offset) const {
   if (chunk == 0) throw std::invalid_argument("chunk must be at least one view");
-  const gl::Buffer* bound[] = {b.points, b.triangles, b.materials, b.radiance_in, b.views,
-                               b.irradiance, b.radiance_out, b.stats, b.nudges};
-  for (GLuint i = 0; i < 9; ++i) bound[i]->bind_storage(i);
+  const gl::Buffer* bound[] = {b.points, b.triangles, b.materials, b.radiance_in, b.views, b.irradiance,
+                               b.radiance_out, b.stats, b.nudges, b.children, b.levels, b.roots};
+  for (GLuint i = 0; i < 12; ++i) bound[i]->bind_storage(i);
   program_.use();
-  glUniform1ui(triangle_count_, triangle_count);
+  glUniform1ui(root_count_, b.root_count);
   glUniform3f(background_, background.x, background.y, background.z);
   glUniform1f(origin_offset_, origin_offset);
   for (std::uint32_t done = 0; done < count; done += chunk) {
@@ -39,6 +38,20 @@ void HemisphereKernel::run(const KernelBuffers& b, std::uint32_t triangle_count,
     glFlush();
   }
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+}
+
+std::vector<glm::uvec2> lod_roots(const scene::FlatScene& scene, bool lod) {
+  std::vector<glm::uvec2> roots;
+  for (const scene::FlatInstance& inst : scene.instances) {
+    const std::uint32_t level = inst.first_level + (lod ? 0 : inst.level_count - 1);
+    if (level > 0xffff) throw std::invalid_argument("more than 65535 LOD levels in one scene");
+    const gpu::GpuLodLevel& l = scene.levels[level];
+    for (std::uint32_t done = 0; done < l.triangle_count; done += 0xffff) {
+      const std::uint32_t count = std::min<std::uint32_t>(0xffff, l.triangle_count - done);
+      roots.emplace_back(l.first_triangle + done, (count << 16) | level);
+    }
+  }
+  return roots;
 }
 
 }  // namespace nusselt::gi

@@ -6,11 +6,13 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "gl/buffer.h"
 #include "gl/shader_program.h"
 #include "gpu_layout.h"
+#include "scene/flatten.h"
 
 namespace nusselt::gi {
 
@@ -21,10 +23,10 @@ struct KernelConfig {
   Coverage coverage = Coverage::Area;
 };
 
-// The buffers a pass reads and writes, bound to the kernel's bindings 0-8.
+// The buffers a pass reads and writes, bound to the kernel's bindings 0-11.
 struct KernelBuffers {
   const gl::Buffer* points;        // GpuPoint per point
-  const gl::Buffer* triangles;     // GpuTriangle, the triangles every view rasterizes
+  const gl::Buffer* triangles;     // GpuTriangle, every level of every instance
   const gl::Buffer* materials;     // GpuMaterial
   const gl::Buffer* radiance_in;   // vec4 per point: what each point sends out now
   const gl::Buffer* views;         // uint per view: the points to render
@@ -32,7 +34,16 @@ struct KernelBuffers {
   const gl::Buffer* radiance_out;  // vec4 per point, written for the rendered points
   const gl::Buffer* stats;         // GpuViewStats per view
   const gl::Buffer* nudges;        // vec4 per point: the view origin's move into its triangles
+  const gl::Buffer* children;      // GpuChildRange per triangle
+  const gl::Buffer* levels;        // GpuLodLevel
+  const gl::Buffer* roots;         // uvec2 (first, count << 16 | level): where each view's LOD walk starts
+  std::uint32_t root_count;
 };
+
+// The walk's starting ranges (see shaders/gi/hemisphere_view.comp): the coarsest level of every
+// instance with `lod`, else the finest (every view then draws the source meshes), in ranges of
+// at most 65535 triangles. Throws std::invalid_argument beyond 65535 levels.
+std::vector<glm::uvec2> lod_roots(const scene::FlatScene& scene, bool lod);
 
 class HemisphereKernel {
  public:
@@ -41,15 +52,15 @@ class HemisphereKernel {
 
   // Renders views [first, first + count) of `buffers.views`, `chunk` views per dispatch. Each
   // chunk is flushed to the GPU before the next is recorded.
-  void run(const KernelBuffers& buffers, std::uint32_t triangle_count, std::uint32_t first, std::uint32_t count,
-           std::uint32_t chunk, const glm::vec3& background, float origin_offset) const;
+  void run(const KernelBuffers& buffers, std::uint32_t first, std::uint32_t count, std::uint32_t chunk,
+           const glm::vec3& background, float origin_offset) const;
 
   const KernelConfig& config() const { return config_; }
 
  private:
   KernelConfig config_;
   gl::ShaderProgram program_;
-  GLint view_base_, triangle_count_, background_, origin_offset_;
+  GLint view_base_, root_count_, background_, origin_offset_;
 };
 
 // Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).

@@ -44,44 +44,56 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
   Solution solution;
   if (point_count == 0) return solution;
 
-  const std::vector<gpu::GpuTriangle> triangles = scene.finest_triangles();
-  solution.triangles_per_view = static_cast<std::uint32_t>(triangles.size());
+  solution.finest_triangles = static_cast<std::uint32_t>(scene.finest_triangles().size());
+  const std::vector<glm::uvec2> roots = lod_roots(scene, options.lod);
   std::vector<glm::vec4> emission(point_count);
   for (std::uint32_t i = 0; i < point_count; ++i)
     emission[i] = glm::vec4(scene.materials[scene.points[i].material].emission, 0.0f);
-  std::vector<std::uint32_t> views(point_count);
-  std::iota(views.begin(), views.end(), 0u);
+  std::vector<std::uint32_t> views = options.views;
+  if (views.empty()) {
+    views.resize(point_count);
+    std::iota(views.begin(), views.end(), 0u);
+  }
+  for (std::uint32_t v : views)
+    if (v >= point_count) throw std::invalid_argument(fmt::format("view point {} beyond the {} points", v, point_count));
+  const auto view_count = static_cast<std::uint32_t>(views.size());
 
   const HemisphereKernel kernel(options.kernel);
   const gl::Buffer points = gl::Buffer::from(scene.points);
-  // A zero-sized SSBO cannot be bound: a scene without triangles gets one unused triangle.
-  const gl::Buffer tris = triangles.empty() ? gl::Buffer(sizeof(gpu::GpuTriangle)) : gl::Buffer::from(triangles);
+  // A zero-sized SSBO cannot be bound: empty tables get one unused entry.
+  auto table = [](const auto& items, std::size_t item_bytes) {
+    return items.empty() ? gl::Buffer(item_bytes) : gl::Buffer::from(items);
+  };
+  const gl::Buffer tris = table(scene.triangles, sizeof(gpu::GpuTriangle));
+  const gl::Buffer children = table(scene.children, sizeof(gpu::GpuChildRange));
+  const gl::Buffer levels = table(scene.levels, sizeof(gpu::GpuLodLevel));
+  const gl::Buffer root_buffer = table(roots, sizeof(glm::uvec2));
   const gl::Buffer materials = gl::Buffer::from(scene.materials);
   const gl::Buffer view_buffer = gl::Buffer::from(views);
   gl::Buffer radiance[2] = {gl::Buffer::from(emission), gl::Buffer::from(emission)};
-  const gl::Buffer irradiance(point_count * sizeof(glm::vec4));
-  const gl::Buffer stats(point_count * sizeof(gpu::GpuViewStats));
+  const gl::Buffer irradiance = gl::Buffer::from(std::vector<glm::vec4>(point_count, glm::vec4(0.0f)));
+  const gl::Buffer stats(view_count * sizeof(gpu::GpuViewStats));
   const gl::Buffer nudges = gl::Buffer::from(scene.view_nudges);
 
   std::vector<glm::vec4> previous = emission, now, e;
   int in = 0;
   for (int pass = 0; pass <= options.bounces; ++pass) {
     const int out = 1 - in;
-    const KernelBuffers buffers{&points, &tris, &materials, &radiance[in], &view_buffer, &irradiance, &radiance[out], &stats, &nudges};
+    const KernelBuffers buffers{&points,     &tris,  &materials, &radiance[in], &view_buffer, &irradiance, &radiance[out],
+                                &stats,      &nudges, &children, &levels,       &root_buffer, static_cast<std::uint32_t>(roots.size())};
     gl::GpuTimer timer;
     timer.begin();
     if (options.mode == BounceMode::Jacobi) {
-      kernel.run(buffers, solution.triangles_per_view, 0, point_count, options.chunk, scene.background,
-                 options.origin_offset);
+      kernel.run(buffers, 0, view_count, options.chunk, scene.background, options.origin_offset);
     } else {
-      // In place: each chunk's new radiance is copied into the input before the next chunk.
-      for (std::uint32_t first = 0; first < point_count; first += options.chunk) {
-        const std::uint32_t count = std::min(options.chunk, point_count - first);
-        kernel.run(buffers, solution.triangles_per_view, first, count, count, scene.background, options.origin_offset);
+      // In place: each chunk's new radiance is copied into the input before the next chunk
+      // (the whole table: the chunk's points need not be contiguous).
+      for (std::uint32_t first = 0; first < view_count; first += options.chunk) {
+        const std::uint32_t count = std::min(options.chunk, view_count - first);
+        kernel.run(buffers, first, count, count, scene.background, options.origin_offset);
         glBindBuffer(GL_COPY_READ_BUFFER, radiance[out].id());
         glBindBuffer(GL_COPY_WRITE_BUFFER, radiance[in].id());
-        glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, GLintptr(first) * 16, GLintptr(first) * 16,
-                            GLsizeiptr(count) * 16);
+        glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, 0, 0, GLsizeiptr(point_count) * 16);
       }
       glBindBuffer(GL_COPY_READ_BUFFER, 0);
       glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
@@ -96,12 +108,14 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
     require_finite(now, "radiance", pass);
     require_finite(e, "irradiance", pass);
     const auto view_stats = stats.read_all<gpu::GpuViewStats>();
-    double rasterized = 0;
+    double visited = 0, rasterized = 0;
     for (const auto& s : view_stats) {
+      visited += s.triangles_visited;
       rasterized += s.triangles_rasterized;
       ps.queue_overflows += s.queue_overflows;
     }
-    ps.triangles_rasterized_per_view = rasterized / point_count;
+    ps.triangles_visited_per_view = visited / view_count;
+    ps.triangles_rasterized_per_view = rasterized / view_count;
     ps.relative_change = pass == 0 ? 1.0 : relative_change(now, previous);
     solution.passes.push_back(ps);
     previous = now;

@@ -28,21 +28,26 @@ struct SolveOptions {
   double tolerance = 0.0;              // stop when the relative change is below it (0: never)
   std::uint32_t chunk = 1024;          // views per dispatch
   float origin_offset = kDefaultOriginOffset;
+  bool lod = true;  // select triangles per view by LOD; false: every view draws the finest levels
+  // The points to render (empty: all). The others keep sending out their emission and get no
+  // irradiance (zero): a probe of a few points in a large scene.
+  std::vector<std::uint32_t> views;
 };
 
 struct PassStats {
   int pass = 0;
   double relative_change = 1.0;  // 1 for pass 0 (everything is new)
   double gpu_ms = 0.0;
-  double triangles_rasterized_per_view = 0.0;
+  double triangles_visited_per_view = 0.0;     // tested against LOD thresholds
+  double triangles_rasterized_per_view = 0.0;  // drawn and above the horizon
   std::uint64_t queue_overflows = 0;
 };
 
 struct Solution {
-  std::vector<glm::vec3> irradiance;  // E per point
+  std::vector<glm::vec3> irradiance;  // E per point (zero for points not rendered)
   std::vector<glm::vec3> radiance;    // L = Le + albedo * E / pi per point
   std::vector<PassStats> passes;
-  std::uint32_t triangles_per_view = 0;  // the triangles every view visits (no LOD yet: all of them)
+  std::uint32_t finest_triangles = 0;  // what every view would draw without LOD
   bool converged = false;                // the tolerance stopped the iteration
 };
 

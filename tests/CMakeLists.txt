@@ -11,6 +11,7 @@ add_executable(nusselt_tests
   cpp/shader_source_test.cpp
   cpp/content/mesh_import_test.cpp
   cpp/gi/irradiance_solver_test.cpp
+  cpp/gi/lod_selection_test.cpp
   cpp/scene/builtin_scenes_test.cpp
   cpp/scene/flatten_gpu_test.cpp
   cpp/scene/flatten_test.cpp

@@ -20,7 +20,7 @@ struct IrradianceArgs {
   int res = 32, bounces = 0;
   double tolerance = 0.0, time = 0.0;
   std::uint32_t chunk = 1024;
-  bool float64 = false;
+  bool float64 = false, no_lod = false;
 };
 
 void run(const IrradianceArgs& a) {
@@ -34,18 +34,19 @@ void run(const IrradianceArgs& a) {
   options.mode = a.mode == "in-place" ? gi::BounceMode::InPlace : gi::BounceMode::Jacobi;
   options.tolerance = a.tolerance;
   options.chunk = a.chunk;
+  options.lod = !a.no_lod;
   const gi::Solution solution = gi::solve_irradiance(flat, options);
   gi::write_irradiance_table(a.out, flat, solution, a.float64 ? gi::Precision::Float64 : gi::Precision::Float32);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  fmt::print("{}: {} points, {} triangles per view, R = {}, {} coverage, {} bounces ({})\n", a.scene, flat.points.size(),
-             solution.triangles_per_view, a.res, a.coverage, a.bounces, a.mode);
-  fmt::print("| pass | relative change | GPU ms | views/s | rasterized per view | queue overflows |\n");
-  fmt::print("|---|---|---|---|---|---|\n");
+  fmt::print("{}: {} points, {} finest-level triangles, R = {}, {} coverage, LOD {}, {} bounces ({})\n", a.scene,
+             flat.points.size(), solution.finest_triangles, a.res, a.coverage, a.no_lod ? "off" : "on", a.bounces, a.mode);
+  fmt::print("| pass | relative change | GPU ms | views/s | visited per view | rasterized per view | queue overflows |\n");
+  fmt::print("|---|---|---|---|---|---|---|\n");
   for (const gi::PassStats& p : solution.passes)
-    fmt::print("| {} | {:.3e} | {:.1f} | {:.0f} | {:.1f} | {} |\n", p.pass, p.relative_change, p.gpu_ms,
-               p.gpu_ms > 0 ? flat.points.size() / (p.gpu_ms / 1000) : 0.0, p.triangles_rasterized_per_view,
-               p.queue_overflows);
+    fmt::print("| {} | {:.3e} | {:.1f} | {:.0f} | {:.1f} | {:.1f} | {} |\n", p.pass, p.relative_change, p.gpu_ms,
+               p.gpu_ms > 0 ? flat.points.size() / (p.gpu_ms / 1000) : 0.0, p.triangles_visited_per_view,
+               p.triangles_rasterized_per_view, p.queue_overflows);
   if (a.tolerance > 0)
     fmt::print("{} (tolerance {:g})\n", solution.converged ? "converged" : "not converged", a.tolerance);
   fmt::print("wrote {} ({} rows: {}) in {:.2f} s\n", a.out, flat.points.size(), gi::kIrradianceColumns, seconds);
@@ -68,6 +69,7 @@ void add_irradiance_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--time", a->time, "Seconds since the start (places the suns)");
   cmd->add_option("--backend", a->backend, "GL backend (egl, osmesa, glfw); default NUSSELT_GL_BACKEND or egl");
   cmd->add_flag("--float64", a->float64, "Write .npy as float64 (default float32)");
+  cmd->add_flag("--no-lod", a->no_lod, "Every view draws the finest levels (no LOD selection)");
   cmd->callback([a] { run(*a); });
 }
 

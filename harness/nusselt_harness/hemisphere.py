@@ -9,7 +9,7 @@ import numpy as np
 
 from .buffers import read_array, storage_buffer
 from .gl import compile_compute
-from .layout import GPU_VIEW_STATS
+from .layout import GPU_CHILD_RANGE, GPU_LOD_LEVEL, GPU_VIEW_STATS
 from .scene import Scene
 
 # Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).
@@ -53,6 +53,11 @@ class HemisphereKernel:
         nudge4 = np.zeros((count, 4), dtype=np.float32)
         if nudges is not None:
             nudge4[:, :3] = nudges
+        # One LOD level holding every triangle, no children: the walk draws them all.
+        roots = [(first, (min(0xFFFF, len(triangles) - first) << 16) | 0) for first in range(0, len(triangles), 0xFFFF)]
+        roots = np.array(roots or [(0, 0)], dtype=np.uint32)
+        levels = np.zeros(1, dtype=GPU_LOD_LEVEL)
+        levels["triangle_count"] = len(triangles)
         buffers = [
             storage_buffer(self.ctx, points, binding=0),
             storage_buffer(self.ctx, triangles if len(triangles) else np.zeros(1, triangles.dtype), binding=1),
@@ -63,8 +68,11 @@ class HemisphereKernel:
             storage_buffer(self.ctx, nbytes=16 * count, binding=6),
             storage_buffer(self.ctx, nbytes=16 * max(1, len(views)), binding=7),
             storage_buffer(self.ctx, nudge4, binding=8),
+            storage_buffer(self.ctx, np.zeros(max(1, len(triangles)), dtype=GPU_CHILD_RANGE), binding=9),
+            storage_buffer(self.ctx, levels, binding=10),
+            storage_buffer(self.ctx, roots, binding=11),
         ]
-        self.shader["u_triangle_count"] = len(triangles)
+        self.shader["u_root_count"] = len(roots) if len(triangles) else 0
         self.shader["u_background"] = tuple(float(x) for x in np.broadcast_to(background, 3))
         self.shader["u_origin_offset"] = origin_offset
         for base in range(0, len(views), chunk):

@@ -9,6 +9,10 @@ GPU_VIEW_STATS = np.dtype([("triangles_visited", "<u4"), ("triangles_rasterized"
                            ("queue_overflows", "<u4"), ("reserved", "<u4")])
 
 assert GPU_POINT.itemsize == 32 and GPU_MATERIAL.itemsize == 32
+GPU_LOD_LEVEL = np.dtype([("first_triangle", "<u4"), ("triangle_count", "<u4"), ("distance_threshold", "<f4"),
+                          ("geometric_error", "<f4")])
+GPU_CHILD_RANGE = np.dtype([("first", "<u4"), ("count", "<u4")])
+assert GPU_LOD_LEVEL.itemsize == 16 and GPU_CHILD_RANGE.itemsize == 8
 assert GPU_TRIANGLE.itemsize == 16 and GPU_VIEW_STATS.itemsize == 16
 
 VIEW_RESOLUTIONS = (8, 16, 32, 64)

@@ -20,6 +20,16 @@
 //   error of the areas. Unoccluded emitters are exact at any resolution, a uniform environment
 //   stays exactly pi * L, and a moving sun changes smoothly instead of popping at pixel centres.
 //
+// Triangle selection (DESIGN-NOTES section 3): every pass walks the same LOD cut. The walk
+// starts from the roots (ranges of the coarsest level of every mesh instance, from the host)
+// and goes level by level: a triangle with children whose nearest point is closer to the view
+// origin than its level's refinement distance hands its child range on to the next round's
+// list in shared memory; every other triangle is drawn. Positions in the next list come from a
+// workgroup prefix sum over the triangles in order, never from atomics, so the cut, the thread
+// that draws each triangle and therefore every sum are the same on every run. When the list is
+// full, the parent is drawn instead and the overflow counted. Roots at the finest levels turn
+// LOD off.
+//
 // Defines: NU_VIEW_RES (8, 16, 32, 64; default 32), NU_COVERAGE (default NU_COVERAGE_AREA).
 #include "gpu_layout.h"
 
@@ -34,6 +44,14 @@
 #include "gi/disk_pixels.glsl"
 #include "gi/spherical_triangle.glsl"
 #include "gi/projected_solid_angle.glsl"
+#include "gi/closest_point.glsl"
+
+// Entries per LOD list (two lists, ping-pong). A 64 x 64 view's pixels leave little shared memory.
+#if NU_VIEW_RES == 64
+#define NU_LOD_LIST_CAPACITY 192u
+#else
+#define NU_LOD_LIST_CAPACITY (NU_LOD_QUEUE_CAPACITY / 2u)
+#endif
 
 layout(local_size_x = NU_VIEW_THREADS) in;
 
@@ -47,9 +65,13 @@ layout(std430, binding = 6) writeonly buffer RadianceOut { vec4 radiance_out[]; 
 layout(std430, binding = 7) writeonly buffer Stats { GpuViewStats stats[]; };           // per view
 // Per point, world space: how far the view origin moves into the point's own triangles (w unused).
 layout(std430, binding = 8) readonly buffer Nudges { vec4 point_nudge[]; };
+layout(std430, binding = 9) readonly buffer Children { GpuChildRange children[]; };  // per triangle
+layout(std430, binding = 10) readonly buffer Levels { GpuLodLevel levels[]; };
+// Where the walk starts: (first triangle, count << 16 | level), count at most 65535.
+layout(std430, binding = 11) readonly buffer Roots { uvec2 roots[]; };
 
 uniform uint u_view_base;        // index into view_points of this dispatch's first view
-uniform uint u_triangle_count;
+uniform uint u_root_count;
 uniform vec3 u_background;       // radiance seen where no triangle is
 uniform float u_origin_offset;   // metres between the point and its view origin, along the normal
 
@@ -67,7 +89,14 @@ shared uint pixel_triangle[NU_DISK_PIXELS];  // winning triangle, NU_NO_TRIANGLE
 shared vec3 partial_sum[NU_VIEW_THREADS];
 shared float partial_weight[NU_VIEW_THREADS];  // area mode: disk share the triangles took, in pixels
 shared uint rasterized;
+shared uint visited;
+shared uint overflows;
 shared uint background_pixels;  // area mode: pixel centres that see no triangle
+shared uvec2 lod_list[2][NU_LOD_LIST_CAPACITY];  // entries as in Roots
+shared uint lod_prefix[NU_LOD_LIST_CAPACITY + 1u];  // triangles before each entry of the list walked now
+shared uint lod_filled[2];
+shared bool lod_can_refine;  // some entry of this round is of a level with a refinement distance
+shared uint emit_scan[NU_VIEW_THREADS];
 
 // Loads triangle `index` into view space and sets it up; false when it cannot cover a pixel.
 // With `want_bounds` it also computes the pixel bound the rasterizer walks (shading skips it).
@@ -199,6 +228,104 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
   weight += area;
 }
 
+// What a pass does with a drawn triangle: 0 depth, 1 id, 2 area-weighted shading.
+void draw(uint index, int pass, inout vec3 sum, inout float weight) {
+  if (pass == 2) {
+    shade_triangle(index, sum, weight);
+    return;
+  }
+  SphericalTriangle t;
+  vec4 bounds;
+  if (!load_triangle(index, true, t, bounds)) return;
+  if (pass == 0) atomicAdd(rasterized, 1u);
+  rasterize(index, t, bounds, pass);
+}
+
+bool refine(uint index, uint level) {
+  GpuTriangle tri = triangles[index];
+  return distance_to_triangle(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c)) < levels[level].distance_threshold;
+}
+
+uvec2 lod_entry(uint list, uint e) { return list == 2u ? roots[e] : lod_list[list][e]; }
+
+// Walks the LOD cut (see the header) and draws it with `pass`. Every invocation must call it.
+void walk(int pass, inout vec3 sum, inout float weight) {
+  uint thread = gl_LocalInvocationID.x;
+  uint source = 2u;  // 2: the roots
+  uint entries = u_root_count;
+  for (uint round = 0u; round <= NU_MAX_LOD_LEVELS && entries > 0u; ++round) {
+    uint target = round & 1u;
+    if (thread == 0u) {
+      uint triangles_before = 0u;
+      bool can_refine = false;
+      for (uint e = 0u; e < entries; ++e) {
+        uvec2 entry = lod_entry(source, e);
+        lod_prefix[e] = triangles_before;
+        triangles_before += entry.y >> 16;
+        can_refine = can_refine || levels[entry.y & 0xffffu].distance_threshold > 0.0;
+      }
+      lod_can_refine = can_refine;
+      lod_prefix[entries] = triangles_before;
+      lod_filled[target] = 0u;
+      if (pass == 0) visited += triangles_before;
+    }
+    barrier();
+    uint total = lod_prefix[entries];
+    if (!lod_can_refine) {
+      // Finest levels only (or LOD off): draw every triangle, no list to fill.
+      for (uint k = thread; k < total; k += NU_VIEW_THREADS) {
+        uint lo = 0u, hi = entries - 1u;
+        while (lo < hi) {
+          uint mid = (lo + hi + 1u) / 2u;
+          if (lod_prefix[mid] <= k) lo = mid; else hi = mid - 1u;
+        }
+        draw(lod_entry(source, lo).x + (k - lod_prefix[lo]), pass, sum, weight);
+      }
+      break;
+    }
+    for (uint base = 0u; base < total; base += NU_VIEW_THREADS) {
+      uint k = base + thread;
+      uint index = 0u, emit = 0u;
+      uvec2 child = uvec2(0u);
+      if (k < total) {
+        uint lo = 0u, hi = entries - 1u;  // the entry e with prefix[e] <= k < prefix[e + 1]
+        while (lo < hi) {
+          uint mid = (lo + hi + 1u) / 2u;
+          if (lod_prefix[mid] <= k) lo = mid; else hi = mid - 1u;
+        }
+        uvec2 entry = lod_entry(source, lo);
+        index = entry.x + (k - lod_prefix[lo]);
+        uint level = entry.y & 0xffffu;
+        GpuChildRange range = children[index];
+        if (range.count > 0u && refine(index, level)) {
+          emit = 1u;
+          child = uvec2(range.first, (range.count << 16) | (level + 1u));
+        }
+      }
+      // Inclusive prefix sum of the emits (Hillis-Steele): slots in triangle order.
+      emit_scan[thread] = emit;
+      barrier();
+      for (uint offset = 1u; offset < NU_VIEW_THREADS; offset <<= 1u) {
+        uint add = thread >= offset ? emit_scan[thread - offset] : 0u;
+        barrier();
+        emit_scan[thread] += add;
+        barrier();
+      }
+      uint slot = lod_filled[target] + emit_scan[thread] - emit;
+      bool queued = emit == 1u && slot < NU_LOD_LIST_CAPACITY;
+      if (queued) lod_list[target][slot] = child;
+      if (k < total && !queued) draw(index, pass, sum, weight);
+      if (pass == 0 && emit == 1u && !queued) atomicAdd(overflows, 1u);
+      barrier();
+      if (thread == 0u) lod_filled[target] = min(lod_filled[target] + emit_scan[NU_VIEW_THREADS - 1u], NU_LOD_LIST_CAPACITY);
+      barrier();
+    }
+    entries = lod_filled[target];
+    source = target;
+    barrier();
+  }
+}
+
 void main() {
   uint thread = gl_LocalInvocationID.x;
   uint view = u_view_base + gl_WorkGroupID.x;
@@ -215,35 +342,24 @@ void main() {
   }
   if (thread == 0u) {
     rasterized = 0u;
+    visited = 0u;
+    overflows = 0u;
     background_pixels = 0u;
   }
   barrier();
 
-  // Pass 0: depth.
-  for (uint index = thread; index < u_triangle_count; index += NU_VIEW_THREADS) {
-    SphericalTriangle t;
-    vec4 bounds;
-    if (!load_triangle(index, true, t, bounds)) continue;
-    atomicAdd(rasterized, 1u);
-    rasterize(index, t, bounds, 0);
-  }
+  vec3 sum = vec3(0.0);
+  float weight = 0.0;
+  walk(0, sum, weight);  // depth
   barrier();
-  // Pass 1: the winning triangle of every pixel.
-  for (uint index = thread; index < u_triangle_count; index += NU_VIEW_THREADS) {
-    SphericalTriangle t;
-    vec4 bounds;
-    if (load_triangle(index, true, t, bounds)) rasterize(index, t, bounds, 1);
-  }
+  walk(1, sum, weight);  // the winning triangle of every pixel
   barrier();
 
   // Shade and sum in a fixed order per thread, then a tree reduction: the summation order never
   // changes. Point-sampled, thread `thread` owns pixels thread, thread + T, ... of the R x R
-  // square; area-weighted, it owns the triangles it rasterized.
-  vec3 sum = vec3(0.0);
-  float weight = 0.0;
+  // square; area-weighted, it owns the triangles the walk hands it (always the same ones).
 #if NU_COVERAGE == NU_COVERAGE_AREA
-  for (uint index = thread; index < u_triangle_count; index += NU_VIEW_THREADS)
-    shade_triangle(index, sum, weight);
+  walk(2, sum, weight);
   uint open_sky = 0u;
   for (uint k = thread; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS) open_sky += uint(pixel_triangle[k] == NU_NO_TRIANGLE);
   if (open_sky > 0u) atomicAdd(background_pixels, open_sky);
@@ -277,6 +393,6 @@ void main() {
     GpuMaterial material = materials[point.material];
     irradiance_out[point_index] = vec4(3.14159265358979 * mean, 0.0);
     radiance_out[point_index] = vec4(material.emission + material.albedo * mean, 0.0);
-    stats[view] = GpuViewStats(u_triangle_count, rasterized, 0u, 0u);
+    stats[view] = GpuViewStats(visited, rasterized, overflows, 0u);
   }
 }

@@ -1,0 +1,111 @@
+// LOD selection in the kernel: a terrain under an emitting dome lit with LOD on and off agrees
+// to within the levels' geometric error, LOD visits fewer triangles, the walk is deterministic,
+// and a full list overflows safely (the parent is drawn, the event counted).
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "gi/irradiance_solver.h"
+#include "gl_test_context.h"
+#include "scene/flatten.h"
+#include "scene/procedural.h"
+#include "scene/scene.h"
+
+namespace nusselt::gi {
+namespace {
+
+scene::Scene hills(double base_cells = 8) {
+  scene::Scene s;
+  scene::Material ground, sky;
+  ground.id = "ground";
+  ground.albedo = glm::vec3(0.3f);
+  sky.id = "sky";
+  sky.albedo = glm::vec3(0.0f);
+  sky.emission = glm::vec3(1.0f);
+  s.materials = {ground, sky};
+  s.add_instance(s.add_generated_mesh("terrain", "heightfield",
+                                      scene::ParamSet{{"size", 400.0}, {"amplitude", 30.0}, {"valley_depth", 20.0},
+                                                      {"feature_size", 100.0}, {"base_cells", base_cells},
+                                                      {"levels", 4.0}, {"material", std::string("ground")}}));
+  s.add_instance(s.add_generated_mesh("dome", "sphere",
+                                      scene::ParamSet{{"radius", 1000.0}, {"segments", 32.0}, {"rings", 16.0},
+                                                      {"inward", true}, {"material", std::string("sky")}}));
+  return s;
+}
+
+class Lod : public ::testing::Test {
+ protected:
+  void SetUp() override { context_ = test::debug_context(gl::Backend::Egl); }
+  std::unique_ptr<gl::Context> context_;
+};
+
+// Every 5th point of the terrain (the first instance).
+std::vector<std::uint32_t> terrain_probes(const scene::FlatScene& flat) {
+  std::vector<std::uint32_t> v;
+  for (std::uint32_t i = 0; i < flat.instances[0].point_count; i += 5) v.push_back(i);
+  return v;
+}
+
+TEST_F(Lod, AgreesWithTheFullMeshToWithinItsGeometricError) {
+  const scene::FlatScene flat = scene::flatten(hills());
+  SolveOptions options;
+  options.kernel.resolution = 16;
+  options.views = terrain_probes(flat);
+  const Solution with = solve_irradiance(flat, options);
+  options.lod = false;
+  const Solution without = solve_irradiance(flat, options);
+  EXPECT_LT(with.passes[0].triangles_visited_per_view, 0.5 * without.passes[0].triangles_visited_per_view);
+  EXPECT_EQ(with.passes[0].queue_overflows, 0u);
+  // The terrain's points (the first instance): the coarse levels deviate from the surface by
+  // about a pixel at the distance where they are drawn, so the irradiance moves by a few per
+  // mille on average, and a few per cent at worst, where a nearby ridge is drawn coarser.
+  std::vector<double> rel;
+  for (std::uint32_t i : options.views)
+    rel.push_back(std::abs(with.irradiance[i].x - without.irradiance[i].x) / std::max(without.irradiance[i].x, 1e-6f));
+  std::sort(rel.begin(), rel.end());
+  double mean = 0;
+  for (double r : rel) mean += r / rel.size();
+  EXPECT_LT(mean, 0.01);
+  EXPECT_LT(rel[rel.size() * 99 / 100], 0.03);
+  // The single worst point (of 845) sits in a fold where a coarse neighbour, drawn beyond its
+  // refinement distance, passes above it: LOD's known worst case, bounded here so that a
+  // regression shows.
+  EXPECT_LT(rel.back(), 0.25);
+  std::printf("LOD on vs off, terrain points: mean %.4f, p99 %.4f, max %.4f relative\n", mean,
+              rel[rel.size() * 99 / 100], rel.back());
+}
+
+TEST_F(Lod, TheWalkIsDeterministic) {
+  const scene::FlatScene flat = scene::flatten(hills());
+  SolveOptions options;
+  options.kernel.resolution = 16;
+  options.views = terrain_probes(flat);
+  const Solution a = solve_irradiance(flat, options);
+  options.chunk = 333;
+  const Solution b = solve_irradiance(flat, options);
+  EXPECT_EQ(std::memcmp(a.irradiance.data(), b.irradiance.data(), a.irradiance.size() * sizeof(glm::vec3)), 0);
+  EXPECT_EQ(a.passes[0].triangles_visited_per_view, b.passes[0].triangles_visited_per_view);
+}
+
+TEST_F(Lod, AFullListDrawsTheParentAndCountsTheOverflow) {
+  // 48 x 48 x 2 coarsest triangles that all want refining: far more child ranges than a list holds.
+  scene::Scene s = hills(48);
+  auto terrain = std::make_shared<scene::Mesh>(*s.meshes[0].mesh);
+  for (std::size_t l = 0; l + 1 < terrain->levels.size(); ++l) terrain->levels[l].distance_threshold = 1e9f;
+  s.meshes[0].mesh = terrain;
+  const scene::FlatScene flat = scene::flatten(s);
+  SolveOptions options;
+  options.kernel.resolution = 8;
+  options.views = {0, 1000, 20000, 70000};  // a few probes of the 148,225 points
+  const Solution r = solve_irradiance(flat, options);
+  EXPECT_GT(r.passes[0].queue_overflows, 0u);
+  for (const glm::vec3& e : r.irradiance) {
+    ASSERT_TRUE(std::isfinite(e.x) && std::isfinite(e.y) && std::isfinite(e.z));
+    ASSERT_LE(e.x, 3.1416f);  // never more than the dome's pi
+  }
+}
+
+}  // namespace
+}  // namespace nusselt::gi
