@@ -1,7 +1,7 @@
 """Views per second of the C++ GI path (`nusselt irradiance`) on built-in scenes, at every view
 resolution and both coverage modes, as Markdown for BENCHMARKS.md.
 
-    .venv/bin/python -m nusselt_harness.bench_irradiance [--scenes cornell furnace] [--bin build/bin/nusselt]
+    .venv/bin/python -m nusselt_harness.bench_irradiance [--scenes cornell furnace] [--stride K] [--no-lod]
 
 Each row is one run of `nusselt irradiance SCENE --res R --coverage C` (emitters only: one pass
 over every point); views/s is the pass's point count over its GPU time (GL timestamp queries),
@@ -18,32 +18,39 @@ from pathlib import Path
 
 from .paths import REPO_ROOT
 
-ROW = re.compile(r"^\| 0 \| [^|]+ \| ([0-9.]+) \| ([0-9]+) \| ([0-9.]+) \|", re.M)
-HEAD = re.compile(r"^(\S+): (\d+) points, (\d+) triangles per view", re.M)
+ROW = re.compile(r"^\| 0 \| [^|]+ \| ([0-9.]+) \| ([0-9]+) \| ([0-9.]+) \| ([0-9.]+) \|", re.M)
+HEAD = re.compile(r"^(\S+): (\d+) points \((\d+) rendered\), (\d+) finest-level triangles", re.M)
 
 
-def run(binary: Path, scene: str, res: int, coverage: str) -> tuple[int, int, float, float]:
+def run(binary: Path, scene: str, res: int, coverage: str, extra: list[str]) -> tuple[int, int, int, float, float, float]:
     with tempfile.TemporaryDirectory() as tmp:
         out = subprocess.run([str(binary), "irradiance", scene, "--res", str(res), "--coverage", coverage,
-                              "--out", str(Path(tmp) / "e.npy")], capture_output=True, text=True, check=True,
+                              "--out", str(Path(tmp) / "e.npy"), *extra], capture_output=True, text=True, check=True,
                              timeout=3600).stdout
     head, row = HEAD.search(out), ROW.search(out)
-    return int(head.group(2)), int(head.group(3)), float(row.group(2)), float(row.group(3))
+    return (int(head.group(2)), int(head.group(3)), int(head.group(4)), float(row.group(2)), float(row.group(3)),
+            float(row.group(4)))
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--scenes", nargs="+", default=["cornell"])
+    parser.add_argument("--stride", type=int, default=1, help="render every K-th point (a probe of a large scene)")
+    parser.add_argument("--no-lod", action="store_true", help="also run every row with LOD off")
     parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
     args = parser.parse_args()
+    extra = ["--stride", str(args.stride)] if args.stride > 1 else []
     for scene in args.scenes:
-        print(f"\n`nusselt irradiance {scene}`:\n")
-        print("| coverage | R | points | triangles per view | views/s | rasterized per view |")
-        print("|---|---|---|---|---|---|")
-        for coverage in ("point", "area"):
-            for res in (8, 16, 32, 64):
-                points, triangles, views, rasterized = run(args.bin, scene, res, coverage)
-                print(f"| {coverage} | {res} | {points} | {triangles} | {views:,.0f} | {rasterized:.0f} |")
+        print(f"\n`nusselt irradiance {scene} {' '.join(extra)}`:\n")
+        print("| coverage | LOD | R | points (rendered) | finest triangles | views/s | visited per view | rasterized per view |")
+        print("|---|---|---|---|---|---|---|---|")
+        for lod in ([True, False] if args.no_lod else [True]):
+            for coverage in ("point", "area"):
+                for res in (8, 16, 32, 64):
+                    points, rendered, triangles, views, visited, rasterized = run(
+                        args.bin, scene, res, coverage, extra + ([] if lod else ["--no-lod"]))
+                    print(f"| {coverage} | {'on' if lod else 'off'} | {res} | {points} ({rendered}) | {triangles} | "
+                          f"{views:,.0f} | {visited:.0f} | {rasterized:.0f} |")
 
 
 if __name__ == "__main__":

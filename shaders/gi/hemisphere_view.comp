@@ -229,7 +229,11 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
 }
 
 // What a pass does with a drawn triangle: 0 depth, 1 id, 2 area-weighted shading.
+// Transparent surfaces, clouds and atmospheres are not drawn yet: until their blending and
+// transmittance land they let light through instead of standing as opaque black walls (an
+// atmosphere shell would otherwise hide the sun). Cards are drawn as opaque diffuse surfaces.
 void draw(uint index, int pass, inout vec3 sum, inout float weight) {
+  if (materials[triangles[index].material].kind >= NU_MATERIAL_TRANSPARENT) return;
   if (pass == 2) {
     shade_triangle(index, sum, weight);
     return;
