@@ -2,7 +2,9 @@
 
     .venv/bin/python -m nusselt_harness.bench_kernel [--quick]   (run from harness/ or with it on PYTHONPATH)
 
-Both coverage modes of the kernel (NU_COVERAGE: point-sampled and area-weighted) side by side.
+Both coverage modes of the kernel (NU_COVERAGE: point-sampled and area-weighted) side by side,
+next to the source write-up's first version ("raster": the same views rendered one at a time
+through the ordinary GL pipeline, shaders/baseline/, harness/nusselt_harness/raster_baseline.py).
 Accuracy: irradiance from emitting polygons against Lambert's closed form (exact for the polygon
 the kernel sees), for a coaxial disk (the worst case for a pixel lattice: the silhouette is
 symmetric, so lattice errors add up in all eight octants) and for randomly placed quads; a
@@ -22,11 +24,16 @@ from . import scene as sc
 from .gl import create_context
 from .hemisphere import HemisphereKernel
 from .layout import VIEW_RESOLUTIONS
+from .raster_baseline import BaselineAsKernel
 from .reference import polygon_irradiance
 from .scene import Scene
 
 UP = np.array([0.0, 1.0, 0.0])
-MODES = ("point", "area")
+MODES = ("raster", "point", "area")
+
+
+def make_kernel(ctx, res, mode):
+    return BaselineAsKernel(ctx, res) if mode == "raster" else HemisphereKernel(ctx, res, mode)
 
 
 def receiver_scene():
@@ -107,12 +114,12 @@ def main():
     print("### Accuracy against closed forms (relative error of E, in %)\n")
     print(f"Coaxial disk: {len(sin_thetas)} sizes, sin(theta) = 0.30 ... 0.95. "
           f"Random quads: {quads} placements above the horizon.\n")
-    print("| coverage | R | disk mean abs | disk max abs | quads mean abs | quads max abs | quads mean (bias) |")
+    print("| method | R | disk mean abs | disk max abs | quads mean abs | quads max abs | quads mean (bias) |")
     print("|---|---|---|---|---|---|---|")
     quad_seed = rng.integers(2**32)
     for mode in MODES:
         for res in VIEW_RESOLUTIONS:
-            kernel = HemisphereKernel(ctx, res, mode)
+            kernel = make_kernel(ctx, res, mode)
             disk = np.abs(coaxial_errors(kernel, sin_thetas)) * 100
             quad = random_quad_errors(kernel, np.random.default_rng(quad_seed), quads) * 100
             print(f"| {mode} | {res} | {disk.mean():.4f} | {disk.max():.4f} | {np.abs(quad).mean():.4f} | "
@@ -125,18 +132,18 @@ def main():
           f"R = 32) crosses the sky in {steps} steps: E / E_exact over the path (E_exact = pi L (r/d)^2 "
           "cos theta, a true sphere; the 16 x 8 tessellation is about 4 % smaller), and the largest jump "
           "between consecutive steps.\n")
-    print("| coverage | R | min E/E_exact | max E/E_exact | largest step |")
+    print("| method | R | min E/E_exact | max E/E_exact | largest step |")
     print("|---|---|---|---|---|")
     for mode in MODES:
         for res in VIEW_RESOLUTIONS:
-            kernel = HemisphereKernel(ctx, res, mode)
+            kernel = make_kernel(ctx, res, mode)
             ratios, jump = moving_sun(kernel, steps, np.arcsin(1.0 / 32))
             print(f"| {mode} | {res} | {ratios.min():.3f} | {ratios.max():.3f} | {jump:.3f} |")
             kernel.release()
 
     print("\n### Speed (views per second, whole dispatch including upload and read-back)\n")
     header = " | ".join(f"box {tris} tris" for _, tris in boxes)
-    print(f"| coverage | R | {header} |")
+    print(f"| method | R | {header} |")
     print("|---|---|" + "---|" * len(boxes))
     scenes = []
     for cells, _ in boxes:
@@ -145,7 +152,7 @@ def main():
         scenes.append(s)
     for mode in MODES:
         for res in VIEW_RESOLUTIONS:
-            kernel = HemisphereKernel(ctx, res, mode)
+            kernel = make_kernel(ctx, res, mode)
             cells = []
             for s in scenes:
                 views = np.arange(min(256 if not args.quick else 64, len(s.point_positions)))

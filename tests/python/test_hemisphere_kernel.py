@@ -291,7 +291,7 @@ def test_benchmark_quick_mode_runs():
     done = subprocess.run([sys.executable, "-m", "nusselt_harness.bench_kernel", "--quick"], capture_output=True,
                           text=True, timeout=300, cwd=REPO_ROOT / "harness")
     assert done.returncode == 0, done.stderr
-    for mode in ("point", "area"):
+    for mode in ("raster", "point", "area"):
         for res in (8, 16, 32, 64):
             assert f"\n| {mode} | {res} | " in done.stdout
     assert "nan" not in done.stdout.lower()
@@ -346,3 +346,14 @@ def test_hidden_sun_gives_nothing(kernels, radius):
     for theta in np.radians([0.0, 30.0, 60.0]):
         s, point = sun_scene(theta, radius, 100.0, blocker=True)
         assert kernels[32].run(s, s.emission(), views=[point]).irradiance[point, 0] == 0.0
+
+
+def test_raster_baseline_renders_the_disk(gl_session):
+    """The benchmark's baseline (the ordinary GL pipeline, one draw per view) sees the coaxial
+    disk like a point-sampled view: within the silhouette bound at R = 64."""
+    from nusselt_harness.raster_baseline import RasterBaseline
+    s, point = disk_scene(1.0, 1.0)
+    baseline = RasterBaseline(gl_session, 64)
+    value = baseline.run(s, s.emission(), [point])[0, 0]
+    baseline.release()
+    assert abs(value - disk_exact(1.0, 1.0)) <= silhouette_bound(64, np.sqrt(0.5))

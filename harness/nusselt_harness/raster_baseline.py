@@ -1,0 +1,98 @@
+"""The benchmark's baseline: hemisphere views rendered one at a time through the ordinary GL
+pipeline (shaders/baseline/hemisphere_raster.*), the source write-up's first version. Each view
+is one draw call into its own R x R tile of an atlas; E = pi * mean over the tile's disk pixels.
+"""
+from __future__ import annotations
+
+import moderngl
+import numpy as np
+
+from .paths import SHADER_ROOT
+from .shader_source import ShaderError, expand_shader
+from .hemisphere import DEFAULT_ORIGIN_OFFSET
+from .layout import disk_pixel_count
+from .reference import view_basis
+from .scene import Scene
+
+
+def _program(ctx: moderngl.Context) -> moderngl.Program:
+    vert = expand_shader(SHADER_ROOT, "baseline/hemisphere_raster.vert")
+    frag = expand_shader(SHADER_ROOT, "baseline/hemisphere_raster.frag")
+    try:
+        return ctx.program(vertex_shader=vert.text, fragment_shader=frag.text)
+    except moderngl.Error as error:
+        raise ShaderError(f"baseline shaders failed to compile: {error}") from None
+
+
+class RasterBaseline:
+    def __init__(self, ctx: moderngl.Context, res: int = 32):
+        self.ctx, self.res = ctx, res
+        self.program = _program(ctx)
+        k = (2 * np.arange(res) + 1 - res)
+        self.disk = (k[None, :] ** 2 + k[:, None] ** 2) < res * res
+        assert self.disk.sum() == disk_pixel_count(res)
+
+    def release(self):
+        self.program.release()
+
+    def run(self, scene: Scene, radiance: np.ndarray, views, far: float = 1e4,
+            origin_offset: float = DEFAULT_ORIGIN_OFFSET) -> np.ndarray:
+        """Irradiance (len(views), 3) of the given points."""
+        tris = scene.triangle_indices
+        vertices = np.concatenate([scene.point_positions[tris].reshape(-1, 3),
+                                   np.asarray(radiance)[tris].reshape(-1, 3)], axis=1).astype("f4")
+        vbo = self.ctx.buffer(vertices.tobytes())
+        vao = self.ctx.vertex_array(self.program, [(vbo, "3f 3f", "a_position", "a_radiance")])
+        views = np.asarray(views)
+        per_row = int(np.ceil(np.sqrt(len(views))))
+        size = (per_row * self.res, int(np.ceil(len(views) / per_row)) * self.res)
+        colour = self.ctx.texture(size, 4, dtype="f4")
+        depth = self.ctx.depth_texture(size)
+        fbo = self.ctx.framebuffer(color_attachments=[colour], depth_attachment=depth)
+        fbo.use()
+        fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        self.ctx.enable(moderngl.DEPTH_TEST)
+        self.ctx.disable(moderngl.CULL_FACE)
+        self.program["u_far"] = far
+        for n, point in enumerate(views):
+            normal = scene.point_normals[point] / np.linalg.norm(scene.point_normals[point])
+            basis = view_basis(normal)
+            fbo.viewport = ((n % per_row) * self.res, (n // per_row) * self.res, self.res, self.res)
+            # GLSL mat3 is column-major: write the transpose so that the shader multiplies by basis.
+            self.program["u_view_rotation"].write(basis.T.astype("f4").tobytes())
+            self.program["u_view_point"] = tuple(scene.point_positions[point])
+            self.program["u_view_offset"] = (0.0, 0.0, origin_offset)
+            vao.render(moderngl.TRIANGLES)
+        pixels = np.frombuffer(fbo.read(viewport=(0, 0, *size), components=4, dtype="f4"),
+                               dtype="f4").reshape(size[1], size[0], 4)
+        out = np.zeros((len(views), 3))
+        for n in range(len(views)):
+            x, y = (n % per_row) * self.res, (n // per_row) * self.res
+            tile = pixels[y:y + self.res, x:x + self.res, :3]
+            out[n] = np.pi * tile[self.disk].mean(axis=0)
+        for obj in (fbo, colour, depth, vao, vbo):
+            obj.release()
+        return out
+
+
+class BaselineAsKernel:
+    """RasterBaseline behind HemisphereKernel's interface (run(...).irradiance per point), so
+    that the benchmarks run it through the same code."""
+
+    def __init__(self, ctx: moderngl.Context, res: int):
+        self.baseline = RasterBaseline(ctx, res)
+
+    def run(self, scene: Scene, radiance: np.ndarray, views=None, **_):
+        views = np.arange(len(scene.point_positions)) if views is None else np.asarray(views)
+        irradiance = np.zeros((len(scene.point_positions), 3))
+        irradiance[views] = self.baseline.run(scene, radiance, views)
+
+        class Result:
+            pass
+
+        result = Result()
+        result.irradiance = irradiance
+        return result
+
+    def release(self):
+        self.baseline.release()
