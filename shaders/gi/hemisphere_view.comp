@@ -252,6 +252,16 @@ bool refine(uint index, uint level) {
 
 uvec2 lod_entry(uint list, uint e) { return list == 2u ? roots[e] : lod_list[list][e]; }
 
+// The entry e of the list walked now that holds its k-th triangle: lod_prefix[e] <= k < lod_prefix[e + 1].
+uint lod_entry_of(uint k, uint entries) {
+  uint lo = 0u, hi = entries - 1u;
+  while (lo < hi) {
+    uint mid = (lo + hi + 1u) / 2u;
+    if (lod_prefix[mid] <= k) lo = mid; else hi = mid - 1u;
+  }
+  return lo;
+}
+
 // Walks the LOD cut (see the header) and draws it with `pass`. Every invocation must call it.
 void walk(int pass, inout vec3 sum, inout float weight) {
   uint thread = gl_LocalInvocationID.x;
@@ -278,12 +288,8 @@ void walk(int pass, inout vec3 sum, inout float weight) {
     if (!lod_can_refine) {
       // Finest levels only (or LOD off): draw every triangle, no list to fill.
       for (uint k = thread; k < total; k += NU_VIEW_THREADS) {
-        uint lo = 0u, hi = entries - 1u;
-        while (lo < hi) {
-          uint mid = (lo + hi + 1u) / 2u;
-          if (lod_prefix[mid] <= k) lo = mid; else hi = mid - 1u;
-        }
-        draw(lod_entry(source, lo).x + (k - lod_prefix[lo]), pass, sum, weight);
+        uint e = lod_entry_of(k, entries);
+        draw(lod_entry(source, e).x + (k - lod_prefix[e]), pass, sum, weight);
       }
       break;
     }
@@ -292,13 +298,9 @@ void walk(int pass, inout vec3 sum, inout float weight) {
       uint index = 0u, emit = 0u;
       uvec2 child = uvec2(0u);
       if (k < total) {
-        uint lo = 0u, hi = entries - 1u;  // the entry e with prefix[e] <= k < prefix[e + 1]
-        while (lo < hi) {
-          uint mid = (lo + hi + 1u) / 2u;
-          if (lod_prefix[mid] <= k) lo = mid; else hi = mid - 1u;
-        }
-        uvec2 entry = lod_entry(source, lo);
-        index = entry.x + (k - lod_prefix[lo]);
+        uint e = lod_entry_of(k, entries);
+        uvec2 entry = lod_entry(source, e);
+        index = entry.x + (k - lod_prefix[e]);
         uint level = entry.y & 0xffffu;
         GpuChildRange range = children[index];
         if (range.count > 0u && refine(index, level)) {
