@@ -7,6 +7,7 @@ add_library(nusselt_scene STATIC
   io/byte_cursor.cpp
   io/npy_writer.cpp
   scene/builtin_scenes.cpp
+  scene/flat_scene_files.cpp
   scene/flatten.cpp
   scene/material.cpp
   scene/mesh.cpp

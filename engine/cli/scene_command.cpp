@@ -4,6 +4,7 @@
 
 #include "cli/commands.h"
 #include "scene/builtin_scenes.h"
+#include "scene/flat_scene_files.h"
 #include "scene/flatten.h"
 #include "scene/procedural.h"
 #include "scene/scene_json.h"
@@ -51,6 +52,19 @@ void add_scene_command(CLI::App& app, int& /*status*/) {
   info->add_option("SCENE", *spec, "Built-in scene name, scene .json, .numeta mesh set or mesh file")->required();
   info->add_option("--time", *time, "Seconds since the start (places the suns)");
   info->callback([spec, time] { print_info(content::load_scene(*spec), *time); });
+
+  auto* flat = cmd->add_subcommand("flatten", "Write the flattened GPU tables as .npy files (for the harness)");
+  auto flat_source = std::make_shared<std::string>();
+  auto flat_folder = std::make_shared<std::string>();
+  auto flat_time = std::make_shared<double>(0.0);
+  flat->add_option("SCENE", *flat_source, "Built-in scene name, scene .json, .numeta mesh set or mesh file")->required();
+  flat->add_option("FOLDER", *flat_folder, "Where to write points.npy, triangles.npy, ... and flat.json")->required();
+  flat->add_option("--time", *flat_time, "Seconds since the start (places the suns)");
+  flat->callback([flat_source, flat_folder, flat_time] {
+    const scene::FlatScene f = scene::flatten(content::load_scene(*flat_source), *flat_time);
+    scene::write_flat_scene(f, *flat_folder);
+    fmt::print("wrote {} ({} points, {} triangles over all levels)\n", *flat_folder, f.points.size(), f.triangles.size());
+  });
 
   auto* out = cmd->add_subcommand("export", "Write a scene as a scene file (and mesh sets)");
   auto source = std::make_shared<std::string>();

@@ -12,4 +12,8 @@ namespace nusselt::io {
 std::string npy_bytes(const std::vector<float>& values, std::size_t rows, std::size_t columns);
 std::string npy_bytes(const std::vector<double>& values, std::size_t rows, std::size_t columns);
 
+// A one-dimensional array of `rows` records of a structured dtype, given as numpy's descr
+// text (e.g. "[('a', '<u4'), ('b', '<f4', (3,))]"), with `data` holding rows * record bytes.
+std::string npy_records(const void* data, std::size_t bytes, std::size_t rows, const std::string& descr);
+
 }  // namespace nusselt::io

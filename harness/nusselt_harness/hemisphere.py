@@ -41,11 +41,27 @@ class HemisphereKernel:
     def run(self, scene: Scene, radiance_in: np.ndarray, views: np.ndarray | None = None,
             background=(0.0, 0.0, 0.0), origin_offset: float = DEFAULT_ORIGIN_OFFSET,
             chunk: int = 4096, nudges: np.ndarray | None = None) -> ViewResult:
-        """Renders `views` (default: every point). `nudges` (points x 3, world space) moves each
-        view origin into the point's own triangles, as the engine's flattener does for edge
-        points; the harness's scenes default to none."""
-        points = scene.gpu_points()
+        """Renders `views` (default: every point) of a harness scene: one LOD level holding every
+        triangle, no children, so the walk draws them all. `nudges` (points x 3, world space)
+        moves each view origin into the point's own triangles, as the engine's flattener does
+        for edge points; the harness's scenes default to none."""
         triangles = scene.gpu_triangles()
+        roots = [(first, (min(0xFFFF, len(triangles) - first) << 16) | 0) for first in range(0, len(triangles), 0xFFFF)]
+        levels = np.zeros(1, dtype=GPU_LOD_LEVEL)
+        levels["triangle_count"] = len(triangles)
+        return self.run_tables(scene.gpu_points(), triangles, scene.gpu_materials(), radiance_in, views, background,
+                               origin_offset, chunk, nudges, np.zeros(len(triangles), dtype=GPU_CHILD_RANGE), levels,
+                               np.array(roots, dtype=np.uint32).reshape(-1, 2))
+
+    def run_flat(self, flat, radiance_in: np.ndarray, views=None, lod: bool = True,
+                 origin_offset: float = DEFAULT_ORIGIN_OFFSET, chunk: int = 4096) -> ViewResult:
+        """Renders views of an engine-flattened scene (flat_scene.FlatScene), with its LOD
+        levels, nudges and background, as `nusselt irradiance` does."""
+        return self.run_tables(flat.points, flat.triangles, flat.materials, radiance_in, views, flat.background,
+                               origin_offset, chunk, flat.nudges, flat.children, flat.levels, flat.lod_roots(lod))
+
+    def run_tables(self, points, triangles, materials, radiance_in, views, background, origin_offset, chunk,
+                   nudges, children, levels, roots) -> ViewResult:
         count = len(points)
         views = np.arange(count, dtype=np.uint32) if views is None else np.asarray(views, dtype=np.uint32)
         radiance4 = np.zeros((count, 4), dtype=np.float32)
@@ -53,24 +69,23 @@ class HemisphereKernel:
         nudge4 = np.zeros((count, 4), dtype=np.float32)
         if nudges is not None:
             nudge4[:, :3] = nudges
-        # One LOD level holding every triangle, no children: the walk draws them all.
-        roots = [(first, (min(0xFFFF, len(triangles) - first) << 16) | 0) for first in range(0, len(triangles), 0xFFFF)]
-        roots = np.array(roots or [(0, 0)], dtype=np.uint32)
-        levels = np.zeros(1, dtype=GPU_LOD_LEVEL)
-        levels["triangle_count"] = len(triangles)
+
+        def table(a):  # a zero-sized SSBO cannot be bound
+            return a if len(a) else np.zeros(1, a.dtype)
+
         buffers = [
             storage_buffer(self.ctx, points, binding=0),
-            storage_buffer(self.ctx, triangles if len(triangles) else np.zeros(1, triangles.dtype), binding=1),
-            storage_buffer(self.ctx, scene.gpu_materials(), binding=2),
+            storage_buffer(self.ctx, table(triangles), binding=1),
+            storage_buffer(self.ctx, table(materials), binding=2),
             storage_buffer(self.ctx, radiance4, binding=3),
             storage_buffer(self.ctx, views, binding=4),
             storage_buffer(self.ctx, nbytes=16 * count, binding=5),
             storage_buffer(self.ctx, nbytes=16 * count, binding=6),
             storage_buffer(self.ctx, nbytes=16 * max(1, len(views)), binding=7),
             storage_buffer(self.ctx, nudge4, binding=8),
-            storage_buffer(self.ctx, np.zeros(max(1, len(triangles)), dtype=GPU_CHILD_RANGE), binding=9),
-            storage_buffer(self.ctx, levels, binding=10),
-            storage_buffer(self.ctx, roots, binding=11),
+            storage_buffer(self.ctx, table(children), binding=9),
+            storage_buffer(self.ctx, table(levels), binding=10),
+            storage_buffer(self.ctx, table(np.ascontiguousarray(roots, dtype=np.uint32)), binding=11),
         ]
         self.shader["u_root_count"] = len(roots) if len(triangles) else 0
         self.shader["u_background"] = tuple(float(x) for x in np.broadcast_to(background, 3))

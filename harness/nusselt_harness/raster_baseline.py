@@ -37,9 +37,23 @@ class RasterBaseline:
 
     def run(self, scene: Scene, radiance: np.ndarray, views, far: float = 1e4,
             origin_offset: float = DEFAULT_ORIGIN_OFFSET) -> np.ndarray:
-        """Irradiance (len(views), 3) of the given points."""
-        tris = scene.triangle_indices
-        vertices = np.concatenate([scene.point_positions[tris].reshape(-1, 3),
+        """Irradiance (len(views), 3) of the given points of a harness scene."""
+        return self.run_arrays(scene.point_positions, scene.point_normals, scene.triangle_indices, radiance, views,
+                               far, origin_offset)
+
+    def run_flat(self, flat, radiance: np.ndarray, views, far: float = 1e5,
+                 origin_offset: float = DEFAULT_ORIGIN_OFFSET) -> np.ndarray:
+        """The same for an engine-flattened scene (flat_scene.FlatScene): its finest levels, as
+        the write-up's version had no LOD, without the transparent, cloud and atmosphere
+        triangles that the kernel does not draw yet either."""
+        tris = flat.finest_triangles()
+        tris = tris[flat.materials["kind"][tris["material"]] < 2]  # NU_MATERIAL_TRANSPARENT
+        indices = np.stack([tris["a"], tris["b"], tris["c"]], axis=1).astype(np.int64)
+        return self.run_arrays(flat.points["position"].astype(np.float64), flat.points["normal"].astype(np.float64),
+                               indices, radiance, views, far, origin_offset)
+
+    def run_arrays(self, positions, normals, tris, radiance, views, far, origin_offset) -> np.ndarray:
+        vertices = np.concatenate([positions[tris].reshape(-1, 3),
                                    np.asarray(radiance)[tris].reshape(-1, 3)], axis=1).astype("f4")
         vbo = self.ctx.buffer(vertices.tobytes())
         vao = self.ctx.vertex_array(self.program, [(vbo, "3f 3f", "a_position", "a_radiance")])
@@ -55,12 +69,12 @@ class RasterBaseline:
         self.ctx.disable(moderngl.CULL_FACE)
         self.program["u_far"] = far
         for n, point in enumerate(views):
-            normal = scene.point_normals[point] / np.linalg.norm(scene.point_normals[point])
+            normal = normals[point] / np.linalg.norm(normals[point])
             basis = view_basis(normal)
             fbo.viewport = ((n % per_row) * self.res, (n // per_row) * self.res, self.res, self.res)
             # GLSL mat3 is column-major: write the transpose so that the shader multiplies by basis.
             self.program["u_view_rotation"].write(basis.T.astype("f4").tobytes())
-            self.program["u_view_point"] = tuple(scene.point_positions[point])
+            self.program["u_view_point"] = tuple(positions[point])
             self.program["u_view_offset"] = (0.0, 0.0, origin_offset)
             vao.render(moderngl.TRIANGLES)
         pixels = np.frombuffer(fbo.read(viewport=(0, 0, *size), components=4, dtype="f4"),

@@ -81,3 +81,39 @@ def test_bad_arguments_fail_cleanly(nusselt_bin, tmp_path):
         done = subprocess.run([str(nusselt_bin), *args], capture_output=True, text=True, timeout=60)
         assert done.returncode != 0 and message in done.stderr + done.stdout, (args, done.stderr)
         assert not (tmp_path / "x.npy").exists() and not (tmp_path / "x.txt").exists()
+
+
+def test_engine_and_harness_are_bit_identical(run_nusselt, nusselt_bin, tmp_path, gl_session):
+    """The harness runs the very same kernel on the tables the engine flattened: the C++ path
+    (`nusselt irradiance`) and the Python path (`HemisphereKernel.run_flat`) agree bit for bit,
+    on a scene with LOD levels, view-origin nudges and several instances."""
+    from nusselt_harness.flat_scene import flatten_with_engine
+    scene = tmp_path / "hills.json"
+    scene.write_text('''{"format": "nusselt-scene", "version": 1,
+      "materials": [{"id": "ground", "albedo": [0.3, 0.3, 0.3]}, {"id": "lamp", "emission": [5, 4, 3], "albedo": [0, 0, 0]}],
+      "meshes": [{"name": "terrain", "generator": "heightfield", "params": {"size": 40, "amplitude": 3, "valley_depth": 2,
+                   "feature_size": 10, "base_cells": 3, "levels": 3, "material": "ground"}},
+                 {"name": "lamp", "generator": "box", "params": {"min": [-2, 8, -2], "max": [2, 9, 2], "material": "lamp"}}],
+      "nodes": [{"mesh": "terrain"}, {"mesh": "lamp"}]}''')
+    run_nusselt("irradiance", str(scene), "--res", "16", "--out", str(tmp_path / "e.npy"))
+    engine = np.load(tmp_path / "e.npy")
+    flat = flatten_with_engine(nusselt_bin, str(scene), tmp_path / "flat")
+    kernel = HemisphereKernel(gl_session, 16, "area")
+    harness = kernel.run_flat(flat, flat.emission())
+    kernel.release()
+    assert len(flat.levels) == 4  # three terrain levels and the lamp's one
+    np.testing.assert_array_equal(engine[:, 6:9], harness.irradiance)
+    np.testing.assert_array_equal(engine[:, 9:12], harness.radiance)
+
+
+def test_scene_benchmark_runs(nusselt_bin):
+    """The benchmark BENCHMARKS.md records on the engine's scenes keeps working (numbers not asserted)."""
+    import sys
+    from nusselt_harness.paths import REPO_ROOT
+    done = subprocess.run([sys.executable, "-m", "nusselt_harness.bench_scenes", "--scenes", "cornell", "--views", "8",
+                           "--repeats", "1", "--bin", str(nusselt_bin)], capture_output=True, text=True, timeout=300,
+                          cwd=REPO_ROOT / "harness")
+    assert done.returncode == 0, done.stderr
+    for res in (8, 16, 32, 64):
+        assert f"\n| {res} | " in done.stdout
+    assert "nan" not in done.stdout.lower()

@@ -1,0 +1,76 @@
+"""Views per second on the engine's own scenes at every view resolution: the source write-up's
+first version (the same views one at a time through the GL pipeline, raster_baseline.py) next
+to the compute kernel point-sampled and area-weighted (with LOD), in one run, as Markdown.
+
+    .venv/bin/python -m nusselt_harness.bench_scenes [--scenes cornell valley] [--views 256]
+
+Each scene is flattened by the engine (`nusselt scene flatten`); the same evenly spaced points
+are rendered by every method; a row's time covers upload, rendering and read-back, best of
+`--repeats`. Irradiance is compared too: the mean relative difference of each method from the
+area-weighted kernel over the rendered points that receive light.
+"""
+from __future__ import annotations
+
+import argparse
+import platform
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .flat_scene import flatten_with_engine
+from .gl import create_context
+from .hemisphere import HemisphereKernel
+from .paths import REPO_ROOT
+from .raster_baseline import RasterBaseline
+
+
+def timed(fn, repeats):
+    best, result = np.inf, None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        result = fn()
+        best = min(best, time.perf_counter() - start)
+    return best, result
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--scenes", nargs="+", default=["cornell", "valley"])
+    parser.add_argument("--views", type=int, default=256, help="points rendered per scene")
+    parser.add_argument("--repeats", type=int, default=2)
+    parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
+    args = parser.parse_args()
+    ctx = create_context()
+    print(f"Machine: {platform.machine()}, {ctx.info['GL_RENDERER']}, {ctx.info['GL_VERSION']}.")
+    for name in args.scenes:
+        with tempfile.TemporaryDirectory() as tmp:
+            flat = flatten_with_engine(args.bin, name, Path(tmp) / "flat")
+        views = np.linspace(0, len(flat.points) - 1, min(args.views, len(flat.points))).astype(np.uint32)
+        radiance = flat.emission()
+        print(f"\n`{name}`: {len(flat.points):,} points, {len(flat.finest_triangles()):,} finest-level triangles, "
+              f"{len(views)} views rendered.\n")
+        print("| R | raster views/s | point views/s | area views/s | raster vs area | point vs area |")
+        print("|---|---|---|---|---|---|")
+        for res in (8, 16, 32, 64):
+            raster = RasterBaseline(ctx, res)
+            point, area = HemisphereKernel(ctx, res, "point"), HemisphereKernel(ctx, res, "area")
+            raster.run_flat(flat, radiance, views[:4])  # warm up (compile)
+            t_raster, e_raster = timed(lambda: raster.run_flat(flat, radiance, views), args.repeats)
+            t_point, r_point = timed(lambda: point.run_flat(flat, radiance, views), args.repeats)
+            t_area, r_area = timed(lambda: area.run_flat(flat, radiance, views), args.repeats)
+            reference = r_area.irradiance[views, 0]
+            lit = reference > 1e-6 * max(reference.max(), 1e-30)
+
+            def rel(e):
+                return np.abs(e[lit] - reference[lit]).mean() / reference[lit].mean() * 100 if lit.any() else 0.0
+
+            print(f"| {res} | {len(views) / t_raster:,.0f} | {len(views) / t_point:,.0f} | {len(views) / t_area:,.0f} | "
+                  f"{rel(e_raster[:, 0]):.1f} % | {rel(r_point.irradiance[views, 0]):.1f} % |")
+            for k in (raster, point, area):
+                k.release()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,70 @@
+"""The engine's flattened scenes in numpy: what `nusselt scene flatten SCENE FOLDER` writes
+(engine/scene/flat_scene_files.h), so that the harness runs its kernels and baselines on the
+engine's own built-in scenes (cornell, valley, ...) exactly as the engine flattened them."""
+from __future__ import annotations
+
+import json
+import subprocess
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .layout import GPU_CHILD_RANGE, GPU_LOD_LEVEL, GPU_MATERIAL, GPU_POINT, GPU_TRIANGLE
+
+
+@dataclass
+class FlatScene:
+    points: np.ndarray      # GPU_POINT
+    triangles: np.ndarray   # GPU_TRIANGLE, every level of every instance
+    children: np.ndarray    # GPU_CHILD_RANGE, parallel to triangles
+    levels: np.ndarray      # GPU_LOD_LEVEL
+    materials: np.ndarray   # GPU_MATERIAL
+    nudges: np.ndarray      # (points, 3) float32, world space
+    background: tuple
+    instances: list         # dicts: name, first_point, point_count, first_level, level_count
+
+    def emission(self) -> np.ndarray:
+        return self.materials["emission"][self.points["material"]].astype(np.float64)
+
+    def lod_roots(self, lod: bool = True) -> np.ndarray:
+        """Where each view's LOD walk starts (gi::lod_roots): the coarsest (or, without LOD, the
+        finest) level of every instance, in ranges of at most 65535 triangles."""
+        roots = []
+        for inst in self.instances:
+            level = inst["first_level"] + (0 if lod else inst["level_count"] - 1)
+            first, count = int(self.levels[level]["first_triangle"]), int(self.levels[level]["triangle_count"])
+            for done in range(0, count, 0xFFFF):
+                roots.append((first + done, (min(0xFFFF, count - done) << 16) | level))
+        return np.array(roots, dtype=np.uint32).reshape(-1, 2)
+
+    def finest_triangles(self) -> np.ndarray:
+        parts = []
+        for inst in self.instances:
+            level = self.levels[inst["first_level"] + inst["level_count"] - 1]
+            parts.append(self.triangles[level["first_triangle"]:level["first_triangle"] + level["triangle_count"]])
+        return np.concatenate(parts) if parts else np.zeros(0, GPU_TRIANGLE)
+
+
+def _load(path: Path, dtype: np.dtype) -> np.ndarray:
+    array = np.load(path)
+    if array.dtype != dtype:
+        raise ValueError(f"{path}: dtype {array.dtype}, expected {dtype} (shaders/gpu_layout.h)")
+    return array
+
+
+def load_flat_scene(folder: Path | str) -> FlatScene:
+    folder = Path(folder)
+    meta = json.loads((folder / "flat.json").read_text())
+    nudges = np.load(folder / "nudges.npy")["xyzw"][:, :3]
+    return FlatScene(_load(folder / "points.npy", GPU_POINT), _load(folder / "triangles.npy", GPU_TRIANGLE),
+                     _load(folder / "children.npy", GPU_CHILD_RANGE), _load(folder / "levels.npy", GPU_LOD_LEVEL),
+                     _load(folder / "materials.npy", GPU_MATERIAL), nudges, tuple(meta["background"]),
+                     meta["instances"])
+
+
+def flatten_with_engine(nusselt: Path | str, scene: str, folder: Path | str, time: float = 0.0) -> FlatScene:
+    """Runs `nusselt scene flatten` and loads the result."""
+    subprocess.run([str(nusselt), "scene", "flatten", scene, str(folder), "--time", str(time)], check=True,
+                   capture_output=True, timeout=600)
+    return load_flat_scene(folder)
