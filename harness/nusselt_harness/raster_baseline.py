@@ -35,13 +35,13 @@ class RasterBaseline:
     def release(self):
         self.program.release()
 
-    def run(self, scene: Scene, radiance: np.ndarray, views, far: float = 1e4,
+    def run(self, scene: Scene, radiance: np.ndarray, views, far: float | None = None,
             origin_offset: float = DEFAULT_ORIGIN_OFFSET) -> np.ndarray:
         """Irradiance (len(views), 3) of the given points of a harness scene."""
         return self.run_arrays(scene.point_positions, scene.point_normals, scene.triangle_indices, radiance, views,
                                far, origin_offset)
 
-    def run_flat(self, flat, radiance: np.ndarray, views, far: float = 1e5,
+    def run_flat(self, flat, radiance: np.ndarray, views, far: float | None = None,
                  origin_offset: float = DEFAULT_ORIGIN_OFFSET) -> np.ndarray:
         """The same for an engine-flattened scene (flat_scene.FlatScene): its finest levels, as
         the write-up's version had no LOD, without the transparent, cloud and atmosphere
@@ -53,6 +53,11 @@ class RasterBaseline:
                                indices, radiance, views, far, origin_offset)
 
     def run_arrays(self, positions, normals, tris, radiance, views, far, origin_offset) -> np.ndarray:
+        """`far` defaults to the scene's bounding-box diagonal: the 24-bit depth buffer then
+        resolves the scene's own scale (a far plane 1000x too far would merge the Cornell box's
+        light with the ceiling 0.5 mm behind it)."""
+        if far is None:
+            far = 1.01 * float(np.linalg.norm(positions.max(axis=0) - positions.min(axis=0))) + 1e-6
         vertices = np.concatenate([positions[tris].reshape(-1, 3),
                                    np.asarray(radiance)[tris].reshape(-1, 3)], axis=1).astype("f4")
         vbo = self.ctx.buffer(vertices.tobytes())
