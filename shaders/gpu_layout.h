@@ -23,7 +23,9 @@ using glm::vec4;
 #define NU_SHARED_MEMORY_BYTES 32768u
 // Invocations per workgroup of the compute self-test (a power of two for its tree reduction).
 #define NU_SELFTEST_GROUP_SIZE 128u
-// Capacity of a view's shared-memory LOD refinement queue, in child ranges (DESIGN-NOTES section 3).
+// Capacity of a view's shared-memory LOD refinement queue, in child ranges (DESIGN-NOTES section 3):
+// two lists of half of it each (the walk's current and next level); at R = 64 the pixels leave
+// room for 192 per list only (shaders/gi/hemisphere_view.comp).
 #define NU_LOD_QUEUE_CAPACITY 2048u
 // Most LOD levels a mesh set may hold (level 0 is the coarsest).
 #define NU_MAX_LOD_LEVELS 8u
