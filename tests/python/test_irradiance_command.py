@@ -117,3 +117,28 @@ def test_scene_benchmark_runs(nusselt_bin):
     for res in (8, 16, 32, 64):
         assert f"\n| {res} | " in done.stdout
     assert "nan" not in done.stdout.lower()
+
+
+def test_lod_on_against_lod_off_in_the_harness(nusselt_bin, tmp_path, gl_session):
+    """The kernel's LOD walk on the engine's terrain, run from the harness: the cut visits far
+    fewer triangles than the finest levels hold, never overflows here, and the irradiance stays
+    within the levels' geometric error of LOD off (see tests/cpp/gi/lod_selection_test.cpp)."""
+    from nusselt_harness.flat_scene import flatten_with_engine
+    scene = tmp_path / "hills.json"
+    scene.write_text('''{"format": "nusselt-scene", "version": 1,
+      "materials": [{"id": "ground", "albedo": [0.3, 0.3, 0.3]}, {"id": "sky", "emission": [1, 1, 1], "albedo": [0, 0, 0]}],
+      "meshes": [{"name": "terrain", "generator": "heightfield", "params": {"size": 400, "amplitude": 30, "valley_depth": 20,
+                   "feature_size": 100, "base_cells": 8, "levels": 4, "material": "ground"}},
+                 {"name": "dome", "generator": "sphere", "params": {"radius": 1000, "segments": 32, "rings": 16,
+                   "inward": true, "material": "sky"}}],
+      "nodes": [{"mesh": "terrain"}, {"mesh": "dome"}]}''')
+    flat = flatten_with_engine(nusselt_bin, str(scene), tmp_path / "flat")
+    views = np.arange(0, flat.instances[0]["point_count"], 9)
+    kernel = HemisphereKernel(gl_session, 16, "area")
+    on = kernel.run_flat(flat, flat.emission(), views=views, lod=True)
+    off = kernel.run_flat(flat, flat.emission(), views=views, lod=False)
+    kernel.release()
+    assert on.stats["triangles_visited"].mean() < 0.5 * off.stats["triangles_visited"].mean()
+    assert (on.stats["queue_overflows"] == 0).all()
+    rel = np.abs(on.irradiance[views, 0] - off.irradiance[views, 0]) / off.irradiance[views, 0]
+    assert rel.mean() < 0.01 and np.percentile(rel, 99) < 0.03
