@@ -25,7 +25,8 @@ from .gl import create_context
 from .hemisphere import HemisphereKernel
 from .layout import VIEW_RESOLUTIONS
 from .raster_baseline import BaselineAsKernel
-from .reference import polygon_irradiance
+from .hemisphere import DEFAULT_ORIGIN_OFFSET
+from .reference import emulate_view, polygon_irradiance
 from .scene import Scene
 
 UP = np.array([0.0, 1.0, 0.0])
@@ -71,6 +72,42 @@ def random_quad_errors(kernel, rng, count):
         got = kernel.run(s, s.emission(), views=[point]).irradiance[point, 0]
         errors.append((got - exact) / exact)
     return np.array(errors)
+
+
+def occluded_scene(rng):
+    """A receiver, two emitting disks and a dozen random black blockers between them: every
+    view sees emitters partly hidden (the case the closed forms above leave out)."""
+    s, point = receiver_scene()
+    for _ in range(2):
+        centre = rng.uniform(-1.0, 1.0, 3) * [1, 0, 1] + [0, rng.uniform(1.2, 2.0), 0]
+        p, n, t = sc.disk(centre, -UP + rng.normal(scale=0.2, size=3), rng.uniform(0.4, 0.9), 32)
+        s.add_mesh(p, n, t, s.material(emission=rng.uniform(0.5, 2.0)))
+    for _ in range(12):
+        centre = rng.uniform(-0.8, 0.8, 3) * [1, 0, 1] + [0, rng.uniform(0.3, 1.0), 0]
+        p, n, t = sc.grid(centre, rng.normal(size=3), rng.uniform(0.1, 0.4), 1)
+        s.add_mesh(p, n, t, s.material(albedo=0.0))
+    return s, point
+
+
+def occluded_errors(kernel, rng_seed, count, references):
+    rng = np.random.default_rng(rng_seed)
+    errors = []
+    for k in range(count):
+        s, point = occluded_scene(rng)
+        got = kernel.run(s, s.emission(), views=[point]).irradiance[point, 0]
+        errors.append((got - references[k]) / references[k])
+    return np.array(errors)
+
+
+def occluded_references(rng_seed, count, res):
+    """Float64 ray casting through res x res disk pixels (emulate_view): converges to the exact
+    value; at res = 256 its own silhouette error is about 0.1 %."""
+    rng = np.random.default_rng(rng_seed)
+    out = []
+    for _ in range(count):
+        s, point = occluded_scene(rng)
+        out.append(emulate_view(s, s.emission(), point, res, DEFAULT_ORIGIN_OFFSET)[0][0])
+    return np.array(out)
 
 
 def moving_sun(kernel, steps, angular_radius):
@@ -124,6 +161,21 @@ def main():
             quad = random_quad_errors(kernel, np.random.default_rng(quad_seed), quads) * 100
             print(f"| {mode} | {res} | {disk.mean():.4f} | {disk.max():.4f} | {np.abs(quad).mean():.4f} | "
                   f"{np.abs(quad).max():.4f} | {quad.mean():+.4f} |")
+            kernel.release()
+
+    print("\n### Partial occlusion (relative error of E against a 256 x 256 float64 ray cast, in %)\n")
+    scenes = 4 if args.quick else 24
+    occluded_seed = int(rng.integers(2**32))
+    references = occluded_references(occluded_seed, scenes, 256)
+    print(f"{scenes} random scenes: a receiver under two emitting disks with 12 random black blockers in "
+          "between; the reference casts 51,468 float64 rays (its own error about 0.1 %).\n")
+    print("| method | R | mean abs | max abs | mean (bias) |")
+    print("|---|---|---|---|---|")
+    for mode in MODES:
+        for res in VIEW_RESOLUTIONS:
+            kernel = make_kernel(ctx, res, mode)
+            err = occluded_errors(kernel, occluded_seed, scenes, references) * 100
+            print(f"| {mode} | {res} | {np.abs(err).mean():.2f} | {np.abs(err).max():.2f} | {err.mean():+.2f} |")
             kernel.release()
 
     print("\n### Small moving emitter (the sun problem, DESIGN-NOTES section 4)\n")

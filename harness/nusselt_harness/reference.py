@@ -125,10 +125,10 @@ def emulate_view_area(scene: Scene, radiance: np.ndarray, point: int, res: int, 
                       background=(0.0, 0.0, 0.0)) -> np.ndarray:
     """Area-weighted E at `point` (NU_COVERAGE_AREA, see shaders/gi/hemisphere_view.comp): each
     triangle weighs its exact projected solid angle times won / covered pixel centres; a
-    triangle covering no centre is depth-tested at its centroid direction against the triangle
-    its nearest pixel shows: hidden if that one covers the direction and is in front, or stands
-    more than 1.5 times nearer (its plane, no nearer than its nearest vertex); neighbours
-    sharing a vertex never hide it."""
+    triangle covering no centre is depth-tested at its centroid direction against what the four
+    pixels around it show: hidden if one of them covers the direction and is in front, or if the
+    one it falls in stands more than 1.5 times nearer (its plane, no nearer than its nearest
+    vertex); neighbours sharing a vertex never hide it."""
     tris = scene.triangle_indices
     verts, d, hit, u, v, ids = _cast_view(scene, point, res, offset)
     n_disk = len(d)
@@ -140,11 +140,28 @@ def emulate_view_area(scene: Scene, radiance: np.ndarray, point: int, res: int, 
     index = np.full((res, res), -1)
     index[inside] = np.arange(n_disk)
 
-    def nearest_pixel(dir_):
-        i = int(np.clip(np.floor((dir_[0] + 1) * 0.5 * res), 0, res - 1))
-        j = int(np.clip(np.floor((dir_[1] + 1) * 0.5 * res), 0, res - 1))
+    def pixel_at(i, j):
+        j = int(np.clip(j, 0, res - 1))
         row = np.nonzero(inside[j])[0]
-        return index[j, int(np.clip(i, row[0], row[-1]))]
+        return index[j, int(np.clip(np.clip(i, 0, res - 1), row[0], row[-1]))]
+
+    def hides(shown, tri, dir_, plane_rule):
+        if shown < 0 or set(tris[shown]) & set(tris[tri]):
+            return False
+        sa, sb, sc_ = verts[shown]
+        volume = np.dot(sa, np.cross(sb, sc_))
+        if volume == 0 or plane[shown] == 0:
+            return False
+        own = plane[tri] / np.dot(normal[tri], dir_)
+        in_front = plane[shown] / np.dot(normal[shown], dir_)
+        if not in_front > 0:
+            return False
+        sign = np.sign(volume)
+        covers = all(sign * np.dot(np.cross(p, q), dir_) > 0 for p, q in ((sb, sc_), (sc_, sa), (sa, sb)))
+        if covers and in_front < own:
+            return True
+        occluder = max(in_front, np.linalg.norm(verts[shown], axis=1).min())
+        return plane_rule and own > 1.5 * occluder
 
     def interpolate(tri, dir_):
         a, b, c = verts[tri]
@@ -173,16 +190,14 @@ def emulate_view_area(scene: Scene, radiance: np.ndarray, point: int, res: int, 
         dir_[2] = max(dir_[2], 1e-6)
         if np.dot(normal[tri], dir_) >= 0:
             continue
-        shown = ids[nearest_pixel(dir_)]
-        if shown >= 0 and not set(tris[shown]) & set(tris[tri]):
-            own = plane[tri] / np.dot(normal[tri], dir_)
-            in_front = plane[shown] / np.dot(normal[shown], dir_)
-            occluder = max(in_front, np.linalg.norm(verts[shown], axis=1).min())
-            sa, sb, sc_ = verts[shown]
-            sign = np.sign(np.dot(sa, np.cross(sb, sc_)))
-            covers = all(sign * np.dot(np.cross(p, q), dir_) > 0 for p, q in ((sb, sc_), (sc_, sa), (sa, sb)))
-            if in_front > 0 and ((covers and in_front < own) or own > 1.5 * occluder):
-                continue
+        at = (dir_[:2] + 1) * 0.5 * res
+        i0, j0 = int(np.floor(at[0] - 0.5)), int(np.floor(at[1] - 0.5))
+        ni, nj = int(np.floor(at[0])), int(np.floor(at[1]))
+        if hides(ids[pixel_at(ni, nj)], tri, dir_, True):
+            continue
+        if any(hides(ids[pixel_at(i0 + (k & 1), j0 + (k >> 1))], tri, dir_, False)
+               for k in range(4) if (i0 + (k & 1), j0 + (k >> 1)) != (ni, nj)):
+            continue
         total += area * radiance[tris[tri]].mean(axis=0)
         taken += area
     if (ids >= 0).all() and taken > 0:

@@ -157,12 +157,32 @@ vec3 shade(uint k, vec3 d) {
   return interpolate_radiance(index, t, d);
 }
 
-// The disk pixel nearest to unit direction d (its column clamped into d's row of the disk).
-uint nearest_disk_pixel(vec3 d) {
-  int i = clamp(int(floor((d.x + 1.0) * 0.5 * float(NU_VIEW_RES))), 0, NU_VIEW_RES - 1);
-  uint j = uint(clamp(int(floor((d.y + 1.0) * 0.5 * float(NU_VIEW_RES))), 0, NU_VIEW_RES - 1));
-  uint first = disk_row_first[j];
-  return disk_index(clamp(uint(i), first, uint(NU_VIEW_RES) - 1u - first), j);
+// The disk pixel in column i, row j of the R x R square, the column clamped into the row's disk.
+uint disk_pixel_at(int i, int j) {
+  uint row = uint(clamp(j, 0, NU_VIEW_RES - 1));
+  uint first = disk_row_first[row];
+  return disk_index(clamp(uint(clamp(i, 0, NU_VIEW_RES - 1)), first, uint(NU_VIEW_RES) - 1u - first), row);
+}
+
+// Whether the triangle `shown` (what some pixel shows) hides sub-pixel triangle `tri` (set up
+// as t) along its centroid direction d: exactly, if `shown` covers d and is in front there;
+// with `plane_rule`, also if by its plane, taken no nearer than its nearest vertex, it stands
+// more than 1.5 times nearer. A neighbour sharing a vertex never hides it.
+bool hides(uint shown, GpuTriangle tri, SphericalTriangle t, vec3 d, bool plane_rule) {
+  if (shown == NU_NO_TRIANGLE) return false;
+  GpuTriangle other = triangles[shown];
+  uvec3 corners = uvec3(other.a, other.b, other.c);
+  if (any(equal(corners, uvec3(tri.a))) || any(equal(corners, uvec3(tri.b))) || any(equal(corners, uvec3(tri.c))))
+    return false;
+  vec3 oa = view_corner(other.a), ob = view_corner(other.b), oc = view_corner(other.c);
+  SphericalTriangle s;
+  if (!spherical_triangle_setup(oa, ob, oc, s)) return false;
+  float own = spherical_triangle_depth(t, d);
+  float in_front = spherical_triangle_depth(s, d);
+  if (!(in_front > 0.0)) return false;
+  if (spherical_triangle_covers(s, d) && in_front < own) return true;
+  float occluder = max(in_front, min(min(length(oa), length(ob)), length(oc)));
+  return plane_rule && own > 1.5 * occluder;
 }
 
 // Area-weighted shading of triangle `index` (see the header): adds its radiance contribution to
@@ -196,32 +216,23 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
     weight += area * (float(won) / float(covered));
     return;
   }
-  // Smaller than a pixel: depth-tested along its centroid direction d against the triangle that
-  // d's nearest pixel shows. That triangle hides it if it covers d and is in front there (exact
-  // along d), or if, by its plane taken no nearer than its nearest vertex, it stands more than
-  // 1.5 times nearer. The second rule catches occluders that do not cover d exactly (their
-  // tessellation is as fine as the pixel) without letting a curved surface hide its own far
-  // side: on a sphere of radius r at distance D the depths differ by at most a factor
-  // D / (D - r), and a tangent plane there passes in front of the surface. A neighbour sharing
-  // a vertex never hides it. Back faces of a sub-pixel triangle are left out: on a closed
-  // object its front faces stand in front of them.
+  // Smaller than a pixel: depth-tested along its centroid direction d against what the four
+  // pixels around d show (`hides`): any of them that covers d and is in front hides it, and the
+  // nearest of them also by the plane rule. The plane rule catches occluders that do not cover d
+  // exactly (their tessellation is as fine as the pixel) without letting a curved surface hide
+  // its own far side: on a sphere of radius r at distance D the depths differ by at most a factor
+  // D / (D - r), and a tangent plane there passes in front of the surface. Back faces of a
+  // sub-pixel triangle are left out: on a closed object its front faces stand in front of them.
   vec3 d = normalize(normalize(a) + normalize(b) + normalize(c));
   d.z = max(d.z, 1e-6);
   if (dot(t.normal, d) >= 0.0) return;
-  uint shown = pixel_triangle[nearest_disk_pixel(d)];
-  if (shown != NU_NO_TRIANGLE) {
-    GpuTriangle other = triangles[shown];
-    bool neighbour = any(equal(uvec3(other.a, other.b, other.c), uvec3(tri.a))) ||
-                     any(equal(uvec3(other.a, other.b, other.c), uvec3(tri.b))) ||
-                     any(equal(uvec3(other.a, other.b, other.c), uvec3(tri.c)));
-    vec3 oa = view_corner(other.a), ob = view_corner(other.b), oc = view_corner(other.c);
-    SphericalTriangle s;
-    if (!neighbour && spherical_triangle_setup(oa, ob, oc, s)) {
-      float own = spherical_triangle_depth(t, d);
-      float in_front = spherical_triangle_depth(s, d);
-      float occluder = max(in_front, min(min(length(oa), length(ob)), length(oc)));
-      if (in_front > 0.0 && ((spherical_triangle_covers(s, d) && in_front < own) || own > 1.5 * occluder)) return;
-    }
+  vec2 at = (d.xy + 1.0) * (0.5 * float(NU_VIEW_RES));  // in pixels; centres at k + 0.5
+  int i0 = int(floor(at.x - 0.5)), j0 = int(floor(at.y - 0.5));
+  int ni = int(floor(at.x)), nj = int(floor(at.y));  // the pixel d falls in
+  if (hides(pixel_triangle[disk_pixel_at(ni, nj)], tri, t, d, true)) return;
+  for (int k = 0; k < 4; ++k) {
+    int i = i0 + (k & 1), j = j0 + (k >> 1);
+    if ((i != ni || j != nj) && hides(pixel_triangle[disk_pixel_at(i, j)], tri, t, d, false)) return;
   }
   // Its radiance: the mean of its vertices' (it is smaller than a pixel).
   sum += area * (radiance_in[tri.a].rgb + radiance_in[tri.b].rgb + radiance_in[tri.c].rgb) / 3.0;
