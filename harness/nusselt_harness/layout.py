@@ -1,19 +1,45 @@
-"""numpy mirrors of the std430 structs in shaders/gpu_layout.h (sizes checked on import; the
-driver's offsets are checked by `nusselt selftest` and the C++ tests)."""
+"""The std430 structs and constants of shaders/gpu_layout.h, read from the header itself (no
+hand-copied mirror to drift): every `struct Gpu...` becomes a numpy dtype (GpuPoint ->
+GPU_POINT), every `#define NU_... <integer>u` an entry of CONSTANTS, and each dtype's size is
+checked against the header's own static_assert. The driver's offsets are checked by
+`nusselt selftest` and the C++ tests."""
+import re
+
 import numpy as np
 
-GPU_POINT = np.dtype([("position", "<f4", 3), ("material", "<u4"), ("normal", "<f4", 3), ("flags", "<u4")])
-GPU_MATERIAL = np.dtype([("albedo", "<f4", 3), ("kind", "<u4"), ("emission", "<f4", 3), ("param", "<f4")])
-GPU_TRIANGLE = np.dtype([("a", "<u4"), ("b", "<u4"), ("c", "<u4"), ("material", "<u4")])
-GPU_VIEW_STATS = np.dtype([("triangles_visited", "<u4"), ("triangles_rasterized", "<u4"),
-                           ("queue_overflows", "<u4"), ("reserved", "<u4")])
+from .paths import SHADER_ROOT
 
-assert GPU_POINT.itemsize == 32 and GPU_MATERIAL.itemsize == 32
-GPU_LOD_LEVEL = np.dtype([("first_triangle", "<u4"), ("triangle_count", "<u4"), ("distance_threshold", "<f4"),
-                          ("geometric_error", "<f4")])
-GPU_CHILD_RANGE = np.dtype([("first", "<u4"), ("count", "<u4")])
-assert GPU_LOD_LEVEL.itemsize == 16 and GPU_CHILD_RANGE.itemsize == 8
-assert GPU_TRIANGLE.itemsize == 16 and GPU_VIEW_STATS.itemsize == 16
+_MEMBER_TYPES = {"vec3": ("<f4", 3), "vec4": ("<f4", 4), "uvec4": ("<u4", 4), "float": ("<f4", None),
+                 "uint": ("<u4", None)}
+
+
+def _snake(name: str) -> str:
+    return re.sub(r"(?<!^)(?=[A-Z])", "_", name).upper()
+
+
+def _parse(header: str):
+    text = re.sub(r"//[^\n]*", "", header)
+    structs = {}
+    for name, body in re.findall(r"struct (Gpu\w+) \{(.*?)\};", text, re.S):
+        fields = []
+        for declaration in filter(None, (d.strip() for d in body.split(";"))):
+            kind, names = declaration.split(None, 1)
+            code, count = _MEMBER_TYPES[kind]
+            for member in (n.strip() for n in names.split(",")):
+                fields.append((member, code, count) if count else (member, code))
+        structs[name] = np.dtype(fields)
+    sizes = dict((n, int(v)) for n, v in re.findall(r"static_assert\(sizeof\((Gpu\w+)\) == (\d+)", text))
+    constants = dict((n, int(v)) for n, v in re.findall(r"#define (NU_\w+) (\d+)u\b", text))
+    return structs, sizes, constants
+
+
+_STRUCTS, _SIZES, CONSTANTS = _parse((SHADER_ROOT / "gpu_layout.h").read_text())
+for _name, _dtype in _STRUCTS.items():
+    assert _SIZES.get(_name) == _dtype.itemsize, f"{_name}: {_dtype.itemsize} bytes here, the header says {_SIZES.get(_name)}"
+STRUCTS = {_snake(name): dtype for name, dtype in _STRUCTS.items()}  # every struct, GpuPoint -> GPU_POINT
+
+GPU_POINT, GPU_MATERIAL, GPU_TRIANGLE = _STRUCTS["GpuPoint"], _STRUCTS["GpuMaterial"], _STRUCTS["GpuTriangle"]
+GPU_LOD_LEVEL, GPU_CHILD_RANGE, GPU_VIEW_STATS = _STRUCTS["GpuLodLevel"], _STRUCTS["GpuChildRange"], _STRUCTS["GpuViewStats"]
 
 VIEW_RESOLUTIONS = (8, 16, 32, 64)
 

@@ -10,7 +10,7 @@ import numpy as np
 from .paths import SHADER_ROOT
 from .shader_source import ShaderError, expand_shader
 from .hemisphere import DEFAULT_ORIGIN_OFFSET
-from .layout import disk_pixel_count
+from .layout import CONSTANTS, disk_pixel_count
 from .reference import view_basis
 from .scene import Scene
 
@@ -47,7 +47,7 @@ class RasterBaseline:
         the write-up's version had no LOD, without the transparent, cloud and atmosphere
         triangles that the kernel does not draw yet either."""
         tris = flat.finest_triangles()
-        tris = tris[flat.materials["kind"][tris["material"]] < 2]  # NU_MATERIAL_TRANSPARENT
+        tris = tris[flat.materials["kind"][tris["material"]] < CONSTANTS["NU_MATERIAL_TRANSPARENT"]]
         indices = np.stack([tris["a"], tris["b"], tris["c"]], axis=1).astype(np.int64)
         return self.run_arrays(flat.points["position"].astype(np.float64), flat.points["normal"].astype(np.float64),
                                indices, radiance, views, far, origin_offset)

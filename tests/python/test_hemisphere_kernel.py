@@ -357,3 +357,13 @@ def test_raster_baseline_renders_the_disk(gl_session):
     value = baseline.run(s, s.emission(), [point])[0, 0]
     baseline.release()
     assert abs(value - disk_exact(1.0, 1.0)) <= silhouette_bound(64, np.sqrt(0.5))
+
+
+def test_layout_is_read_from_the_shared_header():
+    """nusselt_harness.layout parses shaders/gpu_layout.h: its structs (sizes checked against
+    the header's static_asserts on import) and constants agree with the disk-pixel rule."""
+    from nusselt_harness.layout import CONSTANTS, STRUCTS
+    assert {"GPU_POINT", "GPU_MATERIAL", "GPU_TRIANGLE", "GPU_LOD_LEVEL", "GPU_CHILD_RANGE", "GPU_VIEW_STATS"} <= set(STRUCTS)
+    for res in VIEW_RESOLUTIONS:
+        assert disk_pixel_count(res) == CONSTANTS[f"NU_DISK_PIXELS_{res}"]
+    assert STRUCTS["GPU_POINT"].names == ("position", "material", "normal", "flags")

@@ -5,8 +5,9 @@ import numpy as np
 import pytest
 
 from nusselt_harness import compile_compute, read_array, storage_buffer
+from nusselt_harness.layout import CONSTANTS
 
-GROUP = 128  # NU_SELFTEST_GROUP_SIZE in shaders/gpu_layout.h
+GROUP = CONSTANTS["NU_SELFTEST_GROUP_SIZE"]
 
 
 def emulate(values: np.ndarray, scale: int) -> np.ndarray:
