@@ -86,14 +86,18 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
     if (options.mode == BounceMode::Jacobi) {
       kernel.run(buffers, 0, view_count, options.chunk, scene.background, options.origin_offset);
     } else {
-      // In place: each chunk's new radiance is copied into the input before the next chunk
-      // (the whole table: the chunk's points need not be contiguous).
+      // In place: each chunk's new radiance is copied into the input before the next chunk:
+      // just the chunk's rows when the views are all points in order, else the whole table
+      // (a chunk of a subset need not be contiguous).
+      const bool every_point = options.views.empty();
       for (std::uint32_t first = 0; first < view_count; first += options.chunk) {
         const std::uint32_t count = std::min(options.chunk, view_count - first);
         kernel.run(buffers, first, count, count, scene.background, options.origin_offset);
         glBindBuffer(GL_COPY_READ_BUFFER, radiance[out].id());
         glBindBuffer(GL_COPY_WRITE_BUFFER, radiance[in].id());
-        glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, 0, 0, GLsizeiptr(point_count) * 16);
+        const GLintptr offset = every_point ? GLintptr(first) * 16 : 0;
+        glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, offset, offset,
+                            GLsizeiptr(every_point ? count : point_count) * 16);
       }
       glBindBuffer(GL_COPY_READ_BUFFER, 0);
       glBindBuffer(GL_COPY_WRITE_BUFFER, 0);

@@ -53,12 +53,12 @@ class Flattener {
     add_view_nudges(mesh.finest(), inst.first_point, inst.point_count);
     inst.first_level = static_cast<std::uint32_t>(out_.levels.size());
     inst.level_count = static_cast<std::uint32_t>(mesh.levels.size());
+    // World-space distances: the levels' metres scaled by the transform's largest axis scale.
+    const float scale = max_scale(world);
     std::uint32_t level_first = static_cast<std::uint32_t>(out_.triangles.size());
     for (std::size_t l = 0; l < mesh.levels.size(); ++l) {
       const LodLevel& level = mesh.levels[l];
       const std::uint32_t next_first = level_first + static_cast<std::uint32_t>(level.triangles.size());
-      // World-space distances: scale the level's metres by the transform's largest axis scale.
-      const float scale = max_scale(world);
       out_.levels.push_back(gpu::GpuLodLevel{level_first, static_cast<std::uint32_t>(level.triangles.size()),
                                              level.distance_threshold * scale, level.geometric_error * scale});
       for (std::size_t t = 0; t < level.triangles.size(); ++t) {

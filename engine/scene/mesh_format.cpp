@@ -4,7 +4,6 @@
 #include <zlib.h>
 
 #include <cmath>
-#include <limits>
 
 #include <fmt/format.h>
 
@@ -283,8 +282,10 @@ std::vector<LodLevel> decode_mesh_lod(std::string_view bytes, std::uint32_t poin
   return levels;
 }
 
-Mesh decode_mesh_set(const MeshSetBytes& bytes, const std::string& label) {
-  const MeshMeta meta = decode_mesh_meta(bytes.meta, label);
+namespace {
+
+// The points and LOD files of a set whose metadata is decoded already, cross-checked with it.
+Mesh decode_data(const MeshMeta& meta, const MeshSetBytes& bytes, const std::string& label) {
   const std::string points_label = label + " -> " + meta.points_file;
   const std::string lod_label = label + " -> " + meta.lod_file;
   if (bytes.points.size() != meta.points_bytes)
@@ -327,6 +328,12 @@ Mesh decode_mesh_set(const MeshSetBytes& bytes, const std::string& label) {
   return mesh;
 }
 
+}  // namespace
+
+Mesh decode_mesh_set(const MeshSetBytes& bytes, const std::string& label) {
+  return decode_data(decode_mesh_meta(bytes.meta, label), bytes, label);
+}
+
 // ---- Files ----------------------------------------------------------------------------------
 void write_mesh_set(const Mesh& mesh, const std::filesystem::path& meta_path) {
   if (meta_path.extension() != kMetaExtension)
@@ -343,9 +350,10 @@ void write_mesh_set(const Mesh& mesh, const std::filesystem::path& meta_path) {
 Mesh read_mesh_set(const std::filesystem::path& meta_path) {
   const std::string label = meta_path.string();
   MeshSetBytes bytes;
+  MeshMeta meta;
   try {
     bytes.meta = io::read_file(meta_path, kMaxMetaBytes);
-    const MeshMeta meta = decode_mesh_meta(bytes.meta, label);
+    meta = decode_mesh_meta(bytes.meta, label);
     const std::filesystem::path folder = meta_path.parent_path();
     // The metadata's sizes bound what is read: a larger file is refused before it is loaded.
     bytes.points = io::read_file(folder / meta.points_file, std::min<std::uint64_t>(meta.points_bytes, kMaxDataBytes));
@@ -353,7 +361,7 @@ Mesh read_mesh_set(const std::filesystem::path& meta_path) {
   } catch (const io::IoError& e) {
     throw SceneError(e.what());
   }
-  return decode_mesh_set(bytes, label);
+  return decode_data(meta, bytes, label);
 }
 
 }  // namespace nusselt::scene

@@ -46,8 +46,6 @@ class ParamSet {
   // takes the parameters ("generator 'quad'").
   void reject_unused(std::string_view owner) const;
 
-  bool operator==(const ParamSet& other) const { return values_ == other.values_; }
-
  private:
   const ParamValue* find(std::string_view key) const;
 

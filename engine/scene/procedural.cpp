@@ -417,6 +417,4 @@ Mesh generate(std::string_view name, const ParamSet& params, std::size_t max_tri
   throw SceneError(fmt::format("unknown generator '{}' (known: {})", name, known));
 }
 
-double terrain_height(const ParamSet& terrain_params, double x, double z) { return Terrain(terrain_params).height(x, z); }
-
 }  // namespace nusselt::scene

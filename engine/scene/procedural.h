@@ -33,8 +33,4 @@ inline constexpr std::size_t kDefaultMaxGeneratedTriangles = std::size_t(1) << 2
 Mesh generate(std::string_view name, const ParamSet& params,
               std::size_t max_triangles = kDefaultMaxGeneratedTriangles);
 
-// The terrain height (metres) of the `heightfield` generator at (x, z), for the same
-// parameters; `foliage` uses it to stand cards on the ground.
-double terrain_height(const ParamSet& terrain_params, double x, double z);
-
 }  // namespace nusselt::scene

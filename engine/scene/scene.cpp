@@ -13,11 +13,6 @@
 
 namespace nusselt::scene {
 
-bool Camera::operator==(const Camera& o) const {
-  return name == o.name && position == o.position && target == o.target && up == o.up &&
-         vertical_fov_deg == o.vertical_fov_deg;
-}
-
 const Material* Scene::find_material(const std::string& id) const {
   for (const Material& m : materials)
     if (m.id == id) return &m;

@@ -27,11 +27,9 @@ namespace nusselt::scene {
 struct GeneratorCall {
   std::string generator;
   ParamSet params;
-  bool operator==(const GeneratorCall& o) const { return generator == o.generator && params == o.params; }
 };
 struct MeshFile {
   std::string path;  // the mesh set's metadata file, relative to the scene file's folder or absolute
-  bool operator==(const MeshFile& o) const { return path == o.path; }
 };
 
 struct SceneMesh {
@@ -53,7 +51,6 @@ struct Camera {
   glm::vec3 target{0.0f, 1.7f, -1.0f};
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float vertical_fov_deg = 60.0f;
-  bool operator==(const Camera& o) const;
 };
 
 struct Scene {

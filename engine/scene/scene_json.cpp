@@ -75,6 +75,14 @@ class ObjectReader {
   double number(const std::string& key, double fallback, double min, double max) {
     return has(key) ? number(key, min, max) : fallback;
   }
+  // A whole number in [min, max].
+  int integer(const std::string& key, int fallback, int min, int max) {
+    if (!has(key)) return fallback;
+    Located f = field(key);
+    const double d = as_number(f, min, max);
+    if (std::floor(d) != d) f.fail(fmt::format("expected a whole number, got {}", d));
+    return static_cast<int>(d);
+  }
   glm::vec3 vec3(const std::string& key, const glm::vec3& fallback) { return has(key) ? as_vec3(field(key)) : fallback; }
   glm::vec3 direction(const std::string& key, const glm::vec3& fallback) {
     if (!has(key)) return fallback;
@@ -265,9 +273,7 @@ Sun read_sun(const Located& where) {
   s.angular_diameter_deg = r.number("angular_diameter_deg", s.angular_diameter_deg, 1e-6, 89.0);
   s.distance = r.number("distance", s.distance, 1e-3, 1e9);
   s.radiance = r.vec3("radiance", s.radiance);
-  s.segments = int(r.number("segments", s.segments, 4, 1024));
-  if (r.has("segments") && std::floor(r.field("segments").value.get<double>()) != s.segments)
-    r.field("segments").fail("expected a whole number");
+  s.segments = r.integer("segments", s.segments, 4, 1024);
   r.finish();
   if (std::string why = validate(s); !why.empty()) where.fail(why);
   return s;

@@ -41,12 +41,6 @@ Mesh Sun::mesh(double t) const {
   return m;
 }
 
-bool Sun::operator==(const Sun& o) const {
-  return name == o.name && centre == o.centre && direction == o.direction && axis == o.axis && period_s == o.period_s &&
-         phase_deg == o.phase_deg && angular_diameter_deg == o.angular_diameter_deg && distance == o.distance &&
-         radiance == o.radiance && segments == o.segments;
-}
-
 std::string validate(const Sun& s) {
   if (s.name.empty()) return "a sun needs a name";
   if (!finite(s.centre)) return "centre must be finite";

@@ -29,7 +29,6 @@ struct Sun {
   std::string material_id() const;
   // The sun's sphere at time t, with its one emissive material.
   Mesh mesh(double t) const;
-  bool operator==(const Sun& other) const;
 };
 
 // Empty if the sun's parameters are admissible, else what is wrong.

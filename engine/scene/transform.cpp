@@ -10,10 +10,6 @@ glm::mat4 Transform::matrix() const {
   return glm::translate(glm::mat4(1.0f), translation) * glm::mat4_cast(rotation) * glm::scale(glm::mat4(1.0f), scale);
 }
 
-bool Transform::operator==(const Transform& o) const {
-  return translation == o.translation && rotation == o.rotation && scale == o.scale;
-}
-
 glm::mat3 normal_matrix(const glm::mat4& model) { return glm::inverseTranspose(glm::mat3(model)); }
 
 }  // namespace nusselt::scene

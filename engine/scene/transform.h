@@ -14,7 +14,6 @@ struct Transform {
   glm::vec3 scale{1.0f};
 
   glm::mat4 matrix() const;
-  bool operator==(const Transform& other) const;
 };
 
 // The matrix that maps object-space normals to world space for `model` (inverse transpose).

@@ -89,25 +89,15 @@ def occluded_scene(rng):
     return s, point
 
 
-def occluded_errors(kernel, rng_seed, count, references):
-    rng = np.random.default_rng(rng_seed)
-    errors = []
-    for k in range(count):
-        s, point = occluded_scene(rng)
-        got = kernel.run(s, s.emission(), views=[point]).irradiance[point, 0]
-        errors.append((got - references[k]) / references[k])
-    return np.array(errors)
+def occluded_errors(kernel, scenes, references):
+    got = np.array([kernel.run(s, s.emission(), views=[point]).irradiance[point, 0] for s, point in scenes])
+    return (got - references) / references
 
 
-def occluded_references(rng_seed, count, res):
+def occluded_references(scenes, res):
     """Float64 ray casting through res x res disk pixels (emulate_view): converges to the exact
     value; at res = 256 its own silhouette error is about 0.1 %."""
-    rng = np.random.default_rng(rng_seed)
-    out = []
-    for _ in range(count):
-        s, point = occluded_scene(rng)
-        out.append(emulate_view(s, s.emission(), point, res, DEFAULT_ORIGIN_OFFSET)[0][0])
-    return np.array(out)
+    return np.array([emulate_view(s, s.emission(), point, res, DEFAULT_ORIGIN_OFFSET)[0][0] for s, point in scenes])
 
 
 def moving_sun(kernel, steps, angular_radius):
@@ -164,17 +154,18 @@ def main():
             kernel.release()
 
     print("\n### Partial occlusion (relative error of E against a 256 x 256 float64 ray cast, in %)\n")
-    scenes = 4 if args.quick else 24
-    occluded_seed = int(rng.integers(2**32))
-    references = occluded_references(occluded_seed, scenes, 256)
-    print(f"{scenes} random scenes: a receiver under two emitting disks with 12 random black blockers in "
+    occluded_count = 4 if args.quick else 24
+    occluded_rng = np.random.default_rng(rng.integers(2**32))
+    occluded = [occluded_scene(occluded_rng) for _ in range(occluded_count)]
+    references = occluded_references(occluded, 256)
+    print(f"{occluded_count} random scenes: a receiver under two emitting disks with 12 random black blockers in "
           "between; the reference casts 51,468 float64 rays (its own error about 0.1 %).\n")
     print("| method | R | mean abs | max abs | mean (bias) |")
     print("|---|---|---|---|---|")
     for mode in MODES:
         for res in VIEW_RESOLUTIONS:
             kernel = make_kernel(ctx, res, mode)
-            err = occluded_errors(kernel, occluded_seed, scenes, references) * 100
+            err = occluded_errors(kernel, occluded, references) * 100
             print(f"| {mode} | {res} | {np.abs(err).mean():.2f} | {np.abs(err).max():.2f} | {err.mean():+.2f} |")
             kernel.release()
 

@@ -4,6 +4,8 @@ is one draw call into its own R x R tile of an atlas; E = pi * mean over the til
 """
 from __future__ import annotations
 
+from types import SimpleNamespace
+
 import moderngl
 import numpy as np
 
@@ -105,13 +107,7 @@ class BaselineAsKernel:
         views = np.arange(len(scene.point_positions)) if views is None else np.asarray(views)
         irradiance = np.zeros((len(scene.point_positions), 3))
         irradiance[views] = self.baseline.run(scene, radiance, views)
-
-        class Result:
-            pass
-
-        result = Result()
-        result.irradiance = irradiance
-        return result
+        return SimpleNamespace(irradiance=irradiance)
 
     def release(self):
         self.baseline.release()

@@ -117,9 +117,17 @@ uvec2 pixel_range(float lo, float hi) {
   return uvec2(clamp(first, 0, NU_VIEW_RES - 1), clamp(last, -1, NU_VIEW_RES - 1));
 }
 
+vec3 interpolate_radiance(uint index, SphericalTriangle t, vec3 d) {
+  GpuTriangle tri = triangles[index];
+  vec3 w = spherical_triangle_barycentrics(t, d);
+  return w.x * radiance_in[tri.a].rgb + w.y * radiance_in[tri.b].rgb + w.z * radiance_in[tri.c].rgb;
+}
+
 // Visits every disk pixel inside `bounds` that the triangle covers. Pass 0 lowers the depth,
-// pass 1 claims the pixel for the smallest triangle index at the final depth.
-void rasterize(uint index, SphericalTriangle t, vec4 bounds, int pass) {
+// pass 1 claims the pixel for the smallest triangle index at the final depth, pass 2 (area
+// shading) counts the covered and the won pixels and sums the radiance seen in the won ones.
+void rasterize(uint index, SphericalTriangle t, vec4 bounds, int pass, inout uint covered, inout uint won,
+               inout vec3 seen) {
   uvec2 cols = pixel_range(bounds.x, bounds.z);
   uvec2 rows = pixel_range(bounds.y, bounds.w);
   if (int(cols.y) < int(cols.x) || int(rows.y) < int(rows.x)) return;
@@ -129,20 +137,21 @@ void rasterize(uint index, SphericalTriangle t, vec4 bounds, int pass) {
     for (uint i = first; i <= last; ++i) {
       vec3 d = disk_direction(i, j);
       if (!spherical_triangle_covers(t, d)) continue;
-      uint depth = floatBitsToUint(spherical_triangle_depth(t, d));
       uint k = disk_index(i, j);
+      if (pass == 2) {
+        ++covered;
+        if (pixel_triangle[k] != index) continue;
+        ++won;
+        if (dot(t.normal, d) < 0.0) seen += interpolate_radiance(index, t, d);  // back faces are black
+        continue;
+      }
+      uint depth = floatBitsToUint(spherical_triangle_depth(t, d));
       if (pass == 0)
         atomicMin(pixel_depth[k], depth);
       else if (depth == pixel_depth[k])
         atomicMin(pixel_triangle[k], index);
     }
   }
-}
-
-vec3 interpolate_radiance(uint index, SphericalTriangle t, vec3 d) {
-  GpuTriangle tri = triangles[index];
-  vec3 w = spherical_triangle_barycentrics(t, d);
-  return w.x * radiance_in[tri.a].rgb + w.y * radiance_in[tri.b].rgb + w.z * radiance_in[tri.c].rgb;
 }
 
 // Radiance the pixel sees: the triangle's vertex radiance interpolated at the hit (front side),
@@ -194,23 +203,9 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
   if (!spherical_triangle_setup(a, b, c, t)) return;
   float area = projected_solid_angle(a, b, c) * (float(NU_DISK_PIXELS) / 3.14159265358979);
   if (!(area > 0.0)) return;
-  vec4 bounds = spherical_triangle_bounds(a, b, c, t);
-  uvec2 cols = pixel_range(bounds.x, bounds.z);
-  uvec2 rows = pixel_range(bounds.y, bounds.w);
   uint covered = 0u, won = 0u;
   vec3 seen = vec3(0.0);
-  for (uint j = rows.x; int(j) <= int(rows.y); ++j) {
-    uint first = max(cols.x, disk_row_first[j]);
-    uint last = min(cols.y, uint(NU_VIEW_RES) - 1u - disk_row_first[j]);
-    for (uint i = first; int(i) <= int(last); ++i) {
-      vec3 d = disk_direction(i, j);
-      if (!spherical_triangle_covers(t, d)) continue;
-      ++covered;
-      if (pixel_triangle[disk_index(i, j)] != index) continue;
-      ++won;
-      if (dot(t.normal, d) < 0.0) seen += interpolate_radiance(index, t, d);  // back faces are black
-    }
-  }
+  rasterize(index, t, spherical_triangle_bounds(a, b, c, t), 2, covered, won, seen);
   if (covered > 0u) {
     sum += seen * (area / float(covered));
     weight += area * (float(won) / float(covered));
@@ -253,7 +248,9 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
   vec4 bounds;
   if (!load_triangle(index, true, t, bounds)) return;
   if (pass == 0) atomicAdd(rasterized, 1u);
-  rasterize(index, t, bounds, pass);
+  uint unused_covered = 0u, unused_won = 0u;
+  vec3 unused_seen = vec3(0.0);
+  rasterize(index, t, bounds, pass, unused_covered, unused_won, unused_seen);
 }
 
 bool refine(uint index, uint level) {

@@ -142,3 +142,22 @@ def test_lod_on_against_lod_off_in_the_harness(nusselt_bin, tmp_path, gl_session
     assert (on.stats["queue_overflows"] == 0).all()
     rel = np.abs(on.irradiance[views, 0] - off.irradiance[views, 0]) / off.irradiance[views, 0]
     assert rel.mean() < 0.01 and np.percentile(rel, 99) < 0.03
+
+
+def test_stride_renders_every_kth_point_only(run_nusselt, tmp_path):
+    printed = run_nusselt("irradiance", "furnace", "--stride", "7", "--out", str(tmp_path / "s.npy")).decode()
+    table = np.load(tmp_path / "s.npy")
+    rendered = np.arange(len(table)) % 7 == 0
+    assert f"({rendered.sum()} rendered)" in printed
+    np.testing.assert_allclose(table[rendered, 6], np.pi, rtol=1e-5)
+    assert (table[~rendered, 6:9] == 0).all()
+    np.testing.assert_allclose(table[~rendered, 9], 1.0)  # not rendered: they keep sending out their emission
+
+
+def test_scene_list_and_info(run_nusselt):
+    listed = run_nusselt("scene", "list").decode()
+    for name in ("cornell", "coaxial_disk", "half_occluded_disk", "furnace", "valley", "heightfield", "foliage"):
+        assert name in listed
+    info = run_nusselt("scene", "info", "valley").decode()
+    assert "triangles per level 4050 / 16200 / 64800 / 259200" in info
+    assert "scene 'valley': 5 materials" in info

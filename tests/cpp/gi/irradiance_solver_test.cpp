@@ -115,8 +115,9 @@ TEST_F(Solver, SameInputGivesBitIdenticalOutputWhateverTheChunking) {
   for (std::size_t i = 0; i < flat.points.size(); ++i) {
     const glm::vec3 n = flat.points[i].normal, e = a.irradiance[i];
     if (std::abs(n.y) < 0.5f && flat.points[i].position.y > 0.0f && flat.points[i].position.y < 0.5488f &&
-        (flat.points[i].position.x < 0.001f || flat.points[i].position.x > 0.549f || flat.points[i].position.z > 0.559f))
+        (flat.points[i].position.x < 0.001f || flat.points[i].position.x > 0.549f || flat.points[i].position.z > 0.559f)) {
       EXPECT_GT(e.x + e.y + e.z, 0.0f) << i;
+    }
     dark += e.x + e.y + e.z == 0.0f;
   }
   EXPECT_LT(dark, flat.points.size() / 50);
