@@ -15,7 +15,8 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
   program_ = gl::ShaderProgram::compute(
       "gi/hemisphere_view.comp",
       {{"NU_VIEW_RES", std::to_string(r)},
-       {"NU_COVERAGE", config.coverage == Coverage::Area ? "NU_COVERAGE_AREA" : "NU_COVERAGE_POINT"}});
+       {"NU_COVERAGE", config.coverage == Coverage::Area ? "NU_COVERAGE_AREA" : "NU_COVERAGE_POINT"},
+       {"NU_TRANSMITTANCE", config.transmittance ? "1" : "0"}});
   view_base_ = glGetUniformLocation(program_.id(), "u_view_base");
   root_count_ = glGetUniformLocation(program_.id(), "u_root_count");
   background_ = glGetUniformLocation(program_.id(), "u_background");
@@ -38,6 +39,11 @@ void HemisphereKernel::run(const KernelBuffers& b, std::uint32_t first, std::uin
     glFlush();
   }
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+}
+
+bool uses_transmittance(const scene::FlatScene& scene) {
+  return std::any_of(scene.materials.begin(), scene.materials.end(),
+                     [](const gpu::GpuMaterial& m) { return m.kind >= NU_MATERIAL_TRANSPARENT; });
 }
 
 std::vector<glm::uvec2> lod_roots(const scene::FlatScene& scene, bool lod) {

@@ -21,7 +21,13 @@ enum class Coverage { Area, Point };  // NU_COVERAGE_AREA, NU_COVERAGE_POINT
 struct KernelConfig {
   int resolution = 32;  // 8, 16, 32 or 64
   Coverage coverage = Coverage::Area;
+  // The NU_TRANSMITTANCE variant, for scenes with see-through materials (uses_transmittance).
+  bool transmittance = false;
 };
+
+// Whether a scene's materials need the NU_TRANSMITTANCE variant: any transparent sheet, cloud or
+// atmosphere. Other scenes get the kernel without it and never pay for it (DESIGN-NOTES section 5).
+bool uses_transmittance(const scene::FlatScene& scene);
 
 // The buffers a pass reads and writes, bound to the kernel's bindings 0-11.
 struct KernelBuffers {

@@ -58,7 +58,9 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
     if (v >= point_count) throw std::invalid_argument(fmt::format("view point {} beyond the {} points", v, point_count));
   const auto view_count = static_cast<std::uint32_t>(views.size());
 
-  const HemisphereKernel kernel(options.kernel);
+  KernelConfig config = options.kernel;
+  config.transmittance = uses_transmittance(scene);
+  const HemisphereKernel kernel(config);
   const gl::Buffer points = gl::Buffer::from(scene.points);
   // A zero-sized SSBO cannot be bound: empty tables get one unused entry.
   auto table = [](const auto& items, std::size_t item_bytes) {

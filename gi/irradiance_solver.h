@@ -22,7 +22,7 @@ namespace nusselt::gi {
 enum class BounceMode { Jacobi, InPlace };
 
 struct SolveOptions {
-  KernelConfig kernel;
+  KernelConfig kernel;  // its `transmittance` is chosen from the scene by solve_irradiance
   int bounces = 0;                     // B >= 0
   BounceMode mode = BounceMode::Jacobi;
   double tolerance = 0.0;              // stop when the relative change is below it (0: never)

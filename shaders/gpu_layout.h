@@ -48,13 +48,25 @@ using glm::vec4;
 #define NU_COVERAGE_AREA 1
 // Triangle id of a pixel that sees no triangle (it shows the background radiance).
 #define NU_NO_TRIANGLE 0xffffffffu
+// See-through materials (transparent sheets, clouds, atmospheres; NU_TRANSMITTANCE, a kernel define
+// the host sets when a scene has any): per pixel, the optical depth tau in front of the opaque
+// surface it shows, summed with integer atomics (so in any order, to the same bits) in units of
+// 1 / NU_OPTICAL_DEPTH_STEPS, and in the low NU_OPTICAL_COUNT_BITS bits the number of see-through
+// crossings in front of that surface. The sum must stay below 2^(31 - 6) / 4096 = 8192, so the
+// host refuses a volume whose extinction times the scene's extent exceeds NU_MAX_VOLUME_OPTICAL_DEPTH,
+// and one sheet adds at most NU_MAX_SHEET_OPTICAL_DEPTH (transmittance 1e-7).
+#define NU_OPTICAL_DEPTH_STEPS 4096.0
+#define NU_OPTICAL_COUNT_BITS 6u
+#define NU_MAX_VOLUME_OPTICAL_DEPTH 2048.0
+#define NU_MAX_SHEET_OPTICAL_DEPTH 16.0
 
 // ---- Material kinds (GpuMaterial.kind) ------------------------------------------------------
 #define NU_MATERIAL_DIFFUSE 0u      // opaque Lambertian: albedo, emission
+// Kinds from NU_MATERIAL_TRANSPARENT on are see-through: they hide nothing, they attenuate and glow.
 #define NU_MATERIAL_CARD 1u         // two-sided translucent card: param = transmission
-#define NU_MATERIAL_TRANSPARENT 2u  // blended surface: param = opacity
-#define NU_MATERIAL_CLOUD 3u        // cloud volume: param = extinction per metre
-#define NU_MATERIAL_ATMOSPHERE 4u   // atmosphere volume: param = extinction per metre
+#define NU_MATERIAL_TRANSPARENT 2u  // blended sheet: param = opacity
+#define NU_MATERIAL_CLOUD 3u        // cloud volume (closed, normals outward): param = extinction per metre
+#define NU_MATERIAL_ATMOSPHERE 4u   // atmosphere volume (closed, normals outward): param = extinction per metre
 
 // ---- std430 structs -------------------------------------------------------------------------
 // One lit point: a vertex of the finest LOD level, shared by all levels.

@@ -159,7 +159,7 @@ Scene make_valley() {
                                       ParamSet{{"count", 6.0}, {"altitude", 450.0}, {"material", std::string("cloud")}}));
   s.add_instance(s.add_generated_mesh("atmosphere", "sphere",
                                       ParamSet{{"radius", 3000.0}, {"segments", 48.0}, {"rings", 24.0},
-                                               {"inward", true}, {"material", std::string("atmosphere")}}));
+                                               {"material", std::string("atmosphere")}}));
   Sun sun;
   sun.name = "sun";
   sun.direction = glm::normalize(glm::vec3(1, 0.25f, 0));  // morning, low in the east

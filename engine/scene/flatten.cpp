@@ -132,6 +132,24 @@ class Flattener {
   std::map<std::string, std::uint32_t> by_id_;
 };
 
+// The kernel sums a pixel's optical depth in fixed point (NU_OPTICAL_DEPTH_STEPS in
+// gpu_layout.h): a volume's extinction times the longest ray segment in the scene must stay
+// within NU_MAX_VOLUME_OPTICAL_DEPTH, which is opaque many times over.
+void check_optical_depths(const FlatScene& flat) {
+  if (flat.bounds.empty) return;
+  const double extent = glm::length(glm::dvec3(flat.bounds.max) - glm::dvec3(flat.bounds.min));
+  for (std::size_t i = 0; i < flat.materials.size(); ++i) {
+    const gpu::GpuMaterial& m = flat.materials[i];
+    if (m.kind != NU_MATERIAL_CLOUD && m.kind != NU_MATERIAL_ATMOSPHERE) continue;
+    const double tau = double(m.param) * extent;
+    if (tau > NU_MAX_VOLUME_OPTICAL_DEPTH)
+      throw SceneError(fmt::format("material '{}': extinction {} per metre across the scene's {:.6g} m is an optical "
+                                   "depth of {:.6g}, beyond the kernel's {} (lower the extinction: an optical depth of 30 "
+                                   "already lets through only 1e-13)",
+                                   flat.material_ids[i], m.param, extent, tau, NU_MAX_VOLUME_OPTICAL_DEPTH));
+  }
+}
+
 }  // namespace
 
 std::vector<gpu::GpuTriangle> FlatScene::finest_triangles() const {
@@ -157,7 +175,9 @@ FlatScene flatten(const Scene& scene, double time) {
   };
   for (const Node& root : scene.nodes) visit(root, glm::mat4(1.0f));
   for (const Sun& sun : scene.suns) flat.instance(sun.mesh(time), glm::mat4(1.0f), sun.name);
-  return flat.take();
+  FlatScene out = flat.take();
+  check_optical_depths(out);
+  return out;
 }
 
 }  // namespace nusselt::scene

@@ -9,7 +9,7 @@ import numpy as np
 
 from .buffers import read_array, storage_buffer
 from .gl import compile_compute
-from .layout import GPU_CHILD_RANGE, GPU_LOD_LEVEL, GPU_VIEW_STATS
+from .layout import CONSTANTS, GPU_CHILD_RANGE, GPU_LOD_LEVEL, GPU_VIEW_STATS
 from .scene import Scene
 
 # Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).
@@ -27,16 +27,33 @@ class ViewResult:
 COVERAGE_MODES = {"point": "NU_COVERAGE_POINT", "area": "NU_COVERAGE_AREA"}
 
 
+def uses_transmittance(materials: np.ndarray) -> bool:
+    """Whether a material table has see-through kinds (the kernel's NU_TRANSMITTANCE variant)."""
+    return bool(len(materials)) and bool((materials["kind"] >= CONSTANTS["NU_MATERIAL_TRANSPARENT"]).any())
+
+
 class HemisphereKernel:
+    """The kernel at one resolution and coverage mode; each run compiles (once) and uses the
+    variant its materials need, as the engine does: NU_TRANSMITTANCE only for see-through kinds."""
+
     def __init__(self, ctx: moderngl.Context, res: int = 32, coverage: str = "area"):
         self.ctx = ctx
         self.res = res
         self.coverage = coverage
-        self.shader = compile_compute(ctx, "gi/hemisphere_view.comp",
-                                      {"NU_VIEW_RES": str(res), "NU_COVERAGE": COVERAGE_MODES[coverage]})
+        self._variants: dict[bool, moderngl.ComputeShader] = {}
+        self.shader = self.variant(False)
+
+    def variant(self, transmittance: bool) -> moderngl.ComputeShader:
+        if transmittance not in self._variants:
+            self._variants[transmittance] = compile_compute(
+                self.ctx, "gi/hemisphere_view.comp",
+                {"NU_VIEW_RES": str(self.res), "NU_COVERAGE": COVERAGE_MODES[self.coverage],
+                 "NU_TRANSMITTANCE": str(int(transmittance))})
+        return self._variants[transmittance]
 
     def release(self):
-        self.shader.release()
+        for shader in self._variants.values():
+            shader.release()
 
     def run(self, scene: Scene, radiance_in: np.ndarray, views: np.ndarray | None = None,
             background=(0.0, 0.0, 0.0), origin_offset: float = DEFAULT_ORIGIN_OFFSET,
@@ -87,12 +104,13 @@ class HemisphereKernel:
             storage_buffer(self.ctx, table(levels), binding=10),
             storage_buffer(self.ctx, table(np.ascontiguousarray(roots, dtype=np.uint32)), binding=11),
         ]
-        self.shader["u_root_count"] = len(roots) if len(triangles) else 0
-        self.shader["u_background"] = tuple(float(x) for x in np.broadcast_to(background, 3))
-        self.shader["u_origin_offset"] = origin_offset
+        shader = self.variant(uses_transmittance(materials))
+        shader["u_root_count"] = len(roots) if len(triangles) else 0
+        shader["u_background"] = tuple(float(x) for x in np.broadcast_to(background, 3))
+        shader["u_origin_offset"] = origin_offset
         for base in range(0, len(views), chunk):
-            self.shader["u_view_base"] = base
-            self.shader.run(min(chunk, len(views) - base))
+            shader["u_view_base"] = base
+            shader.run(min(chunk, len(views) - base))
         irradiance = read_array(buffers[5], np.float32, (count, 4))[:, :3]
         radiance = read_array(buffers[6], np.float32, (count, 4))[:, :3]
         stats = read_array(buffers[7], GPU_VIEW_STATS)[: len(views)]

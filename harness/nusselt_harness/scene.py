@@ -7,13 +7,19 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .layout import GPU_MATERIAL, GPU_POINT, GPU_TRIANGLE
+from .layout import CONSTANTS, GPU_MATERIAL, GPU_POINT, GPU_TRIANGLE
+
+# Material kinds by scene-file name (NU_MATERIAL_* in shaders/gpu_layout.h).
+MATERIAL_KINDS = {name: CONSTANTS[f"NU_MATERIAL_{name.upper()}"]
+                  for name in ("diffuse", "card", "transparent", "cloud", "atmosphere")}
 
 
 @dataclass
 class Material:
     albedo: tuple = (0.0, 0.0, 0.0)
     emission: tuple = (0.0, 0.0, 0.0)
+    kind: str = "diffuse"
+    param: float = 0.0  # card: transmission, transparent: opacity, cloud/atmosphere: extinction per metre
 
 
 @dataclass
@@ -24,8 +30,9 @@ class Scene:
     triangles: list = field(default_factory=list)
     materials: list = field(default_factory=list)
 
-    def material(self, albedo=(0, 0, 0), emission=(0, 0, 0)) -> int:
-        self.materials.append(Material(tuple(np.broadcast_to(albedo, 3)), tuple(np.broadcast_to(emission, 3))))
+    def material(self, albedo=(0, 0, 0), emission=(0, 0, 0), kind: str = "diffuse", param: float = 0.0) -> int:
+        self.materials.append(Material(tuple(np.broadcast_to(albedo, 3)), tuple(np.broadcast_to(emission, 3)),
+                                       kind, float(param)))
         return len(self.materials) - 1
 
     def add_mesh(self, positions, normals, triangles, material: int) -> np.ndarray:
@@ -69,6 +76,7 @@ class Scene:
         out = np.zeros(max(1, len(self.materials)), dtype=GPU_MATERIAL)
         for i, m in enumerate(self.materials):
             out[i]["albedo"], out[i]["emission"] = m.albedo, m.emission
+            out[i]["kind"], out[i]["param"] = MATERIAL_KINDS[m.kind], m.param
         return out
 
     def emission(self) -> np.ndarray:
@@ -141,6 +149,34 @@ def inward_box(size, cells):
             normal = np.zeros(3)
             normal[axis] = -sign
             parts.append(grid(-normal * size / 2, normal, size, cells))
+    return weld(parts)
+
+
+def box(lo, hi, cells):
+    """A closed axis-aligned box from corner `lo` to `hi` facing outwards (a volume's boundary),
+    each face split into cells x cells quads, points shared along edges and corners."""
+    lo, hi = np.asarray(lo, dtype=np.float64), np.asarray(hi, dtype=np.float64)
+    parts = []
+    for axis in range(3):
+        u, v = (axis + 1) % 3, (axis + 2) % 3
+        s = np.arange(cells + 1) / cells
+        a, b = np.meshgrid(s, s, indexing="ij")
+        for side in (0, 1):
+            positions = np.zeros((len(a.reshape(-1)), 3))
+            positions[:, axis] = hi[axis] if side else lo[axis]
+            positions[:, u] = lo[u] + a.reshape(-1) * (hi[u] - lo[u])
+            positions[:, v] = lo[v] + b.reshape(-1) * (hi[v] - lo[v])
+            normal = np.zeros(3)
+            normal[axis] = 1.0 if side else -1.0
+            idx = lambda i, j: i * (cells + 1) + j
+            tris = []
+            for i in range(cells):
+                for j in range(cells):
+                    tris += [(idx(i, j), idx(i + 1, j), idx(i + 1, j + 1)), (idx(i, j), idx(i + 1, j + 1), idx(i, j + 1))]
+            tris = np.array(tris)
+            if not side:  # (u, v, axis) is right-handed: counter-clockwise seen from +axis
+                tris = tris[:, [0, 2, 1]]
+            parts.append((positions, np.tile(normal, (len(positions), 1)), tris))
     return weld(parts)
 
 

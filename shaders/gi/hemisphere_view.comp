@@ -30,7 +30,25 @@
 // full, the parent is drawn instead and the overflow counted. Roots at the finest levels turn
 // LOD off.
 //
-// Defines: NU_VIEW_RES (8, 16, 32, 64; default 32), NU_COVERAGE (default NU_COVERAGE_AREA).
+// See-through materials (NU_TRANSMITTANCE = 1; the host compiles this variant only for scenes
+// that have transparent sheets, clouds or atmospheres, so that others never pay for it). They take
+// no part in the depth and id passes: they hide nothing. After the id pass the depth buffer is
+// reused for optical depth (see NU_OPTICAL_DEPTH_STEPS in gpu_layout.h): every see-through
+// triangle adds, at each pixel centre it covers, what it does to the optical depth tau in front of
+// the opaque surface t_o the pixel shows (recomputed from the winning triangle, bit-identical to the
+// depth pass):
+// - a sheet of opacity a in front of t_o adds -ln(1 - a);
+// - a volume of extinction s bounded by a closed mesh with outward normals adds s * t where the
+//   ray leaves it and -s * t where it enters, with t clamped to t_o: the sum is s times the length
+//   of ray inside the volume before t_o, also when the view point or the opaque surface is inside.
+// Integer atomics make the sum independent of the order. The opaque surface (or the background)
+// is then seen with transmittance exp(-tau), and each see-through crossing in front of it glows
+// with its interpolated vertex radiance times (1 - exp(-tau)) / (crossings in front): exact for
+// one layer, an order-independent share of the absorbed light for several. A card is opaque and
+// shows its back face at its transmission times its vertex radiance.
+//
+// Defines: NU_VIEW_RES (8, 16, 32, 64; default 32), NU_COVERAGE (default NU_COVERAGE_AREA),
+// NU_TRANSMITTANCE (0 or 1; default 0).
 #include "gpu_layout.h"
 
 #ifndef NU_VIEW_RES
@@ -38,6 +56,9 @@
 #endif
 #ifndef NU_COVERAGE
 #define NU_COVERAGE NU_COVERAGE_AREA
+#endif
+#ifndef NU_TRANSMITTANCE
+#define NU_TRANSMITTANCE 0
 #endif
 
 #include "gi/view_frame.glsl"
@@ -85,9 +106,14 @@ vec3 view_offset;
 vec3 view_corner(uint v) { return to_view_space(view_rotation, points[v].position, view_point, view_offset); }
 
 shared uint pixel_depth[NU_DISK_PIXELS];     // float bits of the nearest distance
+// After the id pass, with NU_TRANSMITTANCE: the optical depth in front (see the header).
+#define pixel_optics pixel_depth
 shared uint pixel_triangle[NU_DISK_PIXELS];  // winning triangle, NU_NO_TRIANGLE for background
 shared vec3 partial_sum[NU_VIEW_THREADS];
 shared float partial_weight[NU_VIEW_THREADS];  // area mode: disk share the triangles took, in pixels
+#if NU_TRANSMITTANCE
+shared float partial_sky[NU_VIEW_THREADS];  // area mode: transmittance summed over background pixels
+#endif
 shared uint rasterized;
 shared uint visited;
 shared uint overflows;
@@ -123,11 +149,52 @@ vec3 interpolate_radiance(uint index, SphericalTriangle t, vec3 d) {
   return w.x * radiance_in[tri.a].rgb + w.y * radiance_in[tri.b].rgb + w.z * radiance_in[tri.c].rgb;
 }
 
+#if NU_TRANSMITTANCE
+bool see_through(uint index) { return materials[triangles[index].material].kind >= NU_MATERIAL_TRANSPARENT; }
+
+// Distance to the opaque surface pixel k shows along d (+inf for the background): recomputed
+// from the winning triangle exactly as the depth pass computed it.
+float opaque_depth(uint k, vec3 d) {
+  uint shown = pixel_triangle[k];
+  if (shown == NU_NO_TRIANGLE) return uintBitsToFloat(0x7f800000u);
+  SphericalTriangle s;
+  vec4 unused;
+  load_triangle(shown, false, s, unused);
+  return spherical_triangle_depth(s, d);
+}
+
+// Optical depth in front of what pixel k shows, and the see-through crossings there.
+float pixel_tau(uint k) { return max(0.0, float(int(pixel_optics[k]) >> int(NU_OPTICAL_COUNT_BITS)) / NU_OPTICAL_DEPTH_STEPS); }
+uint pixel_crossings(uint k) { return pixel_optics[k] & ((1u << NU_OPTICAL_COUNT_BITS) - 1u); }
+float pixel_transmittance(uint k) { return exp(-pixel_tau(k)); }
+
+// What see-through triangle `index`, hit at distance t_hit along d from the side given by
+// `facing` (dot of its normal with d), adds to the optical depth of a pixel showing t_o.
+int optical_depth_steps(uint index, float t_hit, float facing, float t_o) {
+  GpuMaterial m = materials[triangles[index].material];
+  if (m.kind == NU_MATERIAL_TRANSPARENT) {
+    if (!(t_hit < t_o)) return 0;
+    float tau = min(-log(max(1.0 - m.param, 0.0)), NU_MAX_SHEET_OPTICAL_DEPTH);
+    return int(round(tau * NU_OPTICAL_DEPTH_STEPS));
+  }
+  float signed_extinction = facing < 0.0 ? -m.param : m.param;  // entering : leaving
+  return int(round(signed_extinction * min(t_hit, t_o) * NU_OPTICAL_DEPTH_STEPS));
+}
+#else
+float pixel_transmittance(uint k) { return 1.0; }
+#endif
+
 // Visits every disk pixel inside `bounds` that the triangle covers. Pass 0 lowers the depth,
 // pass 1 claims the pixel for the smallest triangle index at the final depth, pass 2 (area
-// shading) counts the covered and the won pixels and sums the radiance seen in the won ones.
-void rasterize(uint index, SphericalTriangle t, vec4 bounds, int pass, inout uint covered, inout uint won,
-               inout vec3 seen) {
+// shading) counts the covered and the won pixels and sums the radiance seen in the won ones
+// (back faces weigh `back`), times what lets it through. With NU_TRANSMITTANCE, pass 3 adds a
+// see-through triangle's optical depth to the pixels, and in pass 2 (and pass 4, point-sampled
+// glow) `seen` sums its glow over the pixels it covers in front of their opaque surface.
+void rasterize(uint index, SphericalTriangle t, vec4 bounds, int pass, float back, inout uint covered,
+               inout uint won, inout vec3 seen) {
+#if NU_TRANSMITTANCE
+  bool glows = (pass == 2 || pass == 4) && see_through(index);
+#endif
   uvec2 cols = pixel_range(bounds.x, bounds.z);
   uvec2 rows = pixel_range(bounds.y, bounds.w);
   if (int(cols.y) < int(cols.x) || int(rows.y) < int(rows.x)) return;
@@ -138,11 +205,29 @@ void rasterize(uint index, SphericalTriangle t, vec4 bounds, int pass, inout uin
       vec3 d = disk_direction(i, j);
       if (!spherical_triangle_covers(t, d)) continue;
       uint k = disk_index(i, j);
+#if NU_TRANSMITTANCE
+      if (glows) {
+        ++covered;
+        if (!(spherical_triangle_depth(t, d) < opaque_depth(k, d))) continue;
+        float absorbed = 1.0 - pixel_transmittance(k);
+        if (absorbed > 0.0) seen += interpolate_radiance(index, t, d) * (absorbed / float(pixel_crossings(k)));
+        continue;
+      }
+      if (pass == 3) {
+        float t_hit = spherical_triangle_depth(t, d), t_o = opaque_depth(k, d);
+        if (!(t_hit > 0.0)) continue;
+        int steps = optical_depth_steps(index, t_hit, dot(t.normal, d), t_o);
+        uint in_front = uint(t_hit < t_o);
+        if (steps != 0 || in_front != 0u) atomicAdd(pixel_optics[k], (uint(steps) << NU_OPTICAL_COUNT_BITS) + in_front);
+        continue;
+      }
+#endif
       if (pass == 2) {
         ++covered;
         if (pixel_triangle[k] != index) continue;
         ++won;
-        if (dot(t.normal, d) < 0.0) seen += interpolate_radiance(index, t, d);  // back faces are black
+        float side = dot(t.normal, d) < 0.0 ? 1.0 : back;
+        if (side > 0.0) seen += interpolate_radiance(index, t, d) * (side * pixel_transmittance(k));
         continue;
       }
       uint depth = floatBitsToUint(spherical_triangle_depth(t, d));
@@ -154,16 +239,24 @@ void rasterize(uint index, SphericalTriangle t, vec4 bounds, int pass, inout uin
   }
 }
 
-// Radiance the pixel sees: the triangle's vertex radiance interpolated at the hit (front side),
-// black from the back of an opaque one-sided surface, the background where nothing is hit.
+// How much of its vertex radiance an opaque triangle shows from the back: a card its
+// transmission, any other surface none (one-sided).
+float back_weight(uint index) {
+  GpuMaterial m = materials[triangles[index].material];
+  return m.kind == NU_MATERIAL_CARD ? m.param : 0.0;
+}
+
+// Radiance the pixel sees of what it shows (the see-through glow in front comes from pass 4):
+// the triangle's vertex radiance interpolated at the hit, from the back times back_weight, or
+// the background where nothing is hit; times the transmittance in front.
 vec3 shade(uint k, vec3 d) {
   uint index = pixel_triangle[k];
-  if (index == NU_NO_TRIANGLE) return u_background;
+  if (index == NU_NO_TRIANGLE) return u_background * pixel_transmittance(k);
   SphericalTriangle t;
   vec4 unused;
   load_triangle(index, false, t, unused);
-  if (dot(t.normal, d) >= 0.0) return vec3(0.0);
-  return interpolate_radiance(index, t, d);
+  float side = dot(t.normal, d) < 0.0 ? 1.0 : back_weight(index);
+  return side > 0.0 ? interpolate_radiance(index, t, d) * (side * pixel_transmittance(k)) : vec3(0.0);
 }
 
 // The disk pixel in column i, row j of the R x R square, the column clamped into the row's disk.
@@ -205,22 +298,40 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
   if (!(area > 0.0)) return;
   uint covered = 0u, won = 0u;
   vec3 seen = vec3(0.0);
-  rasterize(index, t, spherical_triangle_bounds(a, b, c, t), 2, covered, won, seen);
+  float back = back_weight(index);
+  rasterize(index, t, spherical_triangle_bounds(a, b, c, t), 2, back, covered, won, seen);
   if (covered > 0u) {
     sum += seen * (area / float(covered));
     weight += area * (float(won) / float(covered));
     return;
   }
+#if NU_TRANSMITTANCE
+  if (see_through(index)) {
+    // A sub-pixel sheet or volume facet glows like the crossings of the pixel its centroid falls
+    // in, if it is in front of that pixel's opaque surface (its optical depth is the pixel's).
+    vec3 d = normalize(normalize(a) + normalize(b) + normalize(c));
+    d.z = max(d.z, 1e-6);
+    vec2 at = (d.xy + 1.0) * (0.5 * float(NU_VIEW_RES));
+    uint k = disk_pixel_at(int(floor(at.x)), int(floor(at.y)));
+    uint crossings = pixel_crossings(k);
+    if (crossings > 0u && spherical_triangle_depth(t, d) < opaque_depth(k, d))
+      sum += (area * (1.0 - pixel_transmittance(k)) / float(crossings)) *
+             (radiance_in[tri.a].rgb + radiance_in[tri.b].rgb + radiance_in[tri.c].rgb) / 3.0;
+    return;
+  }
+#endif
   // Smaller than a pixel: depth-tested along its centroid direction d against what the four
   // pixels around d show (`hides`): any of them that covers d and is in front hides it, and the
   // nearest of them also by the plane rule. The plane rule catches occluders that do not cover d
   // exactly (their tessellation is as fine as the pixel) without letting a curved surface hide
   // its own far side: on a sphere of radius r at distance D the depths differ by at most a factor
   // D / (D - r), and a tangent plane there passes in front of the surface. Back faces of a
-  // sub-pixel triangle are left out: on a closed object its front faces stand in front of them.
+  // sub-pixel triangle are left out (but for cards): on a closed object its front faces stand in
+  // front of them. What lets it through is the transmittance of the pixel it falls in.
   vec3 d = normalize(normalize(a) + normalize(b) + normalize(c));
   d.z = max(d.z, 1e-6);
-  if (dot(t.normal, d) >= 0.0) return;
+  float side = dot(t.normal, d) < 0.0 ? 1.0 : back;
+  if (!(side > 0.0)) return;
   vec2 at = (d.xy + 1.0) * (0.5 * float(NU_VIEW_RES));  // in pixels; centres at k + 0.5
   int i0 = int(floor(at.x - 0.5)), j0 = int(floor(at.y - 0.5));
   int ni = int(floor(at.x)), nj = int(floor(at.y));  // the pixel d falls in
@@ -230,16 +341,18 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
     if ((i != ni || j != nj) && hides(pixel_triangle[disk_pixel_at(i, j)], tri, t, d, false)) return;
   }
   // Its radiance: the mean of its vertices' (it is smaller than a pixel).
-  sum += area * (radiance_in[tri.a].rgb + radiance_in[tri.b].rgb + radiance_in[tri.c].rgb) / 3.0;
+  float through = side * pixel_transmittance(disk_pixel_at(ni, nj));
+  sum += (area * through) * (radiance_in[tri.a].rgb + radiance_in[tri.b].rgb + radiance_in[tri.c].rgb) / 3.0;
   weight += area;
 }
 
-// What a pass does with a drawn triangle: 0 depth, 1 id, 2 area-weighted shading.
-// Transparent surfaces, clouds and atmospheres are not drawn yet: until their blending and
-// transmittance land they let light through instead of standing as opaque black walls (an
-// atmosphere shell would otherwise hide the sun). Cards are drawn as opaque diffuse surfaces.
+// What a pass does with a drawn triangle: 0 depth, 1 id, 2 area-weighted shading; with
+// NU_TRANSMITTANCE, 3 optical depth and 4 point-sampled glow. See-through triangles take part
+// in passes 2 to 4 only, opaque ones in passes 0 to 2.
 void draw(uint index, int pass, inout vec3 sum, inout float weight) {
-  if (materials[triangles[index].material].kind >= NU_MATERIAL_TRANSPARENT) return;
+#if NU_TRANSMITTANCE
+  if (pass != 2 && see_through(index) != (pass >= 3)) return;
+#endif
   if (pass == 2) {
     shade_triangle(index, sum, weight);
     return;
@@ -247,10 +360,11 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
   SphericalTriangle t;
   vec4 bounds;
   if (!load_triangle(index, true, t, bounds)) return;
-  if (pass == 0) atomicAdd(rasterized, 1u);
+  if (pass == 0 || pass == 3) atomicAdd(rasterized, 1u);
   uint unused_covered = 0u, unused_won = 0u;
-  vec3 unused_seen = vec3(0.0);
-  rasterize(index, t, bounds, pass, unused_covered, unused_won, unused_seen);
+  vec3 seen = vec3(0.0);
+  rasterize(index, t, bounds, pass, 0.0, unused_covered, unused_won, seen);
+  sum += seen;  // point-sampled glow (pass 4); zero otherwise
 }
 
 bool refine(uint index, uint level) {
@@ -368,6 +482,13 @@ void main() {
   barrier();
   walk(1, sum, weight);  // the winning triangle of every pixel
   barrier();
+#if NU_TRANSMITTANCE
+  // The depth buffer becomes the optical-depth buffer (depths are recomputed from the winners).
+  for (uint k = thread; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS) pixel_optics[k] = 0u;
+  barrier();
+  walk(3, sum, weight);
+  barrier();
+#endif
 
   // Shade and sum in a fixed order per thread, then a tree reduction: the summation order never
   // changes. Point-sampled, thread `thread` owns pixels thread, thread + T, ... of the R x R
@@ -375,13 +496,24 @@ void main() {
 #if NU_COVERAGE == NU_COVERAGE_AREA
   walk(2, sum, weight);
   uint open_sky = 0u;
-  for (uint k = thread; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS) open_sky += uint(pixel_triangle[k] == NU_NO_TRIANGLE);
+  float sky_through = 0.0;  // transmittance summed over the background pixels
+  for (uint k = thread; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS)
+    if (pixel_triangle[k] == NU_NO_TRIANGLE) {
+      ++open_sky;
+      sky_through += pixel_transmittance(k);
+    }
   if (open_sky > 0u) atomicAdd(background_pixels, open_sky);
+#if NU_TRANSMITTANCE
+  partial_sky[thread] = sky_through;
+#endif
 #else
   for (uint p = thread; p < uint(NU_VIEW_RES * NU_VIEW_RES); p += NU_VIEW_THREADS) {
     uint i = p % uint(NU_VIEW_RES), j = p / uint(NU_VIEW_RES);
     if (disk_contains(i, j)) sum += shade(disk_index(i, j), disk_direction(i, j));
   }
+#if NU_TRANSMITTANCE
+  walk(4, sum, weight);  // the glow of see-through crossings, per pixel
+#endif
 #endif
   partial_sum[thread] = sum;
   partial_weight[thread] = weight;
@@ -390,6 +522,9 @@ void main() {
     if (thread < stride) {
       partial_sum[thread] += partial_sum[thread + stride];
       partial_weight[thread] += partial_weight[thread + stride];
+#if NU_TRANSMITTANCE && NU_COVERAGE == NU_COVERAGE_AREA
+      partial_sky[thread] += partial_sky[thread + stride];
+#endif
     }
     barrier();
   }
@@ -398,9 +533,15 @@ void main() {
     float disk_pixels = float(NU_DISK_PIXELS);
 #if NU_COVERAGE == NU_COVERAGE_AREA
     float taken = partial_weight[0];
+#if NU_TRANSMITTANCE
+    // The rest of the disk sees the background as the background pixels do: attenuated.
+    vec3 background = background_pixels > 0u ? u_background * (partial_sky[0] / float(background_pixels)) : u_background;
+#else
+    vec3 background = u_background;
+#endif
     vec3 mean = background_pixels == 0u && taken > 0.0
                     ? partial_sum[0] / taken
-                    : (partial_sum[0] + max(0.0, disk_pixels - taken) * u_background) / disk_pixels;
+                    : (partial_sum[0] + max(0.0, disk_pixels - taken) * background) / disk_pixels;
 #else
     vec3 mean = partial_sum[0] / disk_pixels;  // = E / pi
 #endif

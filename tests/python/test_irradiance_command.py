@@ -83,25 +83,39 @@ def test_bad_arguments_fail_cleanly(nusselt_bin, tmp_path):
         assert not (tmp_path / "x.npy").exists() and not (tmp_path / "x.txt").exists()
 
 
-def test_engine_and_harness_are_bit_identical(run_nusselt, nusselt_bin, tmp_path, gl_session):
+SEE_THROUGH = (''', {"id": "haze", "kind": "cloud", "extinction": 0.2, "albedo": [0.8, 0.8, 0.8]},
+                  {"id": "glass", "kind": "transparent", "opacity": 0.4, "albedo": [0.2, 0.3, 0.4]}''',
+               ''', {"name": "haze", "generator": "sphere", "params": {"centre": [3, 5, 0], "radius": 2, "segments": 12,
+                   "rings": 6, "material": "haze"}},
+                 {"name": "glass", "generator": "quad", "params": {"p0": [-6, 4, -3], "p1": [0, 4, -3], "p2": [0, 4, 3],
+                   "p3": [-6, 4, 3], "material": "glass"}}''',
+               ''', {"mesh": "haze"}, {"mesh": "glass"}''')
+
+
+@pytest.mark.parametrize("see_through", [False, True])
+def test_engine_and_harness_are_bit_identical(run_nusselt, nusselt_bin, tmp_path, gl_session, see_through):
     """The harness runs the very same kernel on the tables the engine flattened: the C++ path
     (`nusselt irradiance`) and the Python path (`HemisphereKernel.run_flat`) agree bit for bit,
-    on a scene with LOD levels, view-origin nudges and several instances."""
+    on a scene with LOD levels, view-origin nudges and several instances; with `see_through`,
+    also a cloud and a glass pane (both pick the NU_TRANSMITTANCE variant)."""
     from nusselt_harness.flat_scene import flatten_with_engine
+    materials, meshes, nodes = SEE_THROUGH if see_through else ("", "", "")
     scene = tmp_path / "hills.json"
-    scene.write_text('''{"format": "nusselt-scene", "version": 1,
-      "materials": [{"id": "ground", "albedo": [0.3, 0.3, 0.3]}, {"id": "lamp", "emission": [5, 4, 3], "albedo": [0, 0, 0]}],
-      "meshes": [{"name": "terrain", "generator": "heightfield", "params": {"size": 40, "amplitude": 3, "valley_depth": 2,
-                   "feature_size": 10, "base_cells": 3, "levels": 3, "material": "ground"}},
-                 {"name": "lamp", "generator": "box", "params": {"min": [-2, 8, -2], "max": [2, 9, 2], "material": "lamp"}}],
-      "nodes": [{"mesh": "terrain"}, {"mesh": "lamp"}]}''')
-    run_nusselt("irradiance", str(scene), "--res", "16", "--out", str(tmp_path / "e.npy"))
+    scene.write_text(f'''{{"format": "nusselt-scene", "version": 1,
+      "materials": [{{"id": "ground", "albedo": [0.3, 0.3, 0.3]}},
+                    {{"id": "lamp", "emission": [5, 4, 3], "albedo": [0, 0, 0]}}{materials}],
+      "meshes": [{{"name": "terrain", "generator": "heightfield", "params": {{"size": 40, "amplitude": 3, "valley_depth": 2,
+                   "feature_size": 10, "base_cells": 3, "levels": 3, "material": "ground"}}}},
+                 {{"name": "lamp", "generator": "box", "params": {{"min": [-2, 8, -2], "max": [2, 9, 2], "material": "lamp"}}}}{meshes}],
+      "nodes": [{{"mesh": "terrain"}}, {{"mesh": "lamp"}}{nodes}]}}''')
+    run_nusselt("irradiance", str(scene), "--res", "16", "--bounces", "1", "--out", str(tmp_path / "e.npy"))
     engine = np.load(tmp_path / "e.npy")
     flat = flatten_with_engine(nusselt_bin, str(scene), tmp_path / "flat")
     kernel = HemisphereKernel(gl_session, 16, "area")
-    harness = kernel.run_flat(flat, flat.emission())
+    first = kernel.run_flat(flat, flat.emission())
+    harness = kernel.run_flat(flat, first.radiance)  # one bounce, as the engine's Jacobi pass 1
     kernel.release()
-    assert len(flat.levels) == 4  # three terrain levels and the lamp's one
+    assert len(flat.levels) == (6 if see_through else 4)  # three terrain levels, one per other mesh
     np.testing.assert_array_equal(engine[:, 6:9], harness.irradiance)
     np.testing.assert_array_equal(engine[:, 9:12], harness.radiance)
 

@@ -149,5 +149,24 @@ TEST(Generators, TerrainLevelsShareItsPointsAndNestExactly) {
     }
 }
 
+TEST(Flatten, RefusesAVolumeTooDenseForTheKernelsOpticalDepth) {
+  // A 100 m fog bank at 50 per metre is an optical depth of 5000 across: beyond the kernel's
+  // fixed-point sum (NU_MAX_VOLUME_OPTICAL_DEPTH); at 5 per metre (500) it is accepted.
+  for (const float extinction : {50.0f, 5.0f}) {
+    Scene s;
+    Material fog = diffuse("fog", 0.5f);
+    fog.kind = MaterialKind::Cloud;
+    fog.param = extinction;
+    s.materials = {fog};
+    s.add_instance(s.add_generated_mesh(
+        "bank", "box", ParamSet{{"min", glm::vec3(0)}, {"max", glm::vec3(100, 10, 10)}, {"material", std::string("fog")}}));
+    if (extinction > 10.0f)
+      EXPECT_THAT([&] { flatten(s); }, ::testing::ThrowsMessage<SceneError>(::testing::HasSubstr(
+                                           "material 'fog': extinction 50 per metre across the scene's 100.995 m is an optical depth of 5049.75")));
+    else
+      EXPECT_NO_THROW(flatten(s));
+  }
+}
+
 }  // namespace
 }  // namespace nusselt::scene
