@@ -53,6 +53,7 @@ find_package(TinyGLTF REQUIRED)
 add_subdirectory(engine)
 add_subdirectory(content)
 add_subdirectory(gi)
+add_subdirectory(reference)
 
 include(CTest)
 if(BUILD_TESTING)

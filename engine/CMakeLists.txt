@@ -13,6 +13,7 @@ add_library(nusselt_scene STATIC
   scene/mesh.cpp
   scene/mesh_format.cpp
   scene/param_set.cpp
+  scene/point_table.cpp
   scene/procedural.cpp
   scene/scene.cpp
   scene/scene_json.cpp
@@ -54,7 +55,8 @@ add_executable(nusselt
   cli/main.cpp
   cli/info_command.cpp
   cli/irradiance_command.cpp
+  cli/reference_command.cpp
   cli/scene_command.cpp
   cli/selftest_command.cpp
   cli/shader_command.cpp)
-target_link_libraries(nusselt PRIVATE nusselt_gl nusselt_scene nusselt_content nusselt_gi CLI11::CLI11)
+target_link_libraries(nusselt PRIVATE nusselt_gl nusselt_scene nusselt_content nusselt_gi nusselt_reference CLI11::CLI11)

@@ -70,6 +70,6 @@ class HemisphereKernel {
 };
 
 // Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).
-inline constexpr float kDefaultOriginOffset = 1e-5f;
+inline constexpr float kDefaultOriginOffset = scene::kViewOriginOffset;
 
 }  // namespace nusselt::gi

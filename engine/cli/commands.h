@@ -7,6 +7,7 @@ namespace nusselt::cli {
 
 void add_info_command(CLI::App& app, int& status);
 void add_irradiance_command(CLI::App& app, int& status);
+void add_reference_command(CLI::App& app, int& status);
 void add_scene_command(CLI::App& app, int& status);
 void add_selftest_command(CLI::App& app, int& status);
 void add_shader_command(CLI::App& app, int& status);

@@ -7,9 +7,9 @@
 
 #include "cli/commands.h"
 #include "gi/irradiance_solver.h"
-#include "gi/irradiance_table.h"
 #include "gl/context.h"
 #include "scene/flatten.h"
+#include "scene/point_table.h"
 #include "scene_loader.h"
 
 namespace nusselt::cli {
@@ -38,7 +38,8 @@ void run(const IrradianceArgs& a) {
   if (a.stride > 1)
     for (std::uint32_t i = 0; i < flat.points.size(); i += a.stride) options.views.push_back(i);
   const gi::Solution solution = gi::solve_irradiance(flat, options);
-  gi::write_irradiance_table(a.out, flat, solution, a.float64 ? gi::Precision::Float64 : gi::Precision::Float32);
+  scene::write_point_table(a.out, flat, {solution.irradiance, solution.radiance},
+                           a.float64 ? scene::Precision::Float64 : scene::Precision::Float32);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const std::size_t views = options.views.empty() ? flat.points.size() : options.views.size();
@@ -53,7 +54,7 @@ void run(const IrradianceArgs& a) {
                p.triangles_rasterized_per_view, p.queue_overflows);
   if (a.tolerance > 0)
     fmt::print("{} (tolerance {:g})\n", solution.converged ? "converged" : "not converged", a.tolerance);
-  fmt::print("wrote {} ({} rows: {}) in {:.2f} s\n", a.out, flat.points.size(), gi::kIrradianceColumns, seconds);
+  fmt::print("wrote {} ({} rows: {}) in {:.2f} s\n", a.out, flat.points.size(), scene::kPointColumns, seconds);
 }
 
 }  // namespace

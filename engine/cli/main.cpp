@@ -1,5 +1,5 @@
-// nusselt: the one program of the project. Subcommands: info, irradiance, scene, selftest, shader (more arrive
-// with import, irradiance, trace, reference, game and bench).
+// nusselt: the one program of the project. Subcommands: info, irradiance, reference, scene, selftest, shader
+// (more arrive with import, trace, game and bench).
 #include <exception>
 
 #include <spdlog/spdlog.h>
@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   int status = 0;
   nusselt::cli::add_info_command(app, status);
   nusselt::cli::add_irradiance_command(app, status);
+  nusselt::cli::add_reference_command(app, status);
   nusselt::cli::add_scene_command(app, status);
   nusselt::cli::add_selftest_command(app, status);
   nusselt::cli::add_shader_command(app, status);

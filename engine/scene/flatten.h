@@ -21,6 +21,11 @@ struct FlatInstance {
   std::uint32_t first_level = 0, level_count = 0;  // into FlatScene::levels
 };
 
+// Where a point's hemisphere view starts: kViewOriginOffset metres along its normal from the
+// point, plus its view nudge (FlatScene::view_nudges). The GPU kernel (shaders/gi/view_frame.glsl)
+// and the CPU reference (reference/) start there alike.
+inline constexpr float kViewOriginOffset = 1e-5f;
+
 struct FlatScene {
   std::vector<gpu::GpuPoint> points;
   std::vector<glm::vec4> point_colours;       // parallel to points; w = 1

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "gi/irradiance_solver.h"
-#include "gi/irradiance_table.h"
+#include "scene/point_table.h"
 #include "gl_test_context.h"
 #include "io/atomic_file.h"
 #include "scene/builtin_scenes.h"
@@ -137,9 +137,9 @@ TEST_F(Solver, TablesAreWrittenAsNpyAndCsv) {
   const scene::FlatScene flat = scene::flatten(scene::make_builtin_scene("furnace"));
   const Solution s = solve_irradiance(flat, {});
   test::TempDir dir;
-  write_irradiance_table(dir.path() / "e.npy", flat, s);
-  write_irradiance_table(dir.path() / "e64.npy", flat, s, Precision::Float64);
-  write_irradiance_table(dir.path() / "e.csv", flat, s);
+  scene::write_point_table(dir.path() / "e.npy", flat, {s.irradiance, s.radiance});
+  scene::write_point_table(dir.path() / "e64.npy", flat, {s.irradiance, s.radiance}, scene::Precision::Float64);
+  scene::write_point_table(dir.path() / "e.csv", flat, {s.irradiance, s.radiance});
   const std::string npy = io::read_file(dir.path() / "e.npy", 1 << 24);
   ASSERT_EQ(npy.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
   const std::size_t header = std::uint8_t(npy[8]) | (std::uint8_t(npy[9]) << 8);
@@ -153,8 +153,8 @@ TEST_F(Solver, TablesAreWrittenAsNpyAndCsv) {
   std::ifstream csv(dir.path() / "e.csv");
   std::string first;
   std::getline(csv, first);
-  EXPECT_EQ(first, kIrradianceColumns);
-  EXPECT_THROW(write_irradiance_table(dir.path() / "e.txt", flat, s), std::invalid_argument);
+  EXPECT_EQ(first, scene::kPointColumns);
+  EXPECT_THROW(scene::write_point_table(dir.path() / "e.txt", flat, {s.irradiance, s.radiance}), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,0 +1,144 @@
+// Front-to-back compositing along one ray (see incoming_radiance.h).
+#include "reference/incoming_radiance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include <glm/geometric.hpp>
+
+namespace nusselt::reference {
+namespace {
+
+bool is_volume(std::uint32_t kind) { return kind == NU_MATERIAL_CLOUD || kind == NU_MATERIAL_ATMOSPHERE; }
+
+// Where to look for the next crossing after one at t: far enough that the same triangle (or its
+// neighbour across the edge the ray went through) is not found again, a few float ulps of t.
+float next_t_near(float t) { return t + std::max(t * 1e-6f, 1e-30f); }
+
+}  // namespace
+
+// One see-through crossing (or the opaque end) along the ray.
+struct IncomingRadiance::Event {
+  Hit hit;
+  std::uint32_t material = 0;
+  bool entering = false;  // volume crossings: front-facing (normals point out of the volume)
+  glm::vec3 radiance{0.0f};
+};
+
+IncomingRadiance::IncomingRadiance(const RayScene& scene, Model model) : scene_(scene), model_(model) {
+  for (const gpu::GpuMaterial& m : scene.flat().materials) has_volumes_ = has_volumes_ || is_volume(m.kind);
+}
+
+glm::vec3 IncomingRadiance::surface_radiance(const Hit& hit, const glm::vec3& point, int depth, Pcg32& rng,
+                                             std::uint64_t& rays) const {
+  const gpu::GpuMaterial& m = scene_.flat().materials[scene_.material(hit)];
+  if (model_ == Model::Consistent) {
+    if (hit.primitive != Primitive::Triangle)
+      return m.emission;  // analytic primitives have no vertices: their emission
+    if (!vertex_radiance_) throw std::logic_error("the consistent model needs the vertices' radiance");
+    const gpu::GpuTriangle& t = scene_.triangles()[hit.index];
+    const std::vector<glm::vec3>& l = *vertex_radiance_;
+    return (1.0f - hit.u - hit.v) * l[t.a] + hit.u * l[t.b] + hit.v * l[t.c];
+  }
+  glm::vec3 out = m.emission;
+  if (depth > 0 && glm::dot(m.albedo, m.albedo) > 0.0f) {
+    const Frame frame(hit.normal);
+    const glm::vec3 d = frame.to_world(cosine_weighted(glm::vec2(rng.uniform(), rng.uniform())));
+    const glm::vec3 from = point + hit.normal * scene_.epsilon();
+    out += m.albedo * (*this)(from, d, depth - 1, rng, rays);  // cosine sampling: the pdf cancels cos / pi
+  }
+  return out;
+}
+
+glm::vec3 IncomingRadiance::operator()(const glm::vec3& origin, const glm::vec3& direction, int depth, Pcg32& rng,
+                                       std::uint64_t& rays) const {
+  const auto& materials = scene_.flat().materials;
+  // Crossings in front of the first opaque surface, then that surface (if any).
+  std::vector<Event> events;
+  Event opaque;
+  bool hit_opaque = false;
+  // The origin is already off its surface (a lifted view origin, or a hit point moved along its
+  // normal): nothing near it may be skipped, or a crease's other wall would be missed.
+  float t_near = 0.0f;
+  for (int k = 0; k < kMaxCrossings; ++k) {
+    const Hit hit = scene_.intersect(origin, direction, t_near);
+    ++rays;
+    if (!hit) break;
+    t_near = next_t_near(hit.t);
+    Event e{hit, scene_.material(hit), hit.front_facing(direction), glm::vec3(0.0f)};
+    if (materials[e.material].kind < NU_MATERIAL_TRANSPARENT) {
+      opaque = e;
+      hit_opaque = true;
+      break;
+    }
+    events.push_back(e);
+  }
+  // Whether the origin is inside each volume: its first crossing along the whole ray leaves it.
+  // Crossings behind the opaque surface decide for volumes not crossed in front of it.
+  std::map<std::uint32_t, bool> inside;
+  if (has_volumes_) {
+    for (const Event& e : events)
+      if (is_volume(materials[e.material].kind)) inside.emplace(e.material, !e.entering);
+    for (int k = 0; hit_opaque && k < kMaxCrossings; ++k) {
+      const Hit hit = scene_.intersect(origin, direction, t_near);
+      ++rays;
+      if (!hit) break;
+      t_near = next_t_near(hit.t);
+      const std::uint32_t material = scene_.material(hit);
+      if (is_volume(materials[material].kind)) inside.emplace(material, !hit.front_facing(direction));
+    }
+  }
+
+  for (Event& e : events) e.radiance = surface_radiance(e.hit, origin + e.hit.t * direction, depth, rng, rays);
+  glm::vec3 sum(0.0f), through(1.0f);
+  float t_prev = 0.0f;
+  glm::vec3 segment_start_radiance(0.0f);
+  bool segment_has_start = false;
+  // A segment [t_prev, t) inside the volumes `inside` marks: attenuate and glow.
+  auto segment = [&](float t, const glm::vec3* end_radiance) {
+    float extinction = 0.0f;
+    for (const auto& [material, in] : inside)
+      if (in) extinction += materials[material].param;
+    if (extinction > 0.0f && t > t_prev) {
+      const float transmittance = std::exp(-extinction * (t - t_prev));
+      glm::vec3 glow(0.0f);
+      int n = 0;
+      if (segment_has_start) glow += segment_start_radiance, ++n;
+      if (end_radiance) glow += *end_radiance, ++n;
+      if (n > 0) sum += through * (1.0f - transmittance) * glow / float(n);
+      through *= transmittance;
+    }
+    t_prev = t;
+  };
+  for (const Event& e : events) {
+    const gpu::GpuMaterial& m = materials[e.material];
+    if (m.kind == NU_MATERIAL_TRANSPARENT) {
+      segment(e.hit.t, nullptr);
+      const float opacity = std::min(1.0f, std::max(0.0f, m.param));
+      sum += through * opacity * e.radiance;
+      through *= 1.0f - opacity;
+      continue;
+    }
+    segment(e.hit.t, &e.radiance);
+    inside[e.material] = e.entering;
+    segment_start_radiance = e.radiance;
+    segment_has_start = true;
+  }
+  if (!hit_opaque) {
+    // Beyond the last crossing nothing is inside a closed volume; the background shows.
+    return sum + through * scene_.flat().background;
+  }
+  segment(opaque.hit.t, nullptr);
+  const gpu::GpuMaterial& m = materials[opaque.material];
+  const float side = opaque.entering ? 1.0f : (m.kind == NU_MATERIAL_CARD ? m.param : 0.0f);
+  if (side > 0.0f) {
+    Hit front = opaque.hit;
+    const glm::vec3 point = origin + front.t * direction;
+    sum += through * side * surface_radiance(front, point, depth, rng, rays);
+  }
+  return sum;
+}
+
+}  // namespace nusselt::reference
