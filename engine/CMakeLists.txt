@@ -18,6 +18,7 @@ add_library(nusselt_scene STATIC
   scene/scene.cpp
   scene/scene_json.cpp
   scene/sun.cpp
+  scene/texture.cpp
   scene/transform.cpp)
 target_include_directories(nusselt_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(nusselt_scene PUBLIC glm::glm fmt::fmt PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -32,7 +32,9 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 }  // namespace
 
 bool Material::operator==(const Material& o) const {
-  return id == o.id && kind == o.kind && albedo == o.albedo && emission == o.emission && param == o.param;
+  return id == o.id && kind == o.kind && albedo == o.albedo && emission == o.emission && param == o.param &&
+         reflectance == o.reflectance && ior == o.ior &&
+         (texture == o.texture || (texture && o.texture && *texture == *o.texture));
 }
 
 std::string_view kind_name(MaterialKind kind) { return info(kind).name; }
@@ -60,6 +62,14 @@ std::string validate(const Material& m) {
     return fmt::format("emission must be finite and >= 0 per channel, got ({}, {}, {})", m.emission.x, m.emission.y,
                        m.emission.z);
   if (!std::isfinite(m.param)) return fmt::format("{} must be finite", known->param.empty() ? "param" : known->param);
+  for (int c = 0; c < 3; ++c)
+    if (!(m.reflectance[c] >= 0.0f && m.albedo[c] + m.reflectance[c] < 1.0f))
+      return fmt::format("reflectance must be >= 0 and albedo + reflectance below 1 per channel, got ({}, {}, {})",
+                         m.reflectance.x, m.reflectance.y, m.reflectance.z);
+  if (!(m.ior >= 1.0f && m.ior <= 10.0f)) return fmt::format("ior must lie in [1, 10], got {}", m.ior);
+  if (m.ior != 1.0f && m.kind != MaterialKind::Transparent) return "only a transparent material refracts (ior must be 1)";
+  if (m.texture)
+    if (std::string why = validate(*m.texture); !why.empty()) return why;
   switch (m.kind) {
     case MaterialKind::Diffuse:
       if (m.param != 0) return "a diffuse material has no parameter (param must be 0)";

@@ -2,6 +2,7 @@
 // `param` means (the same table drives the JSON reader, the binary format and the GPU layout).
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -9,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "gpu_layout.h"
+#include "scene/texture.h"
 
 namespace nusselt::scene {
 
@@ -29,6 +31,13 @@ struct Material {
   // Card: transmission in [0, 1]; transparent: opacity in [0, 1]; cloud and atmosphere:
   // extinction per metre (>= 0); unused (0) for diffuse.
   float param = 0.0f;
+  // For the CPU tracer's Whitted terms (reference/); the GPU kernel lights every surface as
+  // diffuse. Mirror reflectance per channel in [0, 1] (albedo + reflectance must stay below 1),
+  // the index of refraction of a transparent material (1: no bending), and an albedo texture
+  // (null: the constant albedo).
+  glm::vec3 reflectance{0.0f};
+  float ior = 1.0f;
+  std::shared_ptr<const Texture> texture;
 
   bool operator==(const Material& other) const;
   bool operator!=(const Material& other) const { return !(*this == other); }

@@ -1,5 +1,6 @@
 // Encoding and validated decoding of the binary mesh set (layout: engine/scene/mesh-format.md).
 #include "scene/mesh_format.h"
+#include "scene/scene_json.h"
 
 #include <zlib.h>
 
@@ -124,6 +125,9 @@ MeshSetBytes encode_mesh_set(const Mesh& mesh, const std::string& base_name) {
     meta.vec3(m.albedo);
     meta.vec3(m.emission);
     meta.f32(m.param);
+    meta.vec3(m.reflectance);
+    meta.f32(m.ior);
+    meta.string(m.texture ? texture_to_json_text(*m.texture) : std::string());
   }
   out.meta = std::move(meta.bytes());
   return out;
@@ -159,8 +163,8 @@ MeshMeta decode_mesh_meta(std::string_view bytes, const std::string& label) {
   const std::uint32_t material_count = in.u32("material count");
   if (material_count > kMaxMaterials)
     in.fail("material count", fmt::format("{} materials, at most {}", material_count, kMaxMaterials));
-  // Each material takes at least 36 bytes: refuse counts the file cannot hold before allocating.
-  if (std::uint64_t(material_count) * 36 > in.remaining())
+  // Each material takes at least 56 bytes: refuse counts the file cannot hold before allocating.
+  if (std::uint64_t(material_count) * 56 > in.remaining())
     in.fail("material count", fmt::format("the data ends early: {} materials cannot fit in the {} bytes left",
                                           material_count, in.remaining()));
   for (std::uint32_t i = 0; i < material_count; ++i) {
@@ -173,6 +177,10 @@ MeshMeta decode_mesh_meta(std::string_view bytes, const std::string& label) {
     m.albedo = in.vec3(what + " albedo");
     m.emission = in.vec3(what + " emission");
     m.param = in.f32(what + " parameter");
+    m.reflectance = in.vec3(what + " reflectance");
+    m.ior = in.f32(what + " ior");
+    const std::string texture = in.string(what + " texture", kMaxString);
+    if (!texture.empty()) m.texture = parse_texture_json_text(texture, fmt::format("{}: {} texture", in.label(), what));
     if (std::string why = validate(m); !why.empty()) in.fail(what, why);
     for (const Material& other : meta.materials)
       if (other.id == m.id) in.fail(what + " id", fmt::format("'{}' is defined twice", m.id));

@@ -21,7 +21,7 @@
 
 namespace nusselt::scene {
 
-inline constexpr std::uint32_t kMeshFormatVersion = 1;
+inline constexpr std::uint32_t kMeshFormatVersion = 2;
 inline constexpr std::string_view kPointsExtension = ".nupoints";
 inline constexpr std::string_view kLodExtension = ".nulod";
 inline constexpr std::string_view kMetaExtension = ".numeta";

@@ -136,7 +136,44 @@ class ObjectReader {
 };
 
 // ---- Reading --------------------------------------------------------------------------------
-Material read_material(const Located& where) {
+std::shared_ptr<const Texture> read_texture(const Located& where, const std::filesystem::path& base_dir, int depth) {
+  if (depth > 16) where.fail("textures nest more than 16 deep");
+  ObjectReader r(where);
+  auto t = std::make_shared<Texture>();
+  const std::string type = r.string("type");
+  if (type == "constant") {
+    t->kind = Texture::Kind::Constant;
+    t->colour = r.vec3("colour", t->colour);
+  } else if (type == "checker") {
+    t->kind = Texture::Kind::Checker;
+    t->size = float(r.number("size", 1.0, 1e-9, 3.4e38));
+    t->even = read_texture(r.field("even"), base_dir, depth + 1);
+    t->odd = read_texture(r.field("odd"), base_dir, depth + 1);
+  } else if (type == "image") {
+    t->kind = Texture::Kind::Image;
+    std::filesystem::path file(r.string("file"));
+    if (file.empty()) r.field("file").fail("expected a file name");
+    // Relative to the scene file's folder, kept absolute so the scene reads the same from anywhere.
+    if (file.is_relative() && !base_dir.empty()) file = std::filesystem::absolute(base_dir / file).lexically_normal();
+    t->file = file.string();
+    const std::string axis = r.string("projection", "y");
+    if (axis != "x" && axis != "y" && axis != "z") r.field("projection").fail("expected \"x\", \"y\" or \"z\"");
+    t->axis = axis[0] - 'x';
+    if (r.has("scale")) {
+      Located f = r.field("scale");
+      if (!f.value.is_array() || f.value.size() != 2) f.fail("expected an array of 2 numbers");
+      t->scale = glm::vec2(float(ObjectReader::as_number(f.at(0), 1e-9, 3.4e38)),
+                           float(ObjectReader::as_number(f.at(1), 1e-9, 3.4e38)));
+    }
+  } else {
+    r.field("type").fail(fmt::format("unknown texture type '{}' (constant, checker, image)", type));
+  }
+  r.finish();
+  if (std::string why = validate(*t); !why.empty()) where.fail(why);
+  return t;
+}
+
+Material read_material(const Located& where, const std::filesystem::path& base_dir) {
   ObjectReader r(where);
   Material m;
   m.id = r.string("id");
@@ -149,6 +186,9 @@ Material read_material(const Located& where) {
   m.albedo = r.vec3(albedo_key, m.albedo);
   m.emission = r.vec3("emission", m.emission);
   if (!param_key.empty()) m.param = float(r.number(param_key, m.kind == MaterialKind::Transparent ? 1.0 : 0.0, 0.0, 3.4e38));
+  m.reflectance = r.vec3("reflectance", m.reflectance);
+  if (m.kind == MaterialKind::Transparent) m.ior = float(r.number("ior", 1.0, 1.0, 10.0));
+  if (r.has("texture")) m.texture = read_texture(r.field("texture"), base_dir, 0);
   r.finish();
   if (std::string why = validate(m); !why.empty()) where.fail(why);
   return m;
@@ -287,6 +327,18 @@ using ordered = json;
 double shortest(float f) { return std::stod(fmt::format("{}", f)); }
 ordered to_json(const glm::vec3& v) { return ordered::array({shortest(v.x), shortest(v.y), shortest(v.z)}); }
 
+ordered to_json(const Texture& t) {
+  switch (t.kind) {
+    case Texture::Kind::Constant: return {{"type", "constant"}, {"colour", to_json(t.colour)}};
+    case Texture::Kind::Checker:
+      return {{"type", "checker"}, {"size", shortest(t.size)}, {"even", to_json(*t.even)}, {"odd", to_json(*t.odd)}};
+    case Texture::Kind::Image:
+      return {{"type", "image"}, {"file", t.file}, {"projection", std::string(1, char('x' + t.axis))},
+              {"scale", ordered::array({shortest(t.scale.x), shortest(t.scale.y)})}};
+  }
+  return {};
+}
+
 ordered to_json(const ParamSet& params) {
   ordered out = ordered::object();
   for (const auto& [key, value] : params.values())
@@ -343,7 +395,7 @@ Scene parse_scene_json(std::string_view text, const std::string& label, const Sc
   if (scene.background.x < 0 || scene.background.y < 0 || scene.background.z < 0)
     r.field("background").fail("expected a radiance >= 0 per channel");
   for (const Located& m : r.array("materials")) {
-    Material material = read_material(m);
+    Material material = read_material(m, options.base_dir);
     if (scene.find_material(material.id)) m.fail(fmt::format("material id '{}' is defined twice", material.id));
     scene.materials.push_back(std::move(material));
   }
@@ -382,6 +434,14 @@ Scene read_scene_json(const std::filesystem::path& file, SceneReadOptions option
   return parse_scene_json(text, file.string(), options);
 }
 
+std::string texture_to_json_text(const Texture& texture) { return to_json(texture).dump(); }
+
+std::shared_ptr<const Texture> parse_texture_json_text(std::string_view text, const std::string& label) {
+  const json j = json::parse(text, nullptr, false);
+  if (j.is_discarded()) throw SceneError(fmt::format("{}: the texture is not valid JSON", label));
+  return read_texture(Located{j, "", label}, {}, 0);
+}
+
 std::string scene_to_json(const Scene& scene) {
   ordered out = ordered::object();
   out["format"] = kSceneFormat;
@@ -394,6 +454,9 @@ std::string scene_to_json(const Scene& scene) {
     j[std::string(albedo_name(m.kind))] = to_json(m.albedo);
     j["emission"] = to_json(m.emission);
     if (!param_name(m.kind).empty()) j[std::string(param_name(m.kind))] = shortest(m.param);
+    if (m.reflectance != glm::vec3(0.0f)) j["reflectance"] = to_json(m.reflectance);
+    if (m.kind == MaterialKind::Transparent && m.ior != 1.0f) j["ior"] = shortest(m.ior);
+    if (m.texture) j["texture"] = to_json(*m.texture);
     materials.push_back(std::move(j));
   }
   out["materials"] = std::move(materials);

@@ -33,6 +33,11 @@ Scene parse_scene_json(std::string_view text, const std::string& label, const Sc
 // Throws SceneError.
 Scene read_scene_json(const std::filesystem::path& file, SceneReadOptions options = {});
 
+// A texture as compact JSON text and back, as scene files write it (the binary mesh format stores
+// textures this way). Throws SceneError.
+std::string texture_to_json_text(const Texture& texture);
+std::shared_ptr<const Texture> parse_texture_json_text(std::string_view text, const std::string& label);
+
 // The scene as JSON text (2-space indent). Meshes are written as their origin (generator call
 // or mesh file), never as triangles; numbers round-trip exactly.
 std::string scene_to_json(const Scene& scene);

@@ -26,7 +26,12 @@ std::vector<std::uint32_t> words_of(const std::vector<T>& items) {
 
 TEST_P(FlattenOnGpu, DriverReadsExactlyTheFlattenedBytes) {
   scene::Scene s = scene::make_builtin_scene("cornell");
-  s.materials.push_back(scene::Material{"ground", scene::MaterialKind::Cloud, glm::vec3(0.3f), glm::vec3(0.0f), 0.25f});
+  scene::Material ground;
+  ground.id = "ground";
+  ground.kind = scene::MaterialKind::Cloud;
+  ground.albedo = glm::vec3(0.3f);
+  ground.param = 0.25f;
+  s.materials.push_back(ground);
   s.add_instance(s.add_generated_mesh("terrain", "heightfield",
                                       scene::ParamSet{{"size", 10.0}, {"base_cells", 3.0}, {"levels", 3.0},
                                                       {"material", std::string("ground")}}));

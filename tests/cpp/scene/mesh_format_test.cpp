@@ -28,6 +28,20 @@ Mesh small_terrain() {
                                             {"material", std::string("ground")}});
   m.name = "terrain";
   m.points.colours[3] = glm::vec3(0.5f, 0.25f, 1.0f);
+  // The tracer's fields (format version 2): reflectance and a nested texture.
+  m.materials[0].reflectance = glm::vec3(0.125f, 0.25f, 0.0f);
+  auto checker = std::make_shared<Texture>();
+  checker->kind = Texture::Kind::Checker;
+  checker->size = 0.75f;
+  auto even = std::make_shared<Texture>(), odd = std::make_shared<Texture>();
+  even->colour = glm::vec3(0.5f);
+  odd->kind = Texture::Kind::Image;
+  odd->file = "/textures/rock.png";
+  odd->axis = 2;
+  odd->scale = glm::vec2(3.0f, 0.5f);
+  checker->even = even;
+  checker->odd = odd;
+  m.materials[0].texture = checker;
   return m;
 }
 
@@ -95,7 +109,7 @@ TEST(MeshFormat, HeadersAreChecked) {
   meta = good.meta;
   put_u32(meta, 8, 7);
   EXPECT_THAT([&] { decode_mesh_meta(meta, "m"); },
-              ThrowsMessage<SceneError>(HasSubstr("m: format version 7, this build reads version 1")));
+              ThrowsMessage<SceneError>(HasSubstr("m: format version 7, this build reads version 2")));
   EXPECT_THAT([&] { decode_mesh_points(good.lod, 1, "p"); }, ThrowsMessage<SceneError>(HasSubstr("not a Nusselt mesh points file")));
   std::string points = good.points;
   put_u32(points, 12, 1000000);  // point count

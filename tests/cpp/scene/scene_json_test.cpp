@@ -22,7 +22,11 @@ const char* kValid = R"({
   "materials": [
     {"id": "white", "kind": "diffuse", "albedo": [0.5, 0.5, 0.5]},
     {"id": "lamp", "emission": [4, 4, 4], "albedo": [0, 0, 0]},
-    {"id": "leaf", "kind": "card", "albedo": [0.2, 0.4, 0.1], "transmission": 0.3}
+    {"id": "leaf", "kind": "card", "albedo": [0.2, 0.4, 0.1], "transmission": 0.3},
+    {"id": "glass", "kind": "transparent", "albedo": [0.1, 0.1, 0.1], "emission": [0, 0, 0], "opacity": 0.2,
+     "reflectance": [0.05, 0.05, 0.05], "ior": 1.5,
+     "texture": {"type": "checker", "size": 0.5, "even": {"type": "constant", "colour": [1, 0.5, 1]},
+                 "odd": {"type": "image", "file": "/textures/wood.png", "projection": "x", "scale": [2, 1]}}}
   ],
   "meshes": [
     {"name": "floor", "generator": "quad", "params": {"subdivisions": 2, "material": "white"}},
@@ -46,9 +50,15 @@ std::string replaced(const std::string& from, const std::string& to) {
 TEST(SceneJson, ReadsTheValidScene) {
   const Scene s = parse_scene_json(kValid, "small.json");
   EXPECT_EQ(s.name, "small");
-  ASSERT_EQ(s.materials.size(), 3u);
+  ASSERT_EQ(s.materials.size(), 4u);
   EXPECT_EQ(s.materials[2].kind, MaterialKind::Card);
   EXPECT_FLOAT_EQ(s.materials[2].param, 0.3f);
+  const Material& glass = s.materials[3];
+  EXPECT_FLOAT_EQ(glass.ior, 1.5f);
+  EXPECT_EQ(glass.reflectance, glm::vec3(0.05f));
+  ASSERT_TRUE(glass.texture && glass.texture->kind == Texture::Kind::Checker);
+  EXPECT_EQ(glass.texture->odd->file, "/textures/wood.png");
+  EXPECT_EQ(glass.texture->odd->axis, 0);
   ASSERT_EQ(s.nodes.size(), 2u);
   ASSERT_EQ(s.nodes[1].children.size(), 1u);
   EXPECT_EQ(s.nodes[1].children[0].mesh, std::optional<std::size_t>(1));
@@ -104,6 +114,16 @@ INSTANTIATE_TEST_SUITE_P(
                   "/materials/2/kind: unknown material kind 'velvet'"},
         ErrorCase{"transmission above 1", replaced(R"("transmission": 0.3)", R"("transmission": 1.5)"),
                   "/materials/2: transmission must lie in [0, 1]"},
+        ErrorCase{"unknown texture type", replaced(R"("type": "constant")", R"("type": "marble")"),
+                  "/materials/3/texture/even/type: unknown texture type 'marble'"},
+        ErrorCase{"texture colour above 1", replaced("[1, 0.5, 1]", "[1, 1.5, 1]"),
+                  "/materials/3/texture/even: texture colour must lie in [0, 1]"},
+        ErrorCase{"image without scale pair", replaced("[2, 1]", "[2, 1, 3]"),
+                  "/materials/3/texture/odd/scale: expected an array of 2 numbers"},
+        ErrorCase{"ior of a diffuse material", replaced(R"("kind": "diffuse", )", R"("kind": "diffuse", "ior": 1.3, )"),
+                  "/materials/0/ior: unknown field 'ior'"},
+        ErrorCase{"albedo plus reflectance of 1", replaced("[0.05, 0.05, 0.05]", "[0.95, 0.05, 0.05]"),
+                  "/materials/3: reflectance must be >= 0 and albedo + reflectance below 1"},
         ErrorCase{"duplicate material", replaced(R"("id": "lamp")", R"("id": "white")"),
                   "/materials/1: material id 'white' is defined twice"},
         ErrorCase{"missing mesh name", replaced(R"("name": "floor", "generator")", R"("generator")"),
@@ -116,8 +136,8 @@ INSTANTIATE_TEST_SUITE_P(
                   "/meshes/0/params/subdivisons: generator 'quad' has no parameter 'subdivisons'"},
         ErrorCase{"too many triangles", replaced(R"("radius": 0.1)", R"("radius": 0.1, "segments": 4096, "rings": 4096)"),
                   "/meshes/1/params: these parameters make"},
-        ErrorCase{"undefined material", replaced(R"("material": "lamp")", R"("material": "glass")"),
-                  "/meshes/1: the mesh uses material 'glass', which /materials does not define"},
+        ErrorCase{"undefined material", replaced(R"("material": "lamp")", R"("material": "steel")"),
+                  "/meshes/1: the mesh uses material 'steel', which /materials does not define"},
         ErrorCase{"both generator and file", replaced(R"("generator": "sphere")", R"("generator": "sphere", "file": "x.numeta")"),
                   "/meshes/1: expected exactly one of 'generator' or 'file'"},
         ErrorCase{"missing mesh file", replaced(R"("generator": "sphere", "params": {"radius": 0.1, "material": "lamp"})",
