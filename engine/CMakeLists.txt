@@ -59,5 +59,6 @@ add_executable(nusselt
   cli/reference_command.cpp
   cli/scene_command.cpp
   cli/selftest_command.cpp
-  cli/shader_command.cpp)
+  cli/shader_command.cpp
+  cli/trace_command.cpp)
 target_link_libraries(nusselt PRIVATE nusselt_gl nusselt_scene nusselt_content nusselt_gi nusselt_reference CLI11::CLI11)

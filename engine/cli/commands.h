@@ -11,5 +11,6 @@ void add_reference_command(CLI::App& app, int& status);
 void add_scene_command(CLI::App& app, int& status);
 void add_selftest_command(CLI::App& app, int& status);
 void add_shader_command(CLI::App& app, int& status);
+void add_trace_command(CLI::App& app, int& status);
 
 }  // namespace nusselt::cli

@@ -1,5 +1,5 @@
-// nusselt: the one program of the project. Subcommands: info, irradiance, reference, scene, selftest, shader
-// (more arrive with import, trace, game and bench).
+// nusselt: the one program of the project. Subcommands: info, irradiance, reference, scene, selftest, shader,
+// trace (more arrive with import, game and bench).
 #include <exception>
 
 #include <spdlog/spdlog.h>
@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   nusselt::cli::add_scene_command(app, status);
   nusselt::cli::add_selftest_command(app, status);
   nusselt::cli::add_shader_command(app, status);
+  nusselt::cli::add_trace_command(app, status);
   app.parse_complete_callback([&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info); });
   try {
     app.parse(argc, argv);

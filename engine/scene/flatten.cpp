@@ -117,6 +117,7 @@ class Flattener {
     const auto index = static_cast<std::uint32_t>(out_.materials.size());
     out_.materials.push_back(to_gpu(m));
     out_.material_ids.push_back(m.id);
+    out_.material_extras.push_back(MaterialExtra{m.reflectance, m.ior, m.texture});
     by_id_[m.id] = index;
     return index;
   }

@@ -4,6 +4,7 @@
 // table with global point indices, one level table and one child-range table parallel to the
 // triangles; materials are resolved by id (scene/scene.h) into one global table.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,13 @@ struct FlatInstance {
 // and the CPU reference (reference/) start there alike.
 inline constexpr float kViewOriginOffset = 1e-5f;
 
+// What a material carries beyond its GPU record (gpu::GpuMaterial), for the CPU tracer only.
+struct MaterialExtra {
+  glm::vec3 reflectance{0.0f};
+  float ior = 1.0f;
+  std::shared_ptr<const Texture> texture;
+};
+
 struct FlatScene {
   std::vector<gpu::GpuPoint> points;
   std::vector<glm::vec4> point_colours;       // parallel to points; w = 1
@@ -39,6 +47,7 @@ struct FlatScene {
   std::vector<gpu::GpuLodLevel> levels;       // per instance, coarsest first
   std::vector<gpu::GpuMaterial> materials;
   std::vector<std::string> material_ids;      // parallel to materials
+  std::vector<MaterialExtra> material_extras; // parallel to materials
   std::vector<FlatInstance> instances;
   glm::vec3 background{0.0f};
   Bounds bounds;  // of every point, suns included
