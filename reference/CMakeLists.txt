@@ -6,6 +6,7 @@ find_package(TBB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(nusselt_reference STATIC
+  emitter_sampler.cpp
   image.cpp
   incoming_radiance.cpp
   irradiance_reference.cpp

@@ -6,6 +6,7 @@
 #include <map>
 #include <stdexcept>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 namespace nusselt::reference {
@@ -31,18 +32,21 @@ IncomingRadiance::IncomingRadiance(const RayScene& scene, Model model) : scene_(
   for (const gpu::GpuMaterial& m : scene.flat().materials) has_volumes_ = has_volumes_ || is_volume(m.kind);
 }
 
-glm::vec3 IncomingRadiance::surface_radiance(const Hit& hit, const glm::vec3& point, int depth, Pcg32& rng,
-                                             std::uint64_t& rays) const {
+glm::vec3 IncomingRadiance::surface_radiance(const Hit& hit, const glm::vec3& point, const glm::vec3& direction,
+                                             int depth, Pcg32& rng, std::uint64_t& rays, float emission_weight) const {
   const gpu::GpuMaterial& m = scene_.flat().materials[scene_.material(hit)];
+  (void)direction;
   if (model_ == Model::Consistent) {
-    if (hit.primitive != Primitive::Triangle)
-      return m.emission;  // analytic primitives have no vertices: their emission
+    if (hit.primitive != Primitive::Triangle) return emission_weight * m.emission;  // no vertices: the emission
     if (!vertex_radiance_) throw std::logic_error("the consistent model needs the vertices' radiance");
     const gpu::GpuTriangle& t = scene_.triangles()[hit.index];
     const std::vector<glm::vec3>& l = *vertex_radiance_;
-    return (1.0f - hit.u - hit.v) * l[t.a] + hit.u * l[t.b] + hit.v * l[t.c];
+    const glm::vec3 shown = (1.0f - hit.u - hit.v) * l[t.a] + hit.u * l[t.b] + hit.v * l[t.c];
+    if (emission_weight == 1.0f) return shown;
+    // An emitter's vertices send Le + albedo E / pi: the emission at its weight, the rest in full.
+    return glm::max(glm::vec3(0.0f), shown - m.emission) + emission_weight * m.emission;
   }
-  glm::vec3 out = m.emission;
+  glm::vec3 out = emission_weight * m.emission;
   if (depth > 0 && glm::dot(m.albedo, m.albedo) > 0.0f) {
     const Frame frame(hit.normal);
     const glm::vec3 d = frame.to_world(cosine_weighted(glm::vec2(rng.uniform(), rng.uniform())));
@@ -53,7 +57,7 @@ glm::vec3 IncomingRadiance::surface_radiance(const Hit& hit, const glm::vec3& po
 }
 
 glm::vec3 IncomingRadiance::operator()(const glm::vec3& origin, const glm::vec3& direction, int depth, Pcg32& rng,
-                                       std::uint64_t& rays) const {
+                                       std::uint64_t& rays, const glm::vec3* view_normal) const {
   const auto& materials = scene_.flat().materials;
   // Crossings in front of the first opaque surface, then that surface (if any).
   std::vector<Event> events;
@@ -91,7 +95,7 @@ glm::vec3 IncomingRadiance::operator()(const glm::vec3& origin, const glm::vec3&
     }
   }
 
-  for (Event& e : events) e.radiance = surface_radiance(e.hit, origin + e.hit.t * direction, depth, rng, rays);
+  for (Event& e : events) e.radiance = surface_radiance(e.hit, origin + e.hit.t * direction, direction, depth, rng, rays, 1.0f);
   glm::vec3 sum(0.0f), through(1.0f);
   float t_prev = 0.0f;
   glm::vec3 segment_start_radiance(0.0f);
@@ -136,7 +140,8 @@ glm::vec3 IncomingRadiance::operator()(const glm::vec3& origin, const glm::vec3&
   if (side > 0.0f) {
     Hit front = opaque.hit;
     const glm::vec3 point = origin + front.t * direction;
-    sum += through * side * surface_radiance(front, point, depth, rng, rays);
+    const float weight = lights_ && view_normal ? lights_->mis_weight_of_ray(front, *view_normal, direction) : 1.0f;
+    sum += through * side * surface_radiance(front, point, direction, depth, rng, rays, weight);
   }
   return sum;
 }

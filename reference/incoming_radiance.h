@@ -18,6 +18,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "reference/emitter_sampler.h"
 #include "reference/ray_scene.h"
 #include "reference/sampling.h"
 
@@ -32,11 +33,15 @@ class IncomingRadiance {
   IncomingRadiance(const RayScene& scene, Model model);
 
   void set_vertex_radiance(const std::vector<glm::vec3>* radiance) { vertex_radiance_ = radiance; }
+  // With a light sampler, a ray from a view origin (a call with `view_normal`) sees the emission of
+  // the emitters the sampler samples weighted by the balance heuristic (the caller adds the light
+  // samples' share, EmitterSampler::direct_irradiance with mis); bounces see emission in full.
+  void set_light_sampler(const EmitterSampler* lights) { lights_ = lights; }
 
   // Radiance arriving at `origin` from unit `direction`; `depth` bounces left (physical model).
   // `rays` counts the rays cast.
   glm::vec3 operator()(const glm::vec3& origin, const glm::vec3& direction, int depth, Pcg32& rng,
-                       std::uint64_t& rays) const;
+                       std::uint64_t& rays, const glm::vec3* view_normal = nullptr) const;
 
   // Most see-through crossings followed along one ray; a ray with more sees black beyond.
   static constexpr int kMaxCrossings = 256;
@@ -44,12 +49,14 @@ class IncomingRadiance {
  private:
   struct Event;
   // Radiance a surface hit sends back along -direction (its front side).
-  glm::vec3 surface_radiance(const Hit& hit, const glm::vec3& point, int depth, Pcg32& rng, std::uint64_t& rays) const;
+  glm::vec3 surface_radiance(const Hit& hit, const glm::vec3& point, const glm::vec3& direction, int depth, Pcg32& rng,
+                             std::uint64_t& rays, float emission_weight) const;
 
   const RayScene& scene_;
   Model model_;
   bool has_volumes_ = false;
   const std::vector<glm::vec3>* vertex_radiance_ = nullptr;
+  const EmitterSampler* lights_ = nullptr;
 };
 
 }  // namespace nusselt::reference

@@ -11,6 +11,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "reference/emitter_sampler.h"
 #include "reference/sampling.h"
 
 namespace nusselt::reference {
@@ -29,12 +30,13 @@ struct Estimate {
   std::uint64_t rays = 0;
 };
 
-// E = pi * mean of the incoming radiance over cosine-weighted directions. The samples form
+// E = pi * mean of the incoming radiance over cosine-weighted directions (plus, with a light
+// sampler, the emitters' direct irradiance by as many emitter samples). The samples form
 // `replicas` independent stratified sets of side^2 jittered strata each; the standard error is
 // that of the replicas' means (an honest error for a stratified estimate, which the spread of
 // single samples would overstate many times over).
-Estimate estimate(const scene::FlatScene& scene, const IncomingRadiance& incoming, std::uint32_t point,
-                  const Sampling& sampling, int depth, Pcg32& rng, float origin_offset) {
+Estimate estimate(const scene::FlatScene& scene, const IncomingRadiance& incoming, const EmitterSampler* lights,
+                  std::uint32_t point, const Sampling& sampling, int depth, Pcg32& rng, float origin_offset) {
   const Frame frame(scene.points[point].normal);
   const glm::vec3 origin = view_origin(scene, point, origin_offset);
   const std::uint32_t per_replica = sampling.side * sampling.side;
@@ -44,9 +46,10 @@ Estimate estimate(const scene::FlatScene& scene, const IncomingRadiance& incomin
     glm::dvec3 replica(0.0);
     for (std::uint32_t k = 0; k < per_replica; ++k) {
       const glm::vec3 d = frame.to_world(cosine_weighted(stratified(k, sampling.side, rng)));
-      replica += glm::dvec3(incoming(origin, d, depth, rng, e.rays));
+      replica += glm::dvec3(incoming(origin, d, depth, rng, e.rays, &frame.n));
     }
     replica /= double(per_replica);
+    if (lights) replica += glm::dvec3(lights->direct_irradiance(origin, frame.n, sampling.side, rng, true)) / kPi;
     sum += replica;
     sum_sq += replica * replica;
   }
@@ -86,7 +89,10 @@ ReferenceSolution reference_irradiance(const scene::FlatScene& scene, const Refe
   if (point_count == 0) return out;
 
   const RayScene rays(scene);
+  const EmitterSampler lights(rays);
+  const EmitterSampler* light_sampler = options.light_sampling && !lights.empty() ? &lights : nullptr;
   IncomingRadiance incoming(rays, options.model);
+  incoming.set_light_sampler(light_sampler);
   std::vector<glm::vec3> emission(point_count);
   for (std::uint32_t i = 0; i < point_count; ++i) emission[i] = scene.materials[scene.points[i].material].emission;
 
@@ -112,7 +118,7 @@ ReferenceSolution reference_irradiance(const scene::FlatScene& scene, const Refe
         for (std::size_t k = r.begin(); k != r.end(); ++k) {
           const std::uint32_t p = points[k];
           Pcg32 rng(options.seed, std::uint64_t(p) * std::uint64_t(passes) + std::uint64_t(pass));
-          estimates[p] = estimate(scene, incoming, p, sampling, depth, rng, options.origin_offset);
+          estimates[p] = estimate(scene, incoming, light_sampler, p, sampling, depth, rng, options.origin_offset);
           local += estimates[p].rays;
         }
         ray_count += local;

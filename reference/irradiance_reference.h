@@ -25,6 +25,11 @@ struct ReferenceOptions {
   std::uint32_t samples = 4096;
   std::vector<std::uint32_t> views;  // the points to estimate (empty: all)
   std::uint64_t seed = 1;
+  // Direct light from opaque emitters also by next-event estimation (as many emitter samples as
+  // cosine-weighted rays), the two combined by the balance heuristic: the same expectation with
+  // far less noise from small lights, and no loss where a crease puts a wall next to the point.
+  // Off: rays alone (exact for a furnace).
+  bool light_sampling = true;
   float origin_offset = scene::kViewOriginOffset;
   // Called from the calling thread with (points done, points in all passes).
   std::function<void(std::size_t, std::size_t)> progress;

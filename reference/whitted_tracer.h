@@ -20,6 +20,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "reference/emitter_sampler.h"
 #include "reference/image.h"
 #include "reference/ray_scene.h"
 #include "reference/sampling.h"
@@ -63,13 +64,6 @@ class WhittedTracer {
   glm::vec3 radiance(const glm::vec3& origin, const glm::vec3& direction, int depth, int light_side, Pcg32& rng) const;
 
  private:
-  struct Emitter {
-    Primitive primitive;
-    std::uint32_t index;
-    float area;
-  };
-  glm::vec3 direct_irradiance(const glm::vec3& p, const glm::vec3& n, int light_side, Pcg32& rng) const;
-  float transmittance(const glm::vec3& from, const glm::vec3& to) const;
   glm::vec3 shading_normal(const Hit& hit) const;
   glm::vec3 albedo_at(std::uint32_t material, const glm::vec3& p) const;
 
@@ -77,8 +71,7 @@ class WhittedTracer {
   TraceOptions options_;
   PinholeCamera camera_;
   TextureSampler textures_;
-  std::vector<Emitter> emitters_;
-  std::vector<float> emitter_cdf_;  // by area times luminance of the emission
+  EmitterSampler lights_;
 };
 
 }  // namespace nusselt::reference

@@ -1,0 +1,338 @@
+"""Run time against error: the accuracy-speed benchmark that every change to the kernel is judged by.
+
+    .venv/bin/python -m nusselt_harness.bench_accuracy            # full run, rewrites BENCHMARKS.md's section and docs/bench/
+    .venv/bin/python -m nusselt_harness.bench_accuracy --quick    # under 2 minutes, into --out (a test runs it)
+
+For `cornell`, `valley` (probed at every 1000th point) and the analytic `half_occluded_disk`, every
+method renders the same points and is scored against two Monte Carlo references from
+`nusselt reference` (DESIGN-NOTES section 6): the consistent one (the kernel's own vertex-radiance
+model, so its error is the rasterizer's) and the physical one (path tracing, so its error is the
+whole method's). Methods:
+- the compute kernel, area-weighted and point-sampled, at R = 8 ... 64 (exact spherical raster);
+- the source write-up's linear-edge projection through the GL pipeline, one view at a time
+  (raster_baseline.py: straight chords instead of great-circle arcs, no clipping at the horizon);
+- the kernel with LOD thresholds scaled by 0.25, 1 and 4 (valley), and with B bounces (cornell);
+- Monte Carlo ray tracing of the same points with the CPU reference at a few ray counts, the
+  baseline for "equal time" and "equal error".
+Scores, per point and channel over the points the reference sees lit: mean relative error, RMSE
+(over the mean irradiance), 95th percentile and maximum relative error. Times are wall-clock
+seconds per view on this machine (llvmpipe for the GPU methods, both cores for the CPU ones),
+upload and read-back included; compare them within one run only.
+"""
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .flat_scene import flatten_with_engine
+from .gl import create_context
+from .hemisphere import HemisphereKernel
+from .paths import REPO_ROOT
+from .raster_baseline import RasterBaseline
+
+BEGIN, END = "<!-- bench_accuracy:begin -->", "<!-- bench_accuracy:end -->"
+
+
+@dataclasses.dataclass
+class Row:
+    scene: str
+    method: str
+    setting: str
+    bounces: int
+    seconds_per_view: float
+    triangles_per_view: float | None
+    consistent: dict
+    physical: dict | None
+    mc_equal_time: float | None = None  # MC's mean relative error at this row's time per view
+    mc_equal_error: float | None = None  # MC's time per view at this row's mean relative error
+
+
+def scores(e: np.ndarray, ref: np.ndarray) -> dict:
+    """Errors of irradiance e against ref (points x 3) over the points the reference sees lit."""
+    lit = ref.max(axis=1) > 1e-3 * max(float(ref.max()), 1e-30)
+    e, ref = e[lit].astype(np.float64), ref[lit].astype(np.float64)
+    rel = np.abs(e - ref) / np.maximum(ref, 1e-30)
+    return {"mean": float(rel.mean()), "rmse": float(np.sqrt(((e - ref) ** 2).mean()) / ref.mean()),
+            "p95": float(np.percentile(rel, 95)), "max": float(rel.max()), "points": int(lit.sum())}
+
+
+def run_reference(binary: Path, scene: str, mode: str, bounces: int, spp: int, stride: int, out: Path, seed: int = 1):
+    start = time.perf_counter()
+    subprocess.run([str(binary), "reference", scene, "--mode", mode, "--bounces", str(bounces), "--spp", str(spp),
+                    "--stride", str(stride), "--seed", str(seed), "--out", str(out)],
+                   check=True, capture_output=True, timeout=3600)
+    return time.perf_counter() - start, np.load(out)
+
+
+def kernel_solve(kernel, flat, views, bounces, lod=True):
+    """E at `views` after `bounces` Jacobi bounces (every point is rendered when bounces > 0)."""
+    radiance = flat.emission()
+    stats = None
+    for _ in range(bounces + 1):
+        result = kernel.run_flat(flat, radiance, views=None if bounces > 0 else views, lod=lod)
+        radiance, stats = result.radiance, result.stats
+    return result.irradiance[views], float(stats["triangles_rasterized"].mean())
+
+
+def baseline_solve(baseline, flat, views, bounces):
+    radiance = flat.emission()
+    albedo = flat.materials["albedo"][flat.points["material"]]
+    everything = np.arange(len(flat.points))
+    for _ in range(bounces + 1):
+        e = baseline.run_flat(flat, radiance, everything if bounces > 0 else views)
+        if bounces > 0:
+            radiance = flat.emission() + albedo * e / np.pi
+    return e[views] if bounces > 0 else e
+
+
+def timed(fn):
+    start = time.perf_counter()
+    value = fn()
+    return time.perf_counter() - start, value
+
+
+def interpolate_log(xs, ys, x):
+    """y at x on the log-log polyline through (xs, ys), extended at its end slopes."""
+    lx, ly = np.log(np.asarray(xs)), np.log(np.asarray(ys))
+    order = np.argsort(lx)
+    lx, ly = lx[order], ly[order]
+    t = np.log(x)
+    if t <= lx[0]:
+        slope = (ly[1] - ly[0]) / (lx[1] - lx[0])
+        return float(np.exp(ly[0] + slope * (t - lx[0])))
+    if t >= lx[-1]:
+        slope = (ly[-1] - ly[-2]) / (lx[-1] - lx[-2])
+        return float(np.exp(ly[-1] + slope * (t - lx[-1])))
+    return float(np.exp(np.interp(t, lx, ly)))
+
+
+def pareto(rows):
+    """Rows no other row beats in both time and mean error (consistent reference)."""
+    return [r for r in rows if not any(o.seconds_per_view <= r.seconds_per_view and o.consistent["mean"] < r.consistent["mean"]
+                                       and o is not r for o in rows)]
+
+
+def benchmark(args, progress) -> tuple[list[Row], dict]:
+    ctx = create_context()
+    quick = args.quick
+    resolutions = (16, 32) if quick else (8, 16, 32, 64)
+    plan = [("half_occluded_disk", 1, (0,)), ("cornell", 1, (0,) if quick else (0, 2))]
+    if not quick:
+        plan.append(("valley", 1000, (0,)))
+    spp_ref = 1024 if quick else 16384
+    mc_spp = (16, 64) if quick else (16, 64, 256, 1024)
+    rows, extra = [], {"references": [], "renderer": ctx.info["GL_RENDERER"], "gl": ctx.info["GL_VERSION"]}
+    progress.total = sum(len(bounce_list) * (1 + 2 * len(resolutions) + (1 if scene == "valley" else len(resolutions))
+                                             + (2 if scene == "valley" else 0) + len(mc_spp))
+                         for scene, _, bounce_list in plan)
+    progress.refresh()
+    kernels = {}
+
+    def kernel(res, mode):
+        if (res, mode) not in kernels:
+            kernels[res, mode] = HemisphereKernel(ctx, res, mode)
+        return kernels[res, mode]
+
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        for scene, stride, bounce_list in plan:
+            flat = flatten_with_engine(args.bin, scene, tmp / f"{scene}_flat")
+            views = np.arange(0, len(flat.points), stride, dtype=np.uint32)
+            for bounces in bounce_list:
+                progress.set_description(f"{scene} B={bounces}: references")
+                ref_spp = spp_ref if scene != "valley" else spp_ref // 4
+                t_c, consistent = run_reference(args.bin, scene, "consistent", bounces, ref_spp, stride, tmp / "c.npy")
+                t_p, physical = run_reference(args.bin, scene, "physical", bounces, ref_spp, stride, tmp / "p.npy", seed=2)
+                e_c, e_p = consistent[views, 6:9], physical[views, 6:9]
+                se = consistent[views, 12:15]
+                lit = e_c.max(axis=1) > 1e-3 * e_c.max()
+                extra["references"].append((scene, bounces, ref_spp, len(views), t_c, t_p,
+                                            float(np.median(se[lit] / np.maximum(e_c[lit], 1e-30))),
+                                            scores(e_p, e_c)["mean"]))
+                progress.update()
+                scene_rows = []
+
+                def add(method, setting, seconds, tris, e):
+                    row = Row(scene, method, setting, bounces, seconds / len(views), tris, scores(e, e_c), scores(e, e_p))
+                    rows.append(row)
+                    scene_rows.append(row)
+
+                for res in resolutions:
+                    for mode in ("area", "point"):
+                        progress.set_description(f"{scene} B={bounces}: kernel {mode} R={res}")
+                        k = kernel(res, mode)
+                        kernel_solve(k, flat, views[:2], 0)  # warm up
+                        seconds, (e, tris) = timed(lambda: kernel_solve(k, flat, views, bounces))
+                        add(f"kernel, {mode}-weighted" if mode == "area" else "kernel, point-sampled", f"R = {res}",
+                            seconds, tris, e)
+                        progress.update()
+                    if scene != "valley" or res == 32:
+                        progress.set_description(f"{scene} B={bounces}: linear-edge baseline R={res}")
+                        baseline = RasterBaseline(ctx, res)
+                        baseline.run_flat(flat, flat.emission(), views[:2])
+                        seconds, e = timed(lambda: baseline_solve(baseline, flat, views, bounces))
+                        baseline.release()
+                        add("write-up's linear-edge projection, GL pipeline", f"R = {res}", seconds, None, e)
+                        progress.update()
+                if scene == "valley":
+                    for scale in (0.25, 4.0):
+                        progress.set_description(f"{scene}: LOD x{scale}")
+                        original = flat.levels["distance_threshold"].copy()
+                        flat.levels["distance_threshold"] = original * scale
+                        seconds, (e, tris) = timed(lambda: kernel_solve(kernel(32, "area"), flat, views, bounces))
+                        flat.levels["distance_threshold"] = original
+                        add("kernel, area-weighted", f"R = 32, LOD thresholds x {scale:g}", seconds, tris, e)
+                        progress.update()
+                # Monte Carlo at a few ray counts: its error against the references, its time.
+                mc = []
+                for spp in mc_spp:
+                    progress.set_description(f"{scene} B={bounces}: Monte Carlo {spp} rays")
+                    seconds, table = run_reference(args.bin, scene, "consistent", bounces, spp, stride, tmp / "mc.npy", seed=3)
+                    add("Monte Carlo (CPU reference)", f"{spp} rays per point and pass", seconds, None, table[views, 6:9])
+                    mc.append(scene_rows[-1])
+                    progress.update()
+                for row in scene_rows:
+                    if row.method.startswith("Monte Carlo"):
+                        continue
+                    row.mc_equal_time = interpolate_log([m.seconds_per_view for m in mc], [m.consistent["mean"] for m in mc],
+                                                        row.seconds_per_view)
+                    row.mc_equal_error = interpolate_log([m.consistent["mean"] for m in mc], [m.seconds_per_view for m in mc],
+                                                         row.consistent["mean"])
+                if scene == "cornell" and bounces == 0:
+                    area32 = [r for r in scene_rows if r.method == "kernel, area-weighted" and r.setting == "R = 32"][0]
+                    k = kernel(32, "area")
+                    e, _ = kernel_solve(k, flat, views, 0)
+                    extra["cornell_error"] = (flat.points["position"][views], np.abs(e - e_c).max(axis=1) /
+                                              np.maximum(e_c.max(axis=1), 1e-30), e_c.max(axis=1) > 1e-3 * e_c.max(),
+                                              area32.consistent["mean"])
+    for k in kernels.values():
+        k.release()
+    return rows, extra
+
+
+def percent(x):
+    return "–" if x is None else f"{100 * x:.2f} %"
+
+
+def markdown(rows, extra, command, plots) -> str:
+    lines = [BEGIN, "", f"Regenerate with `{command}` (one run, {extra['seconds']:.0f} s). Machine: "
+             f"{platform.machine()}, {extra['cores']} cores, GL renderer {extra['renderer']} ({extra['gl']}); "
+             "times are wall-clock seconds per view, upload and read-back included.", "",
+             "References (`nusselt reference`, 16 stratified replicas per point; physical vs consistent is the "
+             "vertex-lighting error of the model itself):", "",
+             "| scene | B | rays per point | points | consistent s | physical s | median relative SE | physical vs consistent |",
+             "|---|---|---|---|---|---|---|---|"]
+    for scene, b, spp, n, tc, tp, se, pc in extra["references"]:
+        lines.append(f"| {scene} | {b} | {spp} | {n} | {tc:.1f} | {tp:.1f} | {percent(se)} | {percent(pc)} |")
+    for scene in dict.fromkeys(r.scene for r in rows):
+        for b in sorted({r.bounces for r in rows if r.scene == scene}):
+            subset = [r for r in rows if r.scene == scene and r.bounces == b]
+            front = pareto(subset)
+            lines += ["", f"`{scene}`, B = {b} ({subset[0].consistent['points']} lit points; **bold**: the Pareto front "
+                          "against the consistent reference):", "",
+                      "| method | setting | ms per view | triangles per view | mean rel. error | RMSE | p95 | max | "
+                      "vs physical: mean | MC error at equal time | MC time at equal error |",
+                      "|---|---|---|---|---|---|---|---|---|---|---|"]
+            for r in subset:
+                bold = "**" if r in front else ""
+                tris = "–" if r.triangles_per_view is None else f"{r.triangles_per_view:,.0f}"
+                equal_error = "–" if r.mc_equal_error is None else f"{1000 * r.mc_equal_error:.3g} ms"
+                c = r.consistent
+                lines.append(f"| {bold}{r.method}{bold} | {r.setting} | {1000 * r.seconds_per_view:.3g} | {tris} | "
+                             f"{percent(c['mean'])} | {percent(c['rmse'])} | {percent(c['p95'])} | {percent(c['max'])} | "
+                             f"{percent(r.physical['mean'])} | {percent(r.mc_equal_time)} | {equal_error} |")
+    lines += ["", "Plots: " + ", ".join(f"`{p}`" for p in plots) + ".", "", END]
+    return "\n".join(lines)
+
+
+def plot(rows, extra, out: Path) -> list[str]:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    out.mkdir(parents=True, exist_ok=True)
+    names = []
+    for scene in dict.fromkeys(r.scene for r in rows):
+        subset = [r for r in rows if r.scene == scene and r.bounces == 0]
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        for method in dict.fromkeys(r.method for r in subset):
+            pts = [r for r in subset if r.method == method]
+            ax.plot([1000 * r.seconds_per_view for r in pts], [100 * r.consistent["mean"] for r in pts], "o-", label=method)
+        front = sorted(pareto(subset), key=lambda r: r.seconds_per_view)
+        ax.plot([1000 * r.seconds_per_view for r in front], [100 * r.consistent["mean"] for r in front], "k--", lw=1,
+                label="Pareto front")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("milliseconds per view (this machine)")
+        ax.set_ylabel("mean relative error vs consistent reference, %")
+        ax.set_title(f"{scene}: error against time (B = 0)")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        name = f"error_vs_time_{scene}.png"
+        fig.savefig(out / name, dpi=110)
+        plt.close(fig)
+        names.append(name)
+    if "cornell_error" in extra:
+        positions, error, lit, mean = extra["cornell_error"]
+        # The box seen from its camera (at z = -0.8 m looking +z): x to the left on screen is -x.
+        fig, ax = plt.subplots(figsize=(5.5, 5))
+        order = np.argsort(-positions[:, 2])
+        sc = ax.scatter(-positions[order, 0], positions[order, 1], c=100 * np.where(lit, error, np.nan)[order], s=14,
+                        cmap="magma", vmin=0, vmax=max(1e-6, 100 * np.nanpercentile(np.where(lit, error, np.nan), 99)))
+        fig.colorbar(sc, ax=ax, label="relative error of E, %")
+        ax.set_aspect("equal")
+        ax.set_title(f"cornell: kernel R = 32 area-weighted vs reference\nper point (mean {100 * mean:.2f} %)")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        fig.tight_layout()
+        fig.savefig(out / "cornell_point_error.png", dpi=110)
+        plt.close(fig)
+        names.append("cornell_point_error.png")
+    return names
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--quick", action="store_true", help="a reduced sweep (under 2 minutes), for the test")
+    parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="folder for the report and plots (default: BENCHMARKS.md's section and docs/bench/; "
+                             "--quick defaults to build/bench-quick/)")
+    args = parser.parse_args(argv)
+    from tqdm import tqdm
+    import os
+    start = time.perf_counter()
+    with tqdm(total=1, file=sys.stderr, mininterval=1.0, ncols=100) as progress:
+        rows, extra = benchmark(args, progress)
+    extra["seconds"] = time.perf_counter() - start
+    extra["cores"] = os.cpu_count()
+    command = "PYTHONPATH=harness .venv/bin/python -m nusselt_harness.bench_accuracy" + (" --quick" if args.quick else "")
+    if args.out is None and not args.quick:
+        plots_dir = REPO_ROOT / "docs" / "bench"
+        names = plot(rows, extra, plots_dir)
+        text = markdown(rows, extra, command, [f"docs/bench/{n}" for n in names])
+        bench = REPO_ROOT / "BENCHMARKS.md"
+        current = bench.read_text()
+        if BEGIN in current and END in current:
+            current = current[:current.index(BEGIN)] + text + current[current.index(END) + len(END):]
+        else:
+            current = current.rstrip() + "\n\n## Run time against error (`bench_accuracy`)\n\n" + text + "\n"
+        bench.write_text(current)
+        print(f"wrote BENCHMARKS.md and docs/bench/ ({extra['seconds']:.0f} s)")
+    else:
+        out = args.out or REPO_ROOT / "build" / "bench-quick"
+        names = plot(rows, extra, out)
+        (out / "report.md").write_text(markdown(rows, extra, command, names) + "\n")
+        print(f"wrote {out / 'report.md'} and {len(names)} plots ({extra['seconds']:.0f} s)")
+
+
+if __name__ == "__main__":
+    main()
