@@ -11,6 +11,8 @@ whole method's). Methods:
 - the compute kernel, area-weighted and point-sampled, at R = 8 ... 64 (exact spherical raster);
 - the source write-up's linear-edge projection through the GL pipeline, one view at a time
   (raster_baseline.py: straight chords instead of great-circle arcs, no clipping at the horizon);
+- a hemicube through the GL pipeline (hemicube.py: five perspective faces per view, per-pixel
+  cosine weights), the classic alternative;
 - the kernel with LOD thresholds scaled by 0.25, 1 and 4 (valley), and with B bounces (cornell);
 - Monte Carlo ray tracing of the same points with the CPU reference at a few ray counts, the
   baseline for "equal time" and "equal error".
@@ -36,6 +38,7 @@ from .flat_scene import flatten_with_engine
 from .gl import create_context
 from .hemisphere import HemisphereKernel
 from .paths import REPO_ROOT
+from .hemicube import Hemicube
 from .raster_baseline import RasterBaseline
 
 BEGIN, END = "<!-- bench_accuracy:begin -->", "<!-- bench_accuracy:end -->"
@@ -48,7 +51,7 @@ class Row:
     setting: str
     bounces: int
     seconds_per_view: float
-    triangles_per_view: float | None
+    triangles_per_view: tuple | None  # (rasterized, LOD queue overflows) per view, kernel rows
     consistent: dict
     physical: dict | None
     mc_equal_time: float | None = None  # MC's mean relative error at this row's time per view
@@ -79,7 +82,7 @@ def kernel_solve(kernel, flat, views, bounces, lod=True):
     for _ in range(bounces + 1):
         result = kernel.run_flat(flat, radiance, views=None if bounces > 0 else views, lod=lod)
         radiance, stats = result.radiance, result.stats
-    return result.irradiance[views], float(stats["triangles_rasterized"].mean())
+    return result.irradiance[views], (float(stats["triangles_rasterized"].mean()), float(stats["queue_overflows"].mean()))
 
 
 def baseline_solve(baseline, flat, views, bounces):
@@ -100,17 +103,14 @@ def timed(fn):
 
 
 def interpolate_log(xs, ys, x):
-    """y at x on the log-log polyline through (xs, ys), extended at its end slopes."""
+    """y at x on the log-log polyline through (xs, ys); None outside the measured range (no
+    extrapolation: the tables say so instead of guessing)."""
     lx, ly = np.log(np.asarray(xs)), np.log(np.asarray(ys))
     order = np.argsort(lx)
     lx, ly = lx[order], ly[order]
     t = np.log(x)
-    if t <= lx[0]:
-        slope = (ly[1] - ly[0]) / (lx[1] - lx[0])
-        return float(np.exp(ly[0] + slope * (t - lx[0])))
-    if t >= lx[-1]:
-        slope = (ly[-1] - ly[-2]) / (lx[-1] - lx[-2])
-        return float(np.exp(ly[-1] + slope * (t - lx[-1])))
+    if t < lx[0] or t > lx[-1]:
+        return None
     return float(np.exp(np.interp(t, lx, ly)))
 
 
@@ -128,9 +128,9 @@ def benchmark(args, progress) -> tuple[list[Row], dict]:
     if not quick:
         plan.append(("valley", 1000, (0,)))
     spp_ref = 1024 if quick else 16384
-    mc_spp = (16, 64) if quick else (16, 64, 256, 1024)
+    mc_spp = (16, 64) if quick else (16, 64, 256, 1024, 4096)
     rows, extra = [], {"references": [], "renderer": ctx.info["GL_RENDERER"], "gl": ctx.info["GL_VERSION"]}
-    progress.total = sum(len(bounce_list) * (1 + 2 * len(resolutions) + (1 if scene == "valley" else len(resolutions))
+    progress.total = sum(len(bounce_list) * (1 + 2 * len(resolutions) + 2 * (1 if scene == "valley" else len(resolutions))
                                              + (2 if scene == "valley" else 0) + len(mc_spp))
                          for scene, _, bounce_list in plan)
     progress.refresh()
@@ -175,13 +175,15 @@ def benchmark(args, progress) -> tuple[list[Row], dict]:
                             seconds, tris, e)
                         progress.update()
                     if scene != "valley" or res == 32:
-                        progress.set_description(f"{scene} B={bounces}: linear-edge baseline R={res}")
-                        baseline = RasterBaseline(ctx, res)
-                        baseline.run_flat(flat, flat.emission(), views[:2])
-                        seconds, e = timed(lambda: baseline_solve(baseline, flat, views, bounces))
-                        baseline.release()
-                        add("write-up's linear-edge projection, GL pipeline", f"R = {res}", seconds, None, e)
-                        progress.update()
+                        for label, make in (("write-up's linear-edge projection, GL pipeline", RasterBaseline),
+                                            ("hemicube, GL pipeline", Hemicube)):
+                            progress.set_description(f"{scene} B={bounces}: {label.split(',')[0]} R={res}")
+                            baseline = make(ctx, res)
+                            baseline.run_flat(flat, flat.emission(), views[:2])
+                            seconds, e = timed(lambda: baseline_solve(baseline, flat, views, bounces))
+                            baseline.release()
+                            add(label, f"R = {res}" if make is RasterBaseline else f"5 faces of R = {res}", seconds, None, e)
+                            progress.update()
                 if scene == "valley":
                     for scale in (0.25, 4.0):
                         progress.set_description(f"{scene}: LOD x{scale}")
@@ -218,8 +220,8 @@ def benchmark(args, progress) -> tuple[list[Row], dict]:
     return rows, extra
 
 
-def percent(x):
-    return "–" if x is None else f"{100 * x:.2f} %"
+def percent(x, missing="–"):
+    return missing if x is None else f"{100 * x:.2f} %"
 
 
 def markdown(rows, extra, command, plots) -> str:
@@ -243,12 +245,16 @@ def markdown(rows, extra, command, plots) -> str:
                       "|---|---|---|---|---|---|---|---|---|---|---|"]
             for r in subset:
                 bold = "**" if r in front else ""
-                tris = "–" if r.triangles_per_view is None else f"{r.triangles_per_view:,.0f}"
-                equal_error = "–" if r.mc_equal_error is None else f"{1000 * r.mc_equal_error:.3g} ms"
+                tris = "–"
+                if r.triangles_per_view is not None:
+                    drawn, overflows = r.triangles_per_view
+                    tris = f"{drawn:,.0f}" + (f" ({overflows:,.1f} overflows)" if overflows > 0 else "")
+                outside = "–" if r.method.startswith("Monte Carlo") else "outside MC's range"
+                equal_error = outside if r.mc_equal_error is None else f"{1000 * r.mc_equal_error:.3g} ms"
                 c = r.consistent
                 lines.append(f"| {bold}{r.method}{bold} | {r.setting} | {1000 * r.seconds_per_view:.3g} | {tris} | "
                              f"{percent(c['mean'])} | {percent(c['rmse'])} | {percent(c['p95'])} | {percent(c['max'])} | "
-                             f"{percent(r.physical['mean'])} | {percent(r.mc_equal_time)} | {equal_error} |")
+                             f"{percent(r.physical['mean'])} | {percent(r.mc_equal_time, outside)} | {equal_error} |")
     lines += ["", "Plots: " + ", ".join(f"`{p}`" for p in plots) + ".", "", END]
     return "\n".join(lines)
 
@@ -285,9 +291,11 @@ def plot(rows, extra, out: Path) -> list[str]:
         # The box seen from its camera (at z = -0.8 m looking +z): x to the left on screen is -x.
         fig, ax = plt.subplots(figsize=(5.5, 5))
         order = np.argsort(-positions[:, 2])
-        sc = ax.scatter(-positions[order, 0], positions[order, 1], c=100 * np.where(lit, error, np.nan)[order], s=14,
-                        cmap="magma", vmin=0, vmax=max(1e-6, 100 * np.nanpercentile(np.where(lit, error, np.nan), 99)))
-        fig.colorbar(sc, ax=ax, label="relative error of E, %")
+        from matplotlib.colors import LogNorm
+        shown = np.clip(100 * np.where(lit, error, np.nan), 0.01, 100)
+        sc = ax.scatter(-positions[order, 0], positions[order, 1], c=shown[order], s=14, cmap="magma",
+                        norm=LogNorm(vmin=0.01, vmax=100))
+        fig.colorbar(sc, ax=ax, label="relative error of E, % (log scale; unlit points blank)")
         ax.set_aspect("equal")
         ax.set_title(f"cornell: kernel R = 32 area-weighted vs reference\nper point (mean {100 * mean:.2f} %)")
         ax.set_xticks([])
