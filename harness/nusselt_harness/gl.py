@@ -38,6 +38,19 @@ def require_no_error(ctx: moderngl.Context, where: str) -> None:
         raise AssertionError(f"GL error {where}: {error}")
 
 
+_parking: dict[int, moderngl.Framebuffer] = {}
+
+
+def park_framebuffer(ctx: moderngl.Context) -> None:
+    """Binds a 1 x 1 framebuffer that lives as long as the context. Call it before releasing a
+    framebuffer that is bound: moderngl rebinds the last bound framebuffer whenever it makes a
+    new one, and a released one would raise GL_INVALID_OPERATION there (headless contexts have
+    no default framebuffer to fall back to)."""
+    if id(ctx) not in _parking:
+        _parking[id(ctx)] = ctx.framebuffer(color_attachments=[ctx.texture((1, 1), 4)])
+    _parking[id(ctx)].use()
+
+
 def compile_compute(ctx: moderngl.Context, name: str, defines: Mapping[str, str] | None = None,
                     root: Path | str = SHADER_ROOT) -> moderngl.ComputeShader:
     """Compiles shaders/<name> as the engine does; errors name the real file and line."""

@@ -13,6 +13,7 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
+from .gl import park_framebuffer
 from .hemisphere import DEFAULT_ORIGIN_OFFSET
 from .paths import SHADER_ROOT
 from .reference import view_basis
@@ -108,6 +109,7 @@ class Hemicube:
             tiles = pixels[y:y + res, x:x + 5 * res, :3].reshape(res, 5, res, 3).transpose(1, 0, 2, 3)
             out[n] = np.pi * (tiles * self.weights[..., None]).sum(axis=(0, 1, 2))
         self.ctx.disable_direct(GL_DEPTH_CLAMP)
+        park_framebuffer(self.ctx)  # before releasing the bound one (gl.py)
         for obj in (fbo, colour, depth, vao, vbo):
             obj.release()
         return out

@@ -11,6 +11,7 @@ import numpy as np
 
 from .paths import SHADER_ROOT
 from .shader_source import ShaderError, expand_shader
+from .gl import park_framebuffer
 from .hemisphere import DEFAULT_ORIGIN_OFFSET
 from .layout import CONSTANTS, disk_pixel_count
 from .reference import view_basis
@@ -91,6 +92,7 @@ class RasterBaseline:
             x, y = (n % per_row) * self.res, (n // per_row) * self.res
             tile = pixels[y:y + self.res, x:x + self.res, :3]
             out[n] = np.pi * tile[self.disk].mean(axis=0)
+        park_framebuffer(self.ctx)  # before releasing the bound one (gl.py)
         for obj in (fbo, colour, depth, vao, vbo):
             obj.release()
         return out
