@@ -54,6 +54,7 @@ target_link_libraries(nusselt_gl PUBLIC nusselt_glad glm::glm fmt::fmt spdlog::s
 
 add_executable(nusselt
   cli/main.cpp
+  cli/import_command.cpp
   cli/info_command.cpp
   cli/irradiance_command.cpp
   cli/reference_command.cpp

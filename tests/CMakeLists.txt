@@ -9,6 +9,7 @@ add_executable(nusselt_tests
   cpp/self_test_test.cpp
   cpp/shader_program_test.cpp
   cpp/shader_source_test.cpp
+  cpp/content/lod_builder_test.cpp
   cpp/content/mesh_import_test.cpp
   cpp/gi/irradiance_solver_test.cpp
   cpp/gi/lod_selection_test.cpp

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "import/gltf_reader.h"
+#include "import/obj_reader.h"
 #include "import/openmesh_reader.h"
 #include "scene/scene_error.h"
 
@@ -120,7 +121,7 @@ ImportResult import_mesh_file(const std::filesystem::path& file, const ImportOpt
   if (!std::filesystem::is_regular_file(file, ec))
     throw scene::SceneError(fmt::format("{}: no such file", file.string()));
   const std::string ext = file.extension().string();
-  ImportedMesh in = (ext == ".gltf" || ext == ".glb") ? read_gltf(file) : read_with_openmesh(file);
+  ImportedMesh in = (ext == ".gltf" || ext == ".glb") ? read_gltf(file) : ext == ".obj" ? read_obj(file) : read_with_openmesh(file);
   ImportResult result;
   result.warnings = in.warnings;
   result.mesh = build(std::move(in), file, options, result.warnings);

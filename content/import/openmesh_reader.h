@@ -1,6 +1,6 @@
-// OBJ, PLY, STL and OFF through OpenMesh. Polygons are triangulated by OpenMesh; OBJ material
-// colours (Kd) arrive as face colours and become one material each; vertex colours are 8-bit
-// sRGB and are linearized.
+// PLY, STL and OFF through OpenMesh (OBJ goes through obj_reader.h, which reads MTL emission).
+// Polygons are triangulated by OpenMesh; face colours become one material each; vertex colours
+// are 8-bit sRGB and are linearized.
 #pragma once
 #include <filesystem>
 

@@ -1,0 +1,112 @@
+// tinyobjloader behind read_obj. The only file that includes it.
+#include "import/obj_reader.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <tiny_obj_loader.h>
+
+#include "scene/scene_error.h"
+
+namespace nusselt::content {
+
+namespace {
+
+// tinyobjloader reads "nan", "inf" or 1e999 without complaint (as 0 or infinity): check every
+// vertex line's coordinates first, so that a bad number is an error naming its line.
+void require_finite_vertices(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    std::size_t i = line.find_first_not_of(" \t");
+    if (i == std::string::npos || line.compare(i, 2, "v ") != 0) continue;
+    std::istringstream fields(line.substr(i + 2));
+    std::string token;
+    for (int k = 0; k < 3 && fields >> token; ++k) {
+      char* end = nullptr;
+      const double value = std::strtod(token.c_str(), &end);
+      if (end == token.c_str() || *end != '\0' || !std::isfinite(value))
+        throw scene::SceneError(fmt::format("{}:{}: vertex coordinate '{}' is not a finite number", file.string(), number, token));
+    }
+  }
+}
+
+}  // namespace
+
+ImportedMesh read_obj(const std::filesystem::path& file) {
+  require_finite_vertices(file);
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  config.vertex_color = true;
+  config.mtl_search_path = file.parent_path().string();
+  tinyobj::ObjReader reader;
+  if (!reader.ParseFromFile(file.string(), config))
+    throw scene::SceneError(fmt::format("{}: not a readable OBJ file: {}", file.string(),
+                                        reader.Error().empty() ? "tinyobjloader gave no reason" : reader.Error()));
+  const tinyobj::attrib_t& a = reader.GetAttrib();
+  ImportedMesh out;
+  if (!reader.Warning().empty()) out.warnings.push_back(fmt::format("OBJ reader: {}", reader.Warning()));
+  // OBJ indexes positions and normals separately: a vertex here is a (position, normal) pair.
+  std::map<std::pair<int, int>, std::uint32_t> vertex_of;
+  const bool has_colours = a.colors.size() == a.vertices.size() && !a.colors.empty();
+  bool all_normals = true;
+  auto vertex = [&](const tinyobj::index_t& i) {
+    if (i.vertex_index < 0 || std::size_t(3 * i.vertex_index + 2) >= a.vertices.size())
+      throw scene::SceneError(fmt::format("{}: a face refers to vertex {} of {}", file.string(), i.vertex_index + 1,
+                                          a.vertices.size() / 3));
+    const bool normal = i.normal_index >= 0 && std::size_t(3 * i.normal_index + 2) < a.normals.size();
+    all_normals = all_normals && normal;
+    const auto key = std::make_pair(i.vertex_index, normal ? i.normal_index : -1);
+    const auto [it, fresh] = vertex_of.emplace(key, std::uint32_t(out.positions.size()));
+    if (fresh) {
+      const std::size_t v = 3 * std::size_t(i.vertex_index);
+      out.positions.emplace_back(a.vertices[v], a.vertices[v + 1], a.vertices[v + 2]);
+      out.normals.push_back(normal ? glm::vec3(a.normals[3 * i.normal_index], a.normals[3 * i.normal_index + 1],
+                                               a.normals[3 * i.normal_index + 2])
+                                   : glm::vec3(0.0f));
+      if (has_colours)
+        out.colours.emplace_back(srgb_to_linear(a.colors[v]), srgb_to_linear(a.colors[v + 1]), srgb_to_linear(a.colors[v + 2]));
+    }
+    return it->second;
+  };
+  // Materials: one per material of the library that faces use, plus a default for faces without.
+  const auto& materials = reader.GetMaterials();
+  std::map<int, std::uint32_t> material_of;
+  auto material = [&](int id) {
+    const auto [it, fresh] = material_of.emplace(id, std::uint32_t(out.materials.size()));
+    if (fresh) {
+      scene::Material m;
+      if (id >= 0 && std::size_t(id) < materials.size()) {
+        const tinyobj::material_t& src = materials[std::size_t(id)];
+        m.id = src.name.empty() ? fmt::format("material{}", id) : src.name;
+        m.albedo = glm::vec3(src.diffuse[0], src.diffuse[1], src.diffuse[2]);
+        m.emission = glm::vec3(src.emission[0], src.emission[1], src.emission[2]);
+      } else {
+        m.id = "default";
+        m.albedo = glm::vec3(0.5f);
+      }
+      out.materials.push_back(m);
+    }
+    return it->second;
+  };
+  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    const auto& mesh = shape.mesh;
+    std::size_t offset = 0;
+    for (std::size_t f = 0; f < mesh.num_face_vertices.size(); ++f) {
+      const std::size_t n = mesh.num_face_vertices[f];
+      if (n == 3) {
+        out.triangles.push_back({vertex(mesh.indices[offset]), vertex(mesh.indices[offset + 1]), vertex(mesh.indices[offset + 2])});
+        out.triangle_materials.push_back(material(f < mesh.material_ids.size() ? mesh.material_ids[f] : -1));
+      }
+      offset += n;
+    }
+  }
+  if (!all_normals) out.normals.clear();  // some faces lack normals: the importer computes them all
+  return out;
+}
+
+}  // namespace nusselt::content
