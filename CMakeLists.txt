@@ -20,8 +20,8 @@ if(NUSSELT_SANITIZE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-# The fuzz build: clang with libFuzzer, ASan and UBSan, only the GL-free scene layer and the fuzz
-# targets of tests/fuzz (scripts/test configures it in build-fuzz/).
+# The fuzz build: clang with libFuzzer, ASan and UBSan, only the GL-free scene layer, the mesh
+# file readers and the fuzz targets of tests/fuzz (scripts/test configures it in build-fuzz/).
 option(NUSSELT_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
 
 # The shader tree the engine loads at run time (overridable with NUSSELT_SHADERS / --shaders).
@@ -34,7 +34,10 @@ find_package(ZLIB REQUIRED)
 if(NUSSELT_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  find_package(OpenMesh REQUIRED)
+  find_package(TinyGLTF REQUIRED)
   add_subdirectory(engine)
+  add_subdirectory(content)  # only its file readers in this build
   enable_testing()
   add_subdirectory(tests/fuzz)
   return()

@@ -55,19 +55,19 @@ ImportedMesh read_obj(const std::filesystem::path& file) {
   const bool has_colours = a.colors.size() == a.vertices.size() && !a.colors.empty();
   bool all_normals = true;
   auto vertex = [&](const tinyobj::index_t& i) {
-    if (i.vertex_index < 0 || std::size_t(3 * i.vertex_index + 2) >= a.vertices.size())
+    // Indices are ints from the file: widen before scaling (3 * 10^9 overflows an int).
+    if (i.vertex_index < 0 || 3 * std::size_t(i.vertex_index) + 2 >= a.vertices.size())
       throw scene::SceneError(fmt::format("{}: a face refers to vertex {} of {}", file.string(), i.vertex_index + 1,
                                           a.vertices.size() / 3));
-    const bool normal = i.normal_index >= 0 && std::size_t(3 * i.normal_index + 2) < a.normals.size();
+    const bool normal = i.normal_index >= 0 && 3 * std::size_t(i.normal_index) + 2 < a.normals.size();
     all_normals = all_normals && normal;
     const auto key = std::make_pair(i.vertex_index, normal ? i.normal_index : -1);
     const auto [it, fresh] = vertex_of.emplace(key, std::uint32_t(out.positions.size()));
     if (fresh) {
       const std::size_t v = 3 * std::size_t(i.vertex_index);
       out.positions.emplace_back(a.vertices[v], a.vertices[v + 1], a.vertices[v + 2]);
-      out.normals.push_back(normal ? glm::vec3(a.normals[3 * i.normal_index], a.normals[3 * i.normal_index + 1],
-                                               a.normals[3 * i.normal_index + 2])
-                                   : glm::vec3(0.0f));
+      const std::size_t n = normal ? 3 * std::size_t(i.normal_index) : 0;
+      out.normals.push_back(normal ? glm::vec3(a.normals[n], a.normals[n + 1], a.normals[n + 2]) : glm::vec3(0.0f));
       if (has_colours)
         out.colours.emplace_back(srgb_to_linear(a.colors[v]), srgb_to_linear(a.colors[v + 1]), srgb_to_linear(a.colors[v + 2]));
     }

@@ -1,7 +1,13 @@
 // OpenMesh-based reading. The only file that includes OpenMesh's headers.
 #include "import/openmesh_reader.h"
 
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <map>
+#include <regex>
+#include <set>
+#include <sstream>
 #include <tuple>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -13,9 +19,164 @@
 namespace nusselt::content {
 namespace {
 using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+
+[[noreturn]] void bad_ply(const std::filesystem::path& file, std::size_t line, const std::string& what) {
+  throw scene::SceneError(fmt::format("{}:{}: not a well-formed PLY header: {}", file.string(), line, what));
+}
+
+// OpenMesh's PLY reader trusts its header (a malformed element line crashes it: found by
+// tests/fuzz/fuzz_mesh_import.cpp), so the header is checked against the PLY grammar first:
+// "ply", one format line, then comments, obj_info, element and property lines up to end_header,
+// every property inside an element, known types only, counts that are whole numbers, and for
+// binary files a body at least as long as the fixed-size elements need.
+void check_ply_header(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  std::size_t number = 0;
+  auto next = [&]() -> bool {
+    if (!std::getline(in, line)) return false;
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  };
+  if (!next() || line != "ply") bad_ply(file, 1, "the first line must be 'ply'");
+  if (!next()) bad_ply(file, number, "no format line");
+  std::istringstream format(line);
+  std::string word, kind, version;
+  if (!(format >> word >> kind >> version) || word != "format" ||
+      (kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian") || version != "1.0")
+    bad_ply(file, number, "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+  static const std::set<std::string> kTypes = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
+                                               "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+  auto size_of = [](const std::string& t) -> std::uint64_t {
+    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+    if (t == "double" || t == "float64") return 8;
+    return 4;
+  };
+  bool in_element = false, fixed = true, ended = false;
+  std::uint64_t count = 0, record = 0, body_needed = 0, total_elements = 0;
+  while (next()) {
+    std::istringstream fields(line);
+    if (!(fields >> word)) bad_ply(file, number, "an empty line");
+    if (word == "comment" || word == "obj_info") continue;
+    if (word == "end_header") {
+      ended = true;
+      break;
+    }
+    if (word == "element") {
+      if (in_element && fixed) body_needed += count * record;
+      std::string name, rest;
+      long long n = -1;
+      if (!(fields >> name >> n) || n < 0 || (fields >> rest)) bad_ply(file, number, "expected 'element NAME COUNT'");
+      in_element = true, fixed = true, count = std::uint64_t(n), record = 0;
+      total_elements += count;
+      continue;
+    }
+    if (word == "property") {
+      if (!in_element) bad_ply(file, number, "a property before any element");
+      std::string type, name, rest;
+      if (!(fields >> type)) bad_ply(file, number, "expected a property type");
+      if (type == "list") {
+        std::string count_type, item_type;
+        if (!(fields >> count_type >> item_type >> name) || !kTypes.count(count_type) || !kTypes.count(item_type) ||
+            (fields >> rest))
+          bad_ply(file, number, "expected 'property list COUNT_TYPE ITEM_TYPE NAME'");
+        fixed = false;
+      } else {
+        if (!kTypes.count(type) || !(fields >> name) || (fields >> rest))
+          bad_ply(file, number, "expected 'property TYPE NAME' with a known type");
+        record += size_of(type);
+      }
+      continue;
+    }
+    bad_ply(file, number, fmt::format("unknown keyword '{}'", word));
+  }
+  if (!ended) bad_ply(file, number, "no end_header line");
+  if (in_element && fixed) body_needed += count * record;
+  if (kind == "ascii") {
+    // Every element is a line of at least two bytes ("0\n").
+    const auto header_end = std::uint64_t(in.tellg());
+    const auto size = std::uint64_t(std::filesystem::file_size(file));
+    if (size < header_end || (size - header_end) / 2 < total_elements)
+      throw scene::SceneError(fmt::format("{}: the PLY header declares {} elements, more lines than the file can hold",
+                                          file.string(), total_elements));
+  } else {
+    const auto header_end = std::uint64_t(in.tellg());
+    const auto size = std::uint64_t(std::filesystem::file_size(file));
+    if (size < header_end || size - header_end < body_needed)
+      throw scene::SceneError(fmt::format("{}: the PLY body is shorter than its header's elements need ({} bytes, {} given)",
+                                          file.string(), body_needed, size < header_end ? 0 : size - header_end));
+  }
+}
+
+// OpenMesh's OFF reader reserves what the counts line says (a garbage count is a 4 GB
+// allocation: found by the fuzzer): the counts must fit the file, each vertex a line of at least
+// 6 bytes ("0 0 0\n") and each face of at least 8 ("3 0 1 2\n").
+void check_off_counts(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  std::getline(in, line);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  static const std::regex kKeyword("(ST)?C?N?4?n?OFF[ \t]*");
+  if (!std::regex_match(line, kKeyword))
+    throw scene::SceneError(fmt::format("{}: not an ASCII OFF file: the first line must be the OFF keyword "
+                                        "(binary OFF is not read)", file.string()));
+  std::string token;
+  long long counts[2] = {-1, -1};
+  for (long long& c : counts) {
+    while ((in >> token) && token[0] == '#') std::getline(in, token);  // comments
+    const bool digits = !token.empty() && token.size() < 19 &&
+                        token.find_first_not_of("0123456789") == std::string::npos;
+    if (!in || !digits) throw scene::SceneError(fmt::format("{}: the OFF counts are not whole numbers", file.string()));
+    c = std::stoll(token);
+  }
+  const auto size = std::uint64_t(std::filesystem::file_size(file));
+  if (std::uint64_t(counts[0]) > size / 6 || std::uint64_t(counts[1]) > size / 8)
+    throw scene::SceneError(fmt::format("{}: the OFF header declares {} vertices and {} faces, more than the file can hold",
+                                        file.string(), counts[0], counts[1]));
+  // OpenMesh also trusts each face's vertex count (10^20 is an out-of-memory): every face line
+  // must start with a count of at most 1024 followed by that many indices below the vertex count.
+  std::getline(in, line);  // the rest of the counts line
+  for (long long v = 0; v < counts[0]; ++v)
+    if (!std::getline(in, line)) throw scene::SceneError(fmt::format("{}: the OFF file ends in its vertices", file.string()));
+  for (long long f = 0; f < counts[1]; ++f) {
+    do {
+      if (!std::getline(in, line)) throw scene::SceneError(fmt::format("{}: the OFF file ends in its faces", file.string()));
+    } while (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t\r")] == '#');
+    std::istringstream fields(line);
+    long long n = -1, index = -1;
+    if (!(fields >> n) || n < 3 || n > 1024)
+      throw scene::SceneError(fmt::format("{}: face {} has {} vertices (3 to 1024 are read)", file.string(), f, n));
+    for (long long k = 0; k < n; ++k)
+      if (!(fields >> index) || index < 0 || index >= counts[0])
+        throw scene::SceneError(fmt::format("{}: face {} refers to a vertex beyond the {} given", file.string(), f, counts[0]));
+  }
+}
+
+// A binary STL is 80 bytes of header, a triangle count and 50 bytes per triangle; OpenMesh reads
+// what the count says, so it must match the file. (ASCII STL starts with "solid".)
+void check_stl_size(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  char head[84] = {};
+  in.read(head, 84);
+  const auto size = std::uint64_t(std::filesystem::file_size(file));
+  if (size >= 5 && std::string(head, 5) == "solid") return;
+  if (size < 84) throw scene::SceneError(fmt::format("{}: too short for a binary STL ({} bytes)", file.string(), size));
+  std::uint32_t count = 0;
+  std::memcpy(&count, head + 80, 4);
+  if (size != 84 + 50 * std::uint64_t(count))
+    throw scene::SceneError(fmt::format("{}: a binary STL of {} triangles must be {} bytes, the file has {}", file.string(),
+                                        count, 84 + 50 * std::uint64_t(count), size));
+}
+
 }  // namespace
 
 ImportedMesh read_with_openmesh(const std::filesystem::path& file) {
+  const std::string ext = file.extension().string();
+  if (ext == ".ply") check_ply_header(file);
+  if (ext == ".off") check_off_counts(file);
+  if (ext == ".stl") check_stl_size(file);
   TriMesh mesh;
   mesh.request_vertex_normals();
   mesh.request_vertex_colors();

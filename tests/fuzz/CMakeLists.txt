@@ -1,5 +1,5 @@
-# tests/fuzz: libFuzzer targets for every reader of untrusted bytes (scene JSON and the three
-# files of a mesh set), built with clang, ASan and UBSan (NUSSELT_FUZZ=ON, see the top-level
+# tests/fuzz: libFuzzer targets for every reader of untrusted bytes (scene JSON, the three files
+# of a mesh set, and the mesh file importers), built with clang, ASan and UBSan (NUSSELT_FUZZ=ON, see the top-level
 # CMakeLists). ctest runs each briefly on a seed corpus that make_fuzz_seeds writes from the
 # current formats; a crash or sanitizer report fails the test.
 set(NUSSELT_FUZZ_SECONDS 15 CACHE STRING "How long ctest runs each fuzz target")
@@ -20,6 +20,11 @@ foreach(file IN ITEMS meta points lod)
   target_link_options(fuzz_mesh_${file} PRIVATE -fsanitize=fuzzer)
   list(APPEND fuzz_targets mesh_${file})
 endforeach()
+
+add_executable(fuzz_mesh_import fuzz_mesh_import.cpp)
+target_link_libraries(fuzz_mesh_import PRIVATE nusselt_content_import)
+target_link_options(fuzz_mesh_import PRIVATE -fsanitize=fuzzer)
+list(APPEND fuzz_targets mesh_import)
 
 set(seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 add_test(NAME fuzz.make_seeds COMMAND make_fuzz_seeds ${seeds})

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::filesystem::path dir(argv[1]);
-  for (const char* kind : {"scene_json", "mesh_meta", "mesh_points", "mesh_lod"}) std::filesystem::create_directories(dir / kind);
+  for (const char* kind : {"scene_json", "mesh_meta", "mesh_points", "mesh_lod", "mesh_import"})
+    std::filesystem::create_directories(dir / kind);
   for (const BuiltinScene& b : builtin_scenes())
     write(dir / "scene_json" / (std::string(b.name) + ".json"), scene_to_json(b.make()));
   const std::pair<const char*, ParamSet> meshes[] = {
@@ -39,5 +40,18 @@ int main(int argc, char** argv) {
     write(dir / "mesh_points" / (std::string(generator) + ".nupoints"), bytes.points);
     write(dir / "mesh_lod" / (std::string(generator) + ".nulod"), bytes.lod);
   }
+  // Mesh files, one per fuzzed format; the first byte picks it (fuzz_mesh_import.cpp: 0 OBJ, 1 glTF).
+  const std::pair<char, std::string> files[] = {
+      {0, "mtllib none.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\nusemtl a\nf 1//1 2//1 3//1\n"
+          "usemtl b\nf 1 3 4\nf 1 2 3 4\n"},
+      {1, R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0, "scale": [1, 1, -1]}],
+             "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "material": 0}]}],
+             "materials": [{"emissiveFactor": [1, 1, 1]}],
+             "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
+             "bufferViews": [{"buffer": 0, "byteLength": 36}],
+             "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}]})"},
+  };
+  int n = 0;
+  for (const auto& [format, text] : files) write(dir / "mesh_import" / ("seed" + std::to_string(n++)), std::string(1, format) + text);
   return 0;
 }

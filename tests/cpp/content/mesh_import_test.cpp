@@ -143,7 +143,7 @@ TEST(MeshImport, BadFilesAreClearErrors) {
   write(dir.path() / "junk.ply", "this is not a ply file\n");
   write(dir.path() / "junk.gltf", "{ not json");
   write(dir.path() / "empty.obj", "# nothing\n");
-  EXPECT_THAT([&] { import_mesh_file(dir.path() / "junk.ply"); }, ThrowsMessage<SceneError>(HasSubstr("OpenMesh could not read it")));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "junk.ply"); }, ThrowsMessage<SceneError>(HasSubstr("junk.ply:1: not a well-formed PLY header")));
   EXPECT_THAT([&] { import_mesh_file(dir.path() / "junk.gltf"); }, ThrowsMessage<SceneError>(HasSubstr("not a readable glTF 2.0 file")));
   EXPECT_THAT([&] { import_mesh_file(dir.path() / "empty.obj"); }, ThrowsMessage<SceneError>(HasSubstr("no triangle with a non-zero area")));
   EXPECT_THAT([&] { import_mesh_file(dir.path() / "missing.obj"); }, ThrowsMessage<SceneError>(HasSubstr("missing.obj: no such file")));
@@ -169,6 +169,26 @@ TEST(SceneLoader, TakesEveryKindOfSceneArgument) {
   EXPECT_THAT([] { load_scene("missing.json"); }, ThrowsMessage<SceneError>(HasSubstr("cannot open")));
   EXPECT_THAT([] { load_scene("cornel"); }, ThrowsMessage<SceneError>(HasSubstr("no built-in scene named 'cornel'")));
   EXPECT_THAT([] { load_scene("notes.txt"); }, ThrowsMessage<SceneError>(HasSubstr("not a scene")));
+}
+
+// Inputs the import fuzzer (tests/fuzz/fuzz_mesh_import.cpp) found to crash or exhaust memory
+// inside OpenMesh, now refused before OpenMesh reads them.
+TEST(MeshImport, FilesThatBrokeOpenMeshAreClearErrors) {
+  test::TempDir dir;
+  const std::pair<std::string, std::string> cases[] = {
+      {"header.ply", "ply\nformat ascii 1.0\nelementent face 0\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n"},
+      {"counts.off", std::string("OFF\x01\xcb\xe0\n4 2 0\n", 14)},
+      {"huge_counts.off", "OFF\n400000000 2 0\n0 0 0\n"},
+      {"huge_face.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n333333333333 0 2 3\n"},
+      {"short.stl", std::string(90, '\x07')},
+      {"short_body.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\nend_header\n"},
+  };
+  for (const auto& [name, text] : cases) {
+    write(dir.path() / name, text);
+    EXPECT_THROW(import_mesh_file(dir.path() / name), SceneError) << name;
+  }
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "header.ply"); },
+              ThrowsMessage<SceneError>(HasSubstr("header.ply:3: not a well-formed PLY header: unknown keyword 'elementent'")));
 }
 
 }  // namespace
