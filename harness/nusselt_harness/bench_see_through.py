@@ -1,0 +1,52 @@
+"""What drawing see-through materials costs, in one run: the valley's probe views (every 1000th
+point, R = 32) with its atmosphere shell and clouds drawn by the NU_TRANSMITTANCE variant, against
+the same views with those triangles left out of the walk and the plain variant (what the kernel
+did before they were blended). Best of three, alternating.
+
+    .venv/bin/python -m nusselt_harness.bench_see_through
+"""
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .flat_scene import flatten_with_engine
+from .gl import create_context
+from .hemisphere import DEFAULT_ORIGIN_OFFSET, HemisphereKernel
+from .layout import CONSTANTS
+from .paths import REPO_ROOT
+
+
+def main():
+    ctx = create_context()
+    with tempfile.TemporaryDirectory() as tmp:
+        flat = flatten_with_engine(REPO_ROOT / "build" / "bin" / "nusselt", "valley", Path(tmp) / "flat")
+    views = np.arange(0, len(flat.points), 1000, dtype=np.uint32)
+    see = flat.materials["kind"] >= CONSTANTS["NU_MATERIAL_TRANSPARENT"]
+    roots = flat.lod_roots(True)
+    opaque_roots = roots[~see[flat.triangles["material"][roots[:, 0]]]]
+    plain = flat.materials.copy()
+    plain["kind"][see] = CONSTANTS["NU_MATERIAL_DIFFUSE"]
+    for mode in ("area", "point"):
+        k = HemisphereKernel(ctx, 32, mode)
+
+        def run(materials, r):
+            return k.run_tables(flat.points, flat.triangles, materials, flat.emission(), views, flat.background,
+                                DEFAULT_ORIGIN_OFFSET, 4096, flat.nudges, flat.children, flat.levels, r)
+
+        run(flat.materials, roots)  # compile both variants
+        run(plain, opaque_roots)
+        best = {}
+        for _ in range(3):
+            for label, materials, r in (("drawn", flat.materials, roots), ("left out", plain, opaque_roots)):
+                start = time.perf_counter()
+                run(materials, r)
+                best[label] = max(best.get(label, 0), len(views) / (time.perf_counter() - start))
+        k.release()
+        print(f"{mode}: {best['drawn']:.0f} views/s with see-through drawn, {best['left out']:.0f} left out "
+              f"({best['drawn'] / best['left out']:.2f}x)")
+
+
+if __name__ == "__main__":
+    main()
