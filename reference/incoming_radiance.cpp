@@ -32,10 +32,9 @@ IncomingRadiance::IncomingRadiance(const RayScene& scene, Model model) : scene_(
   for (const gpu::GpuMaterial& m : scene.flat().materials) has_volumes_ = has_volumes_ || is_volume(m.kind);
 }
 
-glm::vec3 IncomingRadiance::surface_radiance(const Hit& hit, const glm::vec3& point, const glm::vec3& direction,
-                                             int depth, Pcg32& rng, std::uint64_t& rays, float emission_weight) const {
+glm::vec3 IncomingRadiance::surface_radiance(const Hit& hit, const glm::vec3& point, int depth, Pcg32& rng,
+                                             std::uint64_t& rays, float emission_weight) const {
   const gpu::GpuMaterial& m = scene_.flat().materials[scene_.material(hit)];
-  (void)direction;
   if (model_ == Model::Consistent) {
     if (hit.primitive != Primitive::Triangle) return emission_weight * m.emission;  // no vertices: the emission
     if (!vertex_radiance_) throw std::logic_error("the consistent model needs the vertices' radiance");
@@ -95,7 +94,7 @@ glm::vec3 IncomingRadiance::operator()(const glm::vec3& origin, const glm::vec3&
     }
   }
 
-  for (Event& e : events) e.radiance = surface_radiance(e.hit, origin + e.hit.t * direction, direction, depth, rng, rays, 1.0f);
+  for (Event& e : events) e.radiance = surface_radiance(e.hit, origin + e.hit.t * direction, depth, rng, rays, 1.0f);
   glm::vec3 sum(0.0f), through(1.0f);
   float t_prev = 0.0f;
   glm::vec3 segment_start_radiance(0.0f);
@@ -141,7 +140,7 @@ glm::vec3 IncomingRadiance::operator()(const glm::vec3& origin, const glm::vec3&
     Hit front = opaque.hit;
     const glm::vec3 point = origin + front.t * direction;
     const float weight = lights_ && view_normal ? lights_->mis_weight_of_ray(front, *view_normal, direction) : 1.0f;
-    sum += through * side * surface_radiance(front, point, direction, depth, rng, rays, weight);
+    sum += through * side * surface_radiance(front, point, depth, rng, rays, weight);
   }
   return sum;
 }

@@ -48,9 +48,10 @@ class IncomingRadiance {
 
  private:
   struct Event;
-  // Radiance a surface hit sends back along -direction (its front side).
-  glm::vec3 surface_radiance(const Hit& hit, const glm::vec3& point, const glm::vec3& direction, int depth, Pcg32& rng,
-                             std::uint64_t& rays, float emission_weight) const;
+  // Radiance a surface hit sends out from its front side, its emission weighted by
+  // `emission_weight` (the balance heuristic's share for a view ray, else 1).
+  glm::vec3 surface_radiance(const Hit& hit, const glm::vec3& point, int depth, Pcg32& rng, std::uint64_t& rays,
+                             float emission_weight) const;
 
   const RayScene& scene_;
   Model model_;
