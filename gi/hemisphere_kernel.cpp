@@ -19,6 +19,7 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
        {"NU_TRANSMITTANCE", config.transmittance ? "1" : "0"}});
   view_base_ = glGetUniformLocation(program_.id(), "u_view_base");
   root_count_ = glGetUniformLocation(program_.id(), "u_root_count");
+  see_through_root_count_ = glGetUniformLocation(program_.id(), "u_see_through_root_count");
   background_ = glGetUniformLocation(program_.id(), "u_background");
   origin_offset_ = glGetUniformLocation(program_.id(), "u_origin_offset");
 }
@@ -31,6 +32,7 @@ void HemisphereKernel::run(const KernelBuffers& b, std::uint32_t first, std::uin
   for (GLuint i = 0; i < 12; ++i) bound[i]->bind_storage(i);
   program_.use();
   glUniform1ui(root_count_, b.root_count);
+  glUniform1ui(see_through_root_count_, b.see_through_root_count);
   glUniform3f(background_, background.x, background.y, background.z);
   glUniform1f(origin_offset_, origin_offset);
   for (std::uint32_t done = 0; done < count; done += chunk) {
@@ -46,18 +48,29 @@ bool uses_transmittance(const scene::FlatScene& scene) {
                      [](const gpu::GpuMaterial& m) { return m.kind >= NU_MATERIAL_TRANSPARENT; });
 }
 
-std::vector<glm::uvec2> lod_roots(const scene::FlatScene& scene, bool lod) {
-  std::vector<glm::uvec2> roots;
-  for (const scene::FlatInstance& inst : scene.instances) {
-    const std::uint32_t level = inst.first_level + (lod ? 0 : inst.level_count - 1);
-    if (level > 0xffff) throw std::invalid_argument("more than 65535 LOD levels in one scene");
-    const gpu::GpuLodLevel& l = scene.levels[level];
-    for (std::uint32_t done = 0; done < l.triangle_count; done += 0xffff) {
-      const std::uint32_t count = std::min<std::uint32_t>(0xffff, l.triangle_count - done);
-      roots.emplace_back(l.first_triangle + done, (count << 16) | level);
+LodRoots lod_roots(const scene::FlatScene& scene, bool lod) {
+  auto see_through = [&](const scene::FlatInstance& inst) {
+    for (std::uint32_t l = inst.first_level; l < inst.first_level + inst.level_count; ++l) {
+      const gpu::GpuLodLevel& level = scene.levels[l];
+      for (std::uint32_t t = level.first_triangle; t < level.first_triangle + level.triangle_count; ++t)
+        if (scene.materials[scene.triangles[t].material].kind >= NU_MATERIAL_TRANSPARENT) return true;
     }
-  }
-  return roots;
+    return false;
+  };
+  LodRoots out;
+  for (const bool pick : {true, false})
+    for (const scene::FlatInstance& inst : scene.instances) {
+      if (see_through(inst) != pick) continue;
+      const std::uint32_t level = inst.first_level + (lod ? 0 : inst.level_count - 1);
+      if (level > 0xffff) throw std::invalid_argument("more than 65535 LOD levels in one scene");
+      const gpu::GpuLodLevel& l = scene.levels[level];
+      for (std::uint32_t done = 0; done < l.triangle_count; done += 0xffff) {
+        const std::uint32_t count = std::min<std::uint32_t>(0xffff, l.triangle_count - done);
+        out.ranges.emplace_back(l.first_triangle + done, (count << 16) | level);
+        if (pick) ++out.see_through;
+      }
+    }
+  return out;
 }
 
 }  // namespace nusselt::gi

@@ -44,12 +44,19 @@ struct KernelBuffers {
   const gl::Buffer* levels;        // GpuLodLevel
   const gl::Buffer* roots;         // uvec2 (first, count << 16 | level): where each view's LOD walk starts
   std::uint32_t root_count;
+  std::uint32_t see_through_root_count;  // the first roots: instances with see-through materials
 };
 
 // The walk's starting ranges (see shaders/gi/hemisphere_view.comp): the coarsest level of every
 // instance with `lod`, else the finest (every view then draws the source meshes), in ranges of
-// at most 65535 triangles. Throws std::invalid_argument beyond 65535 levels.
-std::vector<glm::uvec2> lod_roots(const scene::FlatScene& scene, bool lod);
+// at most 65535 triangles; the instances that hold see-through materials first (`see_through`
+// ranges), so that the kernel's see-through passes walk only them. Throws std::invalid_argument
+// beyond 65535 levels.
+struct LodRoots {
+  std::vector<glm::uvec2> ranges;
+  std::uint32_t see_through = 0;
+};
+LodRoots lod_roots(const scene::FlatScene& scene, bool lod);
 
 class HemisphereKernel {
  public:
@@ -66,7 +73,7 @@ class HemisphereKernel {
  private:
   KernelConfig config_;
   gl::ShaderProgram program_;
-  GLint view_base_, root_count_, background_, origin_offset_;
+  GLint view_base_, root_count_, see_through_root_count_, background_, origin_offset_;
 };
 
 // Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).

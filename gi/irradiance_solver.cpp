@@ -45,7 +45,8 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
   if (point_count == 0) return solution;
 
   solution.finest_triangles = static_cast<std::uint32_t>(scene.finest_triangles().size());
-  const std::vector<glm::uvec2> roots = lod_roots(scene, options.lod);
+  const LodRoots lod = lod_roots(scene, options.lod);
+  const std::vector<glm::uvec2>& roots = lod.ranges;
   std::vector<glm::vec4> emission(point_count);
   for (std::uint32_t i = 0; i < point_count; ++i)
     emission[i] = glm::vec4(scene.materials[scene.points[i].material].emission, 0.0f);
@@ -82,7 +83,8 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
   for (int pass = 0; pass <= options.bounces; ++pass) {
     const int out = 1 - in;
     const KernelBuffers buffers{&points,     &tris,  &materials, &radiance[in], &view_buffer, &irradiance, &radiance[out],
-                                &stats,      &nudges, &children, &levels,       &root_buffer, static_cast<std::uint32_t>(roots.size())};
+                                &stats,      &nudges, &children, &levels,       &root_buffer, static_cast<std::uint32_t>(roots.size()),
+                                lod.see_through};
     gl::GpuTimer timer;
     timer.begin();
     if (options.mode == BounceMode::Jacobi) {

@@ -33,7 +33,8 @@ def main():
 
         def run(materials, r):
             return k.run_tables(flat.points, flat.triangles, materials, flat.emission(), views, flat.background,
-                                DEFAULT_ORIGIN_OFFSET, 4096, flat.nudges, flat.children, flat.levels, r)
+                                DEFAULT_ORIGIN_OFFSET, 4096, flat.nudges, flat.children, flat.levels, r,
+                                flat.see_through_root_count(True))
 
         run(flat.materials, roots)  # compile both variants
         run(plain, opaque_roots)

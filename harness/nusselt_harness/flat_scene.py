@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .layout import GPU_CHILD_RANGE, GPU_LOD_LEVEL, GPU_MATERIAL, GPU_POINT, GPU_TRIANGLE
+from .layout import CONSTANTS, GPU_CHILD_RANGE, GPU_LOD_LEVEL, GPU_MATERIAL, GPU_POINT, GPU_TRIANGLE
 
 
 @dataclass
@@ -29,14 +29,33 @@ class FlatScene:
 
     def lod_roots(self, lod: bool = True) -> np.ndarray:
         """Where each view's LOD walk starts (gi::lod_roots): the coarsest (or, without LOD, the
-        finest) level of every instance, in ranges of at most 65535 triangles."""
-        roots = []
-        for inst in self.instances:
-            level = inst["first_level"] + (0 if lod else inst["level_count"] - 1)
-            first, count = int(self.levels[level]["first_triangle"]), int(self.levels[level]["triangle_count"])
-            for done in range(0, count, 0xFFFF):
-                roots.append((first + done, (min(0xFFFF, count - done) << 16) | level))
-        return np.array(roots, dtype=np.uint32).reshape(-1, 2)
+        finest) level of every instance, in ranges of at most 65535 triangles, the instances that
+        hold see-through materials first (see_through_root_count says how many ranges)."""
+        return self._roots(lod)[0]
+
+    def see_through_root_count(self, lod: bool = True) -> int:
+        return self._roots(lod)[1]
+
+    def _roots(self, lod: bool):
+        see = self.materials["kind"] >= CONSTANTS["NU_MATERIAL_TRANSPARENT"]
+
+        def has_see_through(inst):
+            levels = self.levels[inst["first_level"]:inst["first_level"] + inst["level_count"]]
+            return any(see[self.triangles["material"][l["first_triangle"]:l["first_triangle"] + l["triangle_count"]]].any()
+                       for l in levels)
+
+        roots, first_group = [], 0
+        for pick in (True, False):
+            for inst in self.instances:
+                if has_see_through(inst) != pick:
+                    continue
+                level = inst["first_level"] + (0 if lod else inst["level_count"] - 1)
+                first, count = int(self.levels[level]["first_triangle"]), int(self.levels[level]["triangle_count"])
+                for done in range(0, count, 0xFFFF):
+                    roots.append((first + done, (min(0xFFFF, count - done) << 16) | level))
+            if pick:
+                first_group = len(roots)
+        return np.array(roots, dtype=np.uint32).reshape(-1, 2), first_group
 
     def finest_triangles(self) -> np.ndarray:
         parts = []

@@ -68,17 +68,20 @@ class HemisphereKernel:
         levels["triangle_count"] = len(triangles)
         return self.run_tables(scene.gpu_points(), triangles, scene.gpu_materials(), radiance_in, views, background,
                                origin_offset, chunk, nudges, np.zeros(len(triangles), dtype=GPU_CHILD_RANGE), levels,
-                               np.array(roots, dtype=np.uint32).reshape(-1, 2))
+                               np.array(roots, dtype=np.uint32).reshape(-1, 2))  # one mixed group: every root
 
     def run_flat(self, flat, radiance_in: np.ndarray, views=None, lod: bool = True,
                  origin_offset: float = DEFAULT_ORIGIN_OFFSET, chunk: int = 4096) -> ViewResult:
         """Renders views of an engine-flattened scene (flat_scene.FlatScene), with its LOD
         levels, nudges and background, as `nusselt irradiance` does."""
         return self.run_tables(flat.points, flat.triangles, flat.materials, radiance_in, views, flat.background,
-                               origin_offset, chunk, flat.nudges, flat.children, flat.levels, flat.lod_roots(lod))
+                               origin_offset, chunk, flat.nudges, flat.children, flat.levels, flat.lod_roots(lod),
+                               flat.see_through_root_count(lod))
 
     def run_tables(self, points, triangles, materials, radiance_in, views, background, origin_offset, chunk,
-                   nudges, children, levels, roots) -> ViewResult:
+                   nudges, children, levels, roots, see_through_roots: int | None = None) -> ViewResult:
+        """`see_through_roots`: how many of the first roots hold the see-through materials (the
+        only ones the see-through passes walk); default all."""
         count = len(points)
         views = np.arange(count, dtype=np.uint32) if views is None else np.asarray(views, dtype=np.uint32)
         radiance4 = np.zeros((count, 4), dtype=np.float32)
@@ -106,6 +109,9 @@ class HemisphereKernel:
         ]
         shader = self.variant(uses_transmittance(materials))
         shader["u_root_count"] = len(roots) if len(triangles) else 0
+        if "u_see_through_root_count" in shader:  # the plain variant has no see-through passes
+            shader["u_see_through_root_count"] = (len(roots) if see_through_roots is None else see_through_roots) \
+                if len(triangles) else 0
         shader["u_background"] = tuple(float(x) for x in np.broadcast_to(background, 3))
         shader["u_origin_offset"] = origin_offset
         for base in range(0, len(views), chunk):

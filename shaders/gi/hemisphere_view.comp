@@ -41,7 +41,8 @@
 // - a volume of extinction s bounded by a closed mesh with outward normals adds s * t where the
 //   ray leaves it and -s * t where it enters, with t clamped to t_o: the sum is s times the length
 //   of ray inside the volume before t_o, also when the view point or the opaque surface is inside.
-// Integer atomics make the sum independent of the order. The opaque surface (or the background)
+// Integer atomics make the sum independent of the order. These passes walk only the roots of the
+// instances that hold see-through materials (the host puts them first). The opaque surface (or the background)
 // is then seen with transmittance exp(-tau), and each see-through crossing in front of it glows
 // with its interpolated vertex radiance times (1 - exp(-tau)) / (crossings in front): exact for
 // one layer, an order-independent share of the absorbed light for several. A card is opaque and
@@ -93,6 +94,9 @@ layout(std430, binding = 11) readonly buffer Roots { uvec2 roots[]; };
 
 uniform uint u_view_base;        // index into view_points of this dispatch's first view
 uniform uint u_root_count;
+// The first roots belong to the instances that hold see-through materials (the host orders them
+// so): the optical-depth and glow passes walk only those, not the whole cut again.
+uniform uint u_see_through_root_count;
 uniform vec3 u_background;       // radiance seen where no triangle is
 uniform float u_origin_offset;   // metres between the point and its view origin, along the normal
 
@@ -388,7 +392,7 @@ uint lod_entry_of(uint k, uint entries) {
 void walk(int pass, inout vec3 sum, inout float weight) {
   uint thread = gl_LocalInvocationID.x;
   uint source = 2u;  // 2: the roots
-  uint entries = u_root_count;
+  uint entries = pass >= 3 ? u_see_through_root_count : u_root_count;
   for (uint round = 0u; round <= NU_MAX_LOD_LEVELS && entries > 0u; ++round) {
     uint target = round & 1u;
     if (thread == 0u) {
