@@ -57,10 +57,13 @@ LodRoots lod_roots(const scene::FlatScene& scene, bool lod) {
     }
     return false;
   };
+  std::vector<bool> holds(scene.instances.size());
+  for (std::size_t i = 0; i < scene.instances.size(); ++i) holds[i] = see_through(scene.instances[i]);
   LodRoots out;
   for (const bool pick : {true, false})
-    for (const scene::FlatInstance& inst : scene.instances) {
-      if (see_through(inst) != pick) continue;
+    for (std::size_t i = 0; i < scene.instances.size(); ++i) {
+      if (holds[i] != pick) continue;
+      const scene::FlatInstance& inst = scene.instances[i];
       const std::uint32_t level = inst.first_level + (lod ? 0 : inst.level_count - 1);
       if (level > 0xffff) throw std::invalid_argument("more than 65535 LOD levels in one scene");
       const gpu::GpuLodLevel& l = scene.levels[level];

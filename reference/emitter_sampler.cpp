@@ -84,7 +84,7 @@ float EmitterSampler::transmittance(const glm::vec3& from, const glm::vec3& to) 
   for (int k = 0; k < 256; ++k) {
     const Hit hit = scene_.intersect(from, dir, t_near, t_far);
     if (!hit) break;
-    t_near = hit.t + std::max(hit.t * 1e-6f, 1e-30f);
+    t_near = next_t_near(hit.t);
     const std::uint32_t material = scene_.material(hit);
     const gpu::GpuMaterial& m = materials[material];
     if (m.kind < NU_MATERIAL_TRANSPARENT) return 0.0f;

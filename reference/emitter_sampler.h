@@ -58,6 +58,9 @@ class EmitterSampler {
   float light_pdf(std::size_t e, float d2, float cos_q) const;
 };
 
+// Whether a material kind is a volume (cloud or atmosphere: a closed mesh with outward normals).
+inline bool is_volume(std::uint32_t kind) { return kind == NU_MATERIAL_CLOUD || kind == NU_MATERIAL_ATMOSPHERE; }
+
 // Fresnel reflectance of unpolarized light at a dielectric boundary, from the side of index eta_i
 // into eta_t, with cos_i the cosine of the incidence angle: 1 beyond total internal reflection.
 float fresnel_dielectric(float cos_i, float eta_i, float eta_t);

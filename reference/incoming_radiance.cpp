@@ -10,15 +10,6 @@
 #include <glm/geometric.hpp>
 
 namespace nusselt::reference {
-namespace {
-
-bool is_volume(std::uint32_t kind) { return kind == NU_MATERIAL_CLOUD || kind == NU_MATERIAL_ATMOSPHERE; }
-
-// Where to look for the next crossing after one at t: far enough that the same triangle (or its
-// neighbour across the edge the ray went through) is not found again, a few float ulps of t.
-float next_t_near(float t) { return t + std::max(t * 1e-6f, 1e-30f); }
-
-}  // namespace
 
 // One see-through crossing (or the opaque end) along the ray.
 struct IncomingRadiance::Event {

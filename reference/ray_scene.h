@@ -2,6 +2,7 @@
 // (what the kernel draws with LOD off), plus analytic spheres and quads for scenes the tracer
 // builds itself. Embree stays inside ray_scene.cpp: nothing that includes this header sees it.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -38,6 +39,11 @@ struct Hit {
   explicit operator bool() const { return primitive != Primitive::None; }
   bool front_facing(const glm::vec3& direction) const;  // the ray arrives at the front side
 };
+
+// Where to look for the next crossing along a ray after one at t: far enough that the same
+// triangle (or its neighbour across the edge the ray went through) is not found again, a few
+// float ulps of t.
+inline float next_t_near(float t) { return t + std::max(t * 1e-6f, 1e-30f); }
 
 class RayScene {
  public:

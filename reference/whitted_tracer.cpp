@@ -14,8 +14,6 @@ namespace {
 constexpr float kPi = 3.14159265358979323846f;
 constexpr int kTile = 16;
 
-bool is_volume(std::uint32_t kind) { return kind == NU_MATERIAL_CLOUD || kind == NU_MATERIAL_ATMOSPHERE; }
-
 std::uint32_t pixel_stream(int x, int y, int width) { return std::uint32_t(y) * std::uint32_t(width) + std::uint32_t(x); }
 
 }  // namespace

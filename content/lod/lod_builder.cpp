@@ -53,44 +53,37 @@ float point_triangle_distance(const glm::vec3& p, const glm::vec3& a, const glm:
   return glm::length(p - (a + ab * (vb * denom) + ac * (vc * denom)));
 }
 
-// Distance from each query point to the nearest of `triangles`, searched among the triangles
-// whose centroids are nearest: the largest such distance, a Hausdorff-style bound from one side.
-float one_sided_distance(const std::vector<glm::vec3>& queries, const std::vector<glm::vec3>& p, const Triangles& triangles) {
-  if (queries.empty() || triangles.empty()) return 0.0f;
+// Distance from each query point (every `step`-th) to the nearest of `triangles`, searched among
+// the triangles whose centroids are nearest to it.
+std::vector<float> nearest_distances(const std::vector<glm::vec3>& queries, const std::vector<glm::vec3>& p,
+                                     const Triangles& triangles, std::size_t step = 1) {
+  std::vector<float> out;
+  if (queries.empty() || triangles.empty()) return out;
   std::vector<glm::vec3> centres;
   centres.reserve(triangles.size());
   for (const auto& t : triangles) centres.push_back(centroid(p, t));
   const PointIndex index(std::move(centres));
-  float worst = 0.0f;
-  for (const glm::vec3& q : queries) {
-    float best = INFINITY;
-    for (std::uint32_t k : index.nearest(q, kCandidates)) {
-      const auto& t = triangles[k];
-      best = std::min(best, point_triangle_distance(q, p[t[0]], p[t[1]], p[t[2]]));
-    }
-    worst = std::max(worst, best);
-  }
-  return worst;
-}
-
-// Mean distance of (up to 4096 evenly picked) query points to the nearest of `triangles`.
-float mean_distance(const std::vector<glm::vec3>& queries, const std::vector<glm::vec3>& p, const Triangles& triangles) {
-  if (queries.empty() || triangles.empty()) return 0.0f;
-  std::vector<glm::vec3> centres;
-  for (const auto& t : triangles) centres.push_back(centroid(p, t));
-  const PointIndex index(std::move(centres));
-  const std::size_t step = std::max<std::size_t>(1, queries.size() / 4096);
-  double sum = 0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < queries.size(); i += step, ++n) {
+  for (std::size_t i = 0; i < queries.size(); i += step) {
     float best = INFINITY;
     for (std::uint32_t k : index.nearest(queries[i], kCandidates)) {
       const auto& t = triangles[k];
       best = std::min(best, point_triangle_distance(queries[i], p[t[0]], p[t[1]], p[t[2]]));
     }
-    sum += best;
+    out.push_back(best);
   }
-  return float(sum / double(n));
+  return out;
+}
+
+// The largest of those distances: a Hausdorff-style bound from one side.
+float one_sided_distance(const std::vector<glm::vec3>& queries, const std::vector<glm::vec3>& p, const Triangles& triangles) {
+  const std::vector<float> d = nearest_distances(queries, p, triangles);
+  return d.empty() ? 0.0f : *std::max_element(d.begin(), d.end());
+}
+
+// Their mean over up to 4096 evenly picked query points.
+float mean_distance(const std::vector<glm::vec3>& queries, const std::vector<glm::vec3>& p, const Triangles& triangles) {
+  const std::vector<float> d = nearest_distances(queries, p, triangles, std::max<std::size_t>(1, queries.size() / 4096));
+  return d.empty() ? 0.0f : float(std::accumulate(d.begin(), d.end(), 0.0) / double(d.size()));
 }
 
 // Two-sided: the source's points to the level, and the level's centroids to the source.

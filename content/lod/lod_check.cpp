@@ -11,14 +11,9 @@ LodCheck check_lod(const scene::Mesh& mesh) {
   for (const scene::LodLevel& level : mesh.levels)
     out.levels.push_back({level.triangles.size(), level.geometric_error, level.distance_threshold});
   if (!out.problems.empty() || mesh.levels.empty()) return out;
-  // Every triangle below the coarsest level has a parent (validate has refused two).
+  // (validate(Mesh) has already checked that every triangle below the coarsest level has exactly
+  // one parent, in a contiguous non-empty range.)
   for (std::size_t l = 0; l + 1 < mesh.levels.size(); ++l) {
-    std::vector<bool> has_parent(mesh.levels[l + 1].triangles.size(), false);
-    for (const scene::ChildRange& r : mesh.levels[l].children)
-      for (std::uint32_t c = r.first; c < r.first + r.count; ++c) has_parent[c] = true;
-    std::size_t orphans = 0;
-    for (bool b : has_parent) orphans += !b;
-    if (orphans) out.problems.push_back(fmt::format("level {}: {} triangles: each has no parent in level {}", l + 1, orphans, l));
     if (mesh.levels[l].triangles.size() > mesh.levels[l + 1].triangles.size())
       out.problems.push_back(fmt::format("level {} has more triangles than the finer level {}", l, l + 1));
     if (!(mesh.levels[l].distance_threshold > 0))

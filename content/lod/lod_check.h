@@ -1,7 +1,7 @@
 // `nusselt import --check`: every invariant a mesh set's LOD hierarchy must keep, checked and
-// tabulated: validate(Mesh) (indices, materials, contiguous non-empty child ranges, at most one
-// parent), a parent for every triangle below the coarsest level, coarse levels that use only
-// points the finest level uses, and per level its triangles, geometric error and refinement
+// tabulated: validate(Mesh) (indices, materials, contiguous non-empty child ranges, exactly one
+// parent for every triangle below the coarsest level), coarser levels no larger than finer ones
+// with a refinement distance, coarse levels that use only points the finest level uses, and per level its triangles, geometric error and refinement
 // distance.
 #pragma once
 #include <string>

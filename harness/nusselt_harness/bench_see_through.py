@@ -24,7 +24,7 @@ def main():
         flat = flatten_with_engine(REPO_ROOT / "build" / "bin" / "nusselt", "valley", Path(tmp) / "flat")
     views = np.arange(0, len(flat.points), 1000, dtype=np.uint32)
     see = flat.materials["kind"] >= CONSTANTS["NU_MATERIAL_TRANSPARENT"]
-    roots = flat.lod_roots(True)
+    roots, see_through = flat.lod_roots(True)
     opaque_roots = roots[~see[flat.triangles["material"][roots[:, 0]]]]
     plain = flat.materials.copy()
     plain["kind"][see] = CONSTANTS["NU_MATERIAL_DIFFUSE"]
@@ -34,7 +34,7 @@ def main():
         def run(materials, r):
             return k.run_tables(flat.points, flat.triangles, materials, flat.emission(), views, flat.background,
                                 DEFAULT_ORIGIN_OFFSET, 4096, flat.nudges, flat.children, flat.levels, r,
-                                flat.see_through_root_count(True))
+                                see_through)
 
         run(flat.materials, roots)  # compile both variants
         run(plain, opaque_roots)

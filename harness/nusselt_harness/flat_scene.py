@@ -27,14 +27,11 @@ class FlatScene:
     def emission(self) -> np.ndarray:
         return self.materials["emission"][self.points["material"]].astype(np.float64)
 
-    def lod_roots(self, lod: bool = True) -> np.ndarray:
+    def lod_roots(self, lod: bool = True) -> tuple[np.ndarray, int]:
         """Where each view's LOD walk starts (gi::lod_roots): the coarsest (or, without LOD, the
         finest) level of every instance, in ranges of at most 65535 triangles, the instances that
-        hold see-through materials first (see_through_root_count says how many ranges)."""
-        return self._roots(lod)[0]
-
-    def see_through_root_count(self, lod: bool = True) -> int:
-        return self._roots(lod)[1]
+        hold see-through materials first; and how many ranges those are."""
+        return self._roots(lod)
 
     def _roots(self, lod: bool):
         see = self.materials["kind"] >= CONSTANTS["NU_MATERIAL_TRANSPARENT"]

@@ -13,11 +13,11 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
-from .gl import park_framebuffer
 from .hemisphere import DEFAULT_ORIGIN_OFFSET
 from .paths import SHADER_ROOT
 from .reference import view_basis
 from .shader_source import ShaderError, expand_shader
+from .view_atlas import ViewAtlas, opaque_finest_triangles, scene_diagonal
 
 GL_DEPTH_CLAMP = 0x864F
 
@@ -61,55 +61,34 @@ class Hemicube:
     def run_flat(self, flat, radiance: np.ndarray, views, origin_offset: float = DEFAULT_ORIGIN_OFFSET) -> np.ndarray:
         """Irradiance (len(views), 3) at the given points of an engine-flattened scene (finest
         levels, opaque triangles: as the other GL-pipeline baseline)."""
-        from .layout import CONSTANTS
-        tris = flat.finest_triangles()
-        tris = tris[flat.materials["kind"][tris["material"]] < CONSTANTS["NU_MATERIAL_TRANSPARENT"]]
-        indices = np.stack([tris["a"], tris["b"], tris["c"]], axis=1).astype(np.int64)
         positions = flat.points["position"].astype(np.float64)
         normals = flat.points["normal"].astype(np.float64)
-        far = 1.01 * float(np.linalg.norm(positions.max(axis=0) - positions.min(axis=0))) + 1e-6
+        far = scene_diagonal(positions)
         # With depth clamping, geometry nearer than `near` is drawn (at depth 0) instead of
         # clipped away, so a crease point still sees the wall beside it; `near` can then be far
         # enough for the 24-bit depth buffer to separate the Cornell light from the ceiling
         # 0.5 mm above it (resolution d^2 / (near 2^24): 7 um at 0.4 m).
         near = far * 1e-3
-        vertices = np.concatenate([positions[indices].reshape(-1, 3), np.asarray(radiance)[indices].reshape(-1, 3)],
-                                  axis=1).astype("f4")
-        vbo = self.ctx.buffer(vertices.tobytes())
-        vao = self.ctx.vertex_array(self.program, [(vbo, "3f 3f", "a_position", "a_radiance")])
         views = np.asarray(views)
         res = self.res
-        per_row = int(np.ceil(np.sqrt(len(views))))
-        size = (per_row * 5 * res, int(np.ceil(len(views) / per_row)) * res)
-        colour = self.ctx.texture(size, 4, dtype="f4")
-        depth = self.ctx.depth_texture(size)
-        fbo = self.ctx.framebuffer(color_attachments=[colour], depth_attachment=depth)
-        fbo.use()
-        fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
-        self.ctx.enable(moderngl.DEPTH_TEST)
-        self.ctx.disable(moderngl.CULL_FACE)
-        self.ctx.enable_direct(GL_DEPTH_CLAMP)
-        self.program["u_near"], self.program["u_far"] = near, far
-        for n, point in enumerate(views):
-            basis = view_basis(normals[point] / np.linalg.norm(normals[point]))
-            self.program["u_view_rotation"].write(basis.T.astype("f4").tobytes())
-            self.program["u_view_point"] = tuple(positions[point])
-            # The kernel's view origin: lifted along the normal and nudged into the point's triangles.
-            offset = basis @ np.asarray(flat.nudges[point], dtype=np.float64) + (0.0, 0.0, origin_offset)
-            self.program["u_view_offset"] = tuple(offset)
-            for k, face in enumerate(FACES):
-                fbo.viewport = (((n % per_row) * 5 + k) * res, (n // per_row) * res, res, res)
-                self.program["u_face"].write(face.T.astype("f4").tobytes())
-                vao.render(moderngl.TRIANGLES)
-        pixels = np.frombuffer(fbo.read(viewport=(0, 0, *size), components=4, dtype="f4"),
-                               dtype="f4").reshape(size[1], size[0], 4)
         out = np.zeros((len(views), 3))
-        for n in range(len(views)):
-            x, y = (n % per_row) * 5 * res, (n // per_row) * res
-            tiles = pixels[y:y + res, x:x + 5 * res, :3].reshape(res, 5, res, 3).transpose(1, 0, 2, 3)
-            out[n] = np.pi * (tiles * self.weights[..., None]).sum(axis=(0, 1, 2))
-        self.ctx.disable_direct(GL_DEPTH_CLAMP)
-        park_framebuffer(self.ctx)  # before releasing the bound one (gl.py)
-        for obj in (fbo, colour, depth, vao, vbo):
-            obj.release()
+        with ViewAtlas(self.ctx, self.program, positions, radiance, opaque_finest_triangles(flat), len(views),
+                       5 * res, res) as atlas:
+            self.ctx.enable_direct(GL_DEPTH_CLAMP)
+            self.program["u_near"], self.program["u_far"] = near, far
+            for n, point in enumerate(views):
+                basis = view_basis(normals[point] / np.linalg.norm(normals[point]))
+                self.program["u_view_rotation"].write(basis.T.astype("f4").tobytes())
+                self.program["u_view_point"] = tuple(positions[point])
+                # The kernel's view origin: lifted along the normal and nudged into the point's triangles.
+                offset = basis @ np.asarray(flat.nudges[point], dtype=np.float64) + (0.0, 0.0, origin_offset)
+                self.program["u_view_offset"] = tuple(offset)
+                for k, face in enumerate(FACES):
+                    self.program["u_face"].write(face.T.astype("f4").tobytes())
+                    atlas.draw(n, k * res, res)
+            pixels = atlas.read()
+            for n in range(len(views)):
+                tiles = atlas.tile(pixels, n).reshape(res, 5, res, 3).transpose(1, 0, 2, 3)
+                out[n] = np.pi * (tiles * self.weights[..., None]).sum(axis=(0, 1, 2))
+            self.ctx.disable_direct(GL_DEPTH_CLAMP)
         return out

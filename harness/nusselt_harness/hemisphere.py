@@ -74,9 +74,9 @@ class HemisphereKernel:
                  origin_offset: float = DEFAULT_ORIGIN_OFFSET, chunk: int = 4096) -> ViewResult:
         """Renders views of an engine-flattened scene (flat_scene.FlatScene), with its LOD
         levels, nudges and background, as `nusselt irradiance` does."""
+        roots, see_through = flat.lod_roots(lod)
         return self.run_tables(flat.points, flat.triangles, flat.materials, radiance_in, views, flat.background,
-                               origin_offset, chunk, flat.nudges, flat.children, flat.levels, flat.lod_roots(lod),
-                               flat.see_through_root_count(lod))
+                               origin_offset, chunk, flat.nudges, flat.children, flat.levels, roots, see_through)
 
     def run_tables(self, points, triangles, materials, radiance_in, views, background, origin_offset, chunk,
                    nudges, children, levels, roots, see_through_roots: int | None = None) -> ViewResult:
