@@ -16,7 +16,8 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
       "gi/hemisphere_view.comp",
       {{"NU_VIEW_RES", std::to_string(r)},
        {"NU_COVERAGE", config.coverage == Coverage::Area ? "NU_COVERAGE_AREA" : "NU_COVERAGE_POINT"},
-       {"NU_TRANSMITTANCE", config.transmittance ? "1" : "0"}});
+       {"NU_TRANSMITTANCE", config.transmittance ? "1" : "0"},
+       {"NU_CAPTURE", config.capture ? "1" : "0"}});
   view_base_ = glGetUniformLocation(program_.id(), "u_view_base");
   root_count_ = glGetUniformLocation(program_.id(), "u_root_count");
   see_through_root_count_ = glGetUniformLocation(program_.id(), "u_see_through_root_count");
@@ -24,17 +25,35 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
   origin_offset_ = glGetUniformLocation(program_.id(), "u_origin_offset");
 }
 
-void HemisphereKernel::run(const KernelBuffers& b, std::uint32_t first, std::uint32_t count, std::uint32_t chunk,
-                           const glm::vec3& background, float origin_offset) const {
-  if (chunk == 0) throw std::invalid_argument("chunk must be at least one view");
+void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background, float origin_offset) const {
   const gl::Buffer* bound[] = {b.points, b.triangles, b.materials, b.radiance_in, b.views, b.irradiance,
                                b.radiance_out, b.stats, b.nudges, b.children, b.levels, b.roots};
   for (GLuint i = 0; i < 12; ++i) bound[i]->bind_storage(i);
+  if (config_.capture) {
+    if (!b.capture) throw std::invalid_argument("the capture kernel needs a capture buffer");
+    b.capture->bind_storage(12);
+  }
   program_.use();
   glUniform1ui(root_count_, b.root_count);
   glUniform1ui(see_through_root_count_, b.see_through_root_count);
   glUniform3f(background_, background.x, background.y, background.z);
   glUniform1f(origin_offset_, origin_offset);
+}
+
+void HemisphereKernel::run_indirect(const KernelBuffers& buffers, const gl::Buffer& dispatch, GLintptr offset,
+                                    const glm::vec3& background, float origin_offset) const {
+  bind(buffers, background, origin_offset);
+  glUniform1ui(view_base_, 0);
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, dispatch.id());
+  glDispatchComputeIndirect(offset);
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+}
+
+void HemisphereKernel::run(const KernelBuffers& b, std::uint32_t first, std::uint32_t count, std::uint32_t chunk,
+                           const glm::vec3& background, float origin_offset) const {
+  if (chunk == 0) throw std::invalid_argument("chunk must be at least one view");
+  bind(b, background, origin_offset);
   for (std::uint32_t done = 0; done < count; done += chunk) {
     glUniform1ui(view_base_, first + done);
     glDispatchCompute(std::min(chunk, count - done), 1, 1);

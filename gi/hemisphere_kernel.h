@@ -23,6 +23,9 @@ struct KernelConfig {
   Coverage coverage = Coverage::Area;
   // The NU_TRANSMITTANCE variant, for scenes with see-through materials (uses_transmittance).
   bool transmittance = false;
+  // The NU_CAPTURE variant: every view also writes its pixels' radiance (R x R vec4, w = 1 inside
+  // the disk) to the capture buffer, for showing one view enlarged (the game's overlay).
+  bool capture = false;
 };
 
 // Whether a scene's materials need the NU_TRANSMITTANCE variant: any transparent sheet, cloud or
@@ -45,6 +48,7 @@ struct KernelBuffers {
   const gl::Buffer* roots;         // uvec2 (first, count << 16 | level): where each view's LOD walk starts
   std::uint32_t root_count;
   std::uint32_t see_through_root_count;  // the first roots: instances with see-through materials
+  const gl::Buffer* capture = nullptr;   // binding 12, the capture variant only: R x R vec4
 };
 
 // The walk's starting ranges (see shaders/gi/hemisphere_view.comp): the coarsest level of every
@@ -68,9 +72,16 @@ class HemisphereKernel {
   void run(const KernelBuffers& buffers, std::uint32_t first, std::uint32_t count, std::uint32_t chunk,
            const glm::vec3& background, float origin_offset) const;
 
+  // Renders the views of `buffers.views` the GPU counted: the dispatch's group count (views) is
+  // the uvec3 at `offset` in `dispatch` (glDispatchComputeIndirect), one dispatch.
+  void run_indirect(const KernelBuffers& buffers, const gl::Buffer& dispatch, GLintptr offset,
+                    const glm::vec3& background, float origin_offset) const;
+
   const KernelConfig& config() const { return config_; }
 
  private:
+  void bind(const KernelBuffers& buffers, const glm::vec3& background, float origin_offset) const;
+
   KernelConfig config_;
   gl::ShaderProgram program_;
   GLint view_base_, root_count_, see_through_root_count_, background_, origin_offset_;

@@ -60,6 +60,22 @@ using glm::vec4;
 #define NU_MAX_VOLUME_OPTICAL_DEPTH 2048.0
 #define NU_MAX_SHEET_OPTICAL_DEPTH 16.0
 
+// ---- Update scheduler (shaders/gi/schedule_*.comp, gi/update_scheduler.h) ----------------------
+// Invocations per workgroup of the scheduler's per-point passes (a power of two: their scans).
+#define NU_SCHEDULE_GROUP 256u
+// Priority classes of the scheduler's histogram; the last one holds the overdue points (waited the
+// staleness bound), which are always taken.
+#define NU_PRIORITY_BUCKETS 64u
+#define NU_PRIORITY_OVERDUE (NU_PRIORITY_BUCKETS - 1u)
+#define NU_PRIORITY_NONE 0xffffffffu  // a point that is not waiting (not needed, or up to date)
+// Bins of the staleness histogram (frames waited, the last bin: that many or more).
+#define NU_STALENESS_BINS 16u
+// GpuPointLod.flags: the point receives light (some albedo, or see-through): others only emit.
+#define NU_POINT_RECEIVER 1u
+// GpuPointState.flags.
+#define NU_POINT_DIRTY 1u    // an input changed since the point was last lit
+#define NU_POINT_VISIBLE 2u  // inside the player camera's view frustum this frame
+#define NU_POINT_LIT 4u      // lit at least once
 // ---- Material kinds (GpuMaterial.kind) ------------------------------------------------------
 #define NU_MATERIAL_DIFFUSE 0u      // opaque Lambertian: albedo, emission
 // Kinds from NU_MATERIAL_TRANSPARENT on are see-through: they hide nothing, they attenuate and glow.
@@ -117,6 +133,45 @@ struct GpuViewStats {
   uint reserved;
 };
 
+// Where a point's lighting comes from at one LOD level of its instance (gi/lighting_lod.h): the
+// point itself when it is a vertex of that level (direct = 1, a = b = c = the point, weight = (1, 0,
+// 0)), else the closest point of a triangle of that level, as barycentric weights of its corners.
+struct GpuPointSource {
+  uint a, b, c;
+  uint direct;
+  vec3 weight;  // sums to 1, each in [0, 1]
+  uint level;   // index into the level table
+};
+// Per point: its sources, one per level of its instance, coarsest first.
+struct GpuPointLod {
+  uint first_source;
+  uint first_level;  // of its instance, in the level table
+  uint level_count;
+  uint flags;        // NU_POINT_RECEIVER
+};
+// The scheduler's per-point state.
+struct GpuPointState {
+  uint flags;      // NU_POINT_DIRTY | NU_POINT_VISIBLE | NU_POINT_LIT
+  uint wait;       // frames waited while needed and dirty
+  uint lit_frame;  // frame of the last view rendered for it
+  uint level;      // lighting level chosen this frame (0: coarsest of its instance)
+};
+// The scheduler's counters for one frame; the first six words are two indirect dispatches.
+struct GpuScheduleCounters {
+  uint kernel_groups_x, kernel_groups_y, kernel_groups_z;  // one hemisphere view per group
+  uint apply_groups_x, apply_groups_y, apply_groups_z;     // NU_SCHEDULE_GROUP views per group
+  uint queued;            // views in this frame's queue
+  uint threshold_bucket;  // priority class where the budget ran out
+  uint threshold_take;    // points taken from that class (the first ones in point order)
+  uint needed;            // points whose lighting is needed at their chosen level
+  uint waiting;           // needed and dirty
+  uint overdue;           // waited the staleness bound: taken whatever the budget
+  uint visible;           // needed and inside the view frustum
+  uint visible_pending;   // of those, not lit since the last change of the lights
+  uint changed;           // some view of this frame changed its point beyond the tolerance
+  uint changed_before;    // the same for the previous frame (what this frame's passes read)
+  uint peak_irradiance;   // float bits of the largest irradiance channel any view wrote (kept)
+};
 #ifdef __cplusplus
 static_assert(sizeof(GpuPoint) == 32, "GpuPoint must match its std430 layout");
 static_assert(sizeof(GpuMaterial) == 32, "GpuMaterial must match its std430 layout");
@@ -124,5 +179,9 @@ static_assert(sizeof(GpuTriangle) == 16, "GpuTriangle must match its std430 layo
 static_assert(sizeof(GpuLodLevel) == 16, "GpuLodLevel must match its std430 layout");
 static_assert(sizeof(GpuChildRange) == 8, "GpuChildRange must match its std430 layout");
 static_assert(sizeof(GpuViewStats) == 16, "GpuViewStats must match its std430 layout");
+static_assert(sizeof(GpuPointSource) == 32, "GpuPointSource must match its std430 layout");
+static_assert(sizeof(GpuPointLod) == 16, "GpuPointLod must match its std430 layout");
+static_assert(sizeof(GpuPointState) == 16, "GpuPointState must match its std430 layout");
+static_assert(sizeof(GpuScheduleCounters) == 68, "GpuScheduleCounters must match its std430 layout");
 }  // namespace nusselt::gpu
 #endif

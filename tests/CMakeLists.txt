@@ -13,6 +13,7 @@ add_executable(nusselt_tests
   cpp/content/mesh_import_test.cpp
   cpp/gi/irradiance_solver_test.cpp
   cpp/gi/lod_selection_test.cpp
+  cpp/gi/update_scheduler_test.cpp
   cpp/reference/reference_test.cpp
   cpp/reference/whitted_tracer_test.cpp
   cpp/scene/builtin_scenes_test.cpp

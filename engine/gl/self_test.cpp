@@ -112,6 +112,34 @@ void check_layouts(SelfTestReport& report) {
                 {"triangles_rasterized", offsetof(GpuViewStats, triangles_rasterized)},
                 {"queue_overflows", offsetof(GpuViewStats, queue_overflows)},
                 {"reserved", offsetof(GpuViewStats, reserved)}});
+  using gpu::GpuPointLod;
+  using gpu::GpuPointSource;
+  using gpu::GpuPointState;
+  using gpu::GpuScheduleCounters;
+  check_struct(report, probe.id(), "sources", sizeof(GpuPointSource),
+               {{"a", offsetof(GpuPointSource, a)},
+                {"b", offsetof(GpuPointSource, b)},
+                {"c", offsetof(GpuPointSource, c)},
+                {"direct", offsetof(GpuPointSource, direct)},
+                {"weight", offsetof(GpuPointSource, weight)},
+                {"level", offsetof(GpuPointSource, level)}});
+  check_struct(report, probe.id(), "point_lods", sizeof(GpuPointLod),
+               {{"first_source", offsetof(GpuPointLod, first_source)},
+                {"first_level", offsetof(GpuPointLod, first_level)},
+                {"level_count", offsetof(GpuPointLod, level_count)},
+                {"flags", offsetof(GpuPointLod, flags)}});
+  check_struct(report, probe.id(), "states", sizeof(GpuPointState),
+               {{"flags", offsetof(GpuPointState, flags)},
+                {"wait", offsetof(GpuPointState, wait)},
+                {"lit_frame", offsetof(GpuPointState, lit_frame)},
+                {"level", offsetof(GpuPointState, level)}});
+  check_struct(report, probe.id(), "counters", sizeof(GpuScheduleCounters),
+               {{"kernel_groups_x", offsetof(GpuScheduleCounters, kernel_groups_x)},
+                {"apply_groups_x", offsetof(GpuScheduleCounters, apply_groups_x)},
+                {"queued", offsetof(GpuScheduleCounters, queued)},
+                {"visible_pending", offsetof(GpuScheduleCounters, visible_pending)},
+                {"changed_before", offsetof(GpuScheduleCounters, changed_before)},
+                {"peak_irradiance", offsetof(GpuScheduleCounters, peak_irradiance)}});
 }
 
 }  // namespace

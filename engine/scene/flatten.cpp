@@ -181,4 +181,24 @@ FlatScene flatten(const Scene& scene, double time) {
   return out;
 }
 
+const FlatInstance* find_instance(const FlatScene& flat, const std::string& name) {
+  for (const FlatInstance& inst : flat.instances)
+    if (inst.name == name) return &inst;
+  return nullptr;
+}
+
+std::vector<gpu::GpuPoint> sun_points(const FlatScene& flat, const Sun& sun, double time) {
+  const FlatInstance* inst = find_instance(flat, sun.name);
+  const Mesh mesh = sun.mesh(time);
+  if (!inst || inst->point_count != mesh.points.size())
+    throw SceneError(fmt::format("the flat scene has no sun '{}' of {} points", sun.name, mesh.points.size()));
+  std::vector<gpu::GpuPoint> out(flat.points.begin() + inst->first_point,
+                                 flat.points.begin() + inst->first_point + inst->point_count);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].position = mesh.points.positions[i];
+    out[i].normal = mesh.points.normals[i];
+  }
+  return out;
+}
+
 }  // namespace nusselt::scene

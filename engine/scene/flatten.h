@@ -61,4 +61,11 @@ struct FlatScene {
 // normal to zero length or a position to a non-finite value.
 FlatScene flatten(const Scene& scene, double time = 0.0);
 
+// The points of `sun`'s instance in `flat` with the sun placed at `time` seconds: what flatten(scene,
+// time) would give them (the same order and materials), for moving the sun without flattening
+// again. Throws SceneError if `flat` has no instance of that name and size.
+std::vector<gpu::GpuPoint> sun_points(const FlatScene& flat, const Sun& sun, double time);
+// The instance named `name`, or nullptr.
+const FlatInstance* find_instance(const FlatScene& flat, const std::string& name);
+
 }  // namespace nusselt::scene

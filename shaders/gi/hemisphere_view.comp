@@ -49,7 +49,8 @@
 // shows its back face at its transmission times its vertex radiance.
 //
 // Defines: NU_VIEW_RES (8, 16, 32, 64; default 32), NU_COVERAGE (default NU_COVERAGE_AREA),
-// NU_TRANSMITTANCE (0 or 1; default 0).
+// NU_TRANSMITTANCE (0 or 1; default 0), NU_CAPTURE (0 or 1; default 0: 1 also writes every pixel's
+// radiance, what the view shows, to binding 12 for display; the sums are unchanged).
 #include "gpu_layout.h"
 
 #ifndef NU_VIEW_RES
@@ -60,6 +61,9 @@
 #endif
 #ifndef NU_TRANSMITTANCE
 #define NU_TRANSMITTANCE 0
+#endif
+#ifndef NU_CAPTURE
+#define NU_CAPTURE 0
 #endif
 
 #include "gi/view_frame.glsl"
@@ -91,6 +95,10 @@ layout(std430, binding = 9) readonly buffer Children { GpuChildRange children[];
 layout(std430, binding = 10) readonly buffer Levels { GpuLodLevel levels[]; };
 // Where the walk starts: (first triangle, count << 16 | level), count at most 65535.
 layout(std430, binding = 11) readonly buffer Roots { uvec2 roots[]; };
+#if NU_CAPTURE
+// R x R pixels, row by row: the radiance each pixel shows (w = 1 inside the disk, 0 outside).
+layout(std430, binding = 12) writeonly buffer Capture { vec4 capture[]; };
+#endif
 
 uniform uint u_view_base;        // index into view_points of this dispatch's first view
 uniform uint u_root_count;
@@ -494,6 +502,13 @@ void main() {
   barrier();
 #endif
 
+#if NU_CAPTURE
+  for (uint p = thread; p < uint(NU_VIEW_RES * NU_VIEW_RES); p += NU_VIEW_THREADS) {
+    uint i = p % uint(NU_VIEW_RES), j = p / uint(NU_VIEW_RES);
+    capture[p] = disk_contains(i, j) ? vec4(shade(disk_index(i, j), disk_direction(i, j)), 1.0) : vec4(0.0);
+  }
+#endif
+
   // Shade and sum in a fixed order per thread, then a tree reduction: the summation order never
   // changes. Point-sampled, thread `thread` owns pixels thread, thread + T, ... of the R x R
   // square; area-weighted, it owns the triangles the walk hands it (always the same ones).
@@ -550,8 +565,11 @@ void main() {
     vec3 mean = partial_sum[0] / disk_pixels;  // = E / pi
 #endif
     GpuMaterial material = materials[point.material];
-    irradiance_out[point_index] = vec4(3.14159265358979 * mean, 0.0);
-    radiance_out[point_index] = vec4(material.emission + material.albedo * mean, 0.0);
+    // L from E by the same expression as the update scheduler's resolve pass
+    // (shaders/gi/schedule/schedule_resolve.comp), so both give the same bits.
+    vec3 e = 3.14159265358979 * mean;
+    irradiance_out[point_index] = vec4(e, 0.0);
+    radiance_out[point_index] = vec4(material.emission + material.albedo * e * 0.318309886183791, 0.0);
     stats[view] = GpuViewStats(visited, rasterized, overflows, 0u);
   }
 }

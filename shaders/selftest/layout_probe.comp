@@ -12,6 +12,10 @@ layout(std430, binding = 2) buffer Stats { GpuViewStats stats[]; };
 layout(std430, binding = 3) buffer Triangles { GpuTriangle triangles[]; };
 layout(std430, binding = 4) buffer Levels { GpuLodLevel levels[]; };
 layout(std430, binding = 5) buffer Children { GpuChildRange children[]; };
+layout(std430, binding = 6) buffer Sources { GpuPointSource sources[]; };
+layout(std430, binding = 7) buffer PointLods { GpuPointLod point_lods[]; };
+layout(std430, binding = 8) buffer States { GpuPointState states[]; };
+layout(std430, binding = 9) buffer Counters { GpuScheduleCounters counters[]; };
 
 void main() {
   points[0].position += points[1].normal;
@@ -22,4 +26,13 @@ void main() {
   levels[0].first_triangle += levels[1].triangle_count + uint(levels[1].distance_threshold + levels[1].geometric_error);
   children[0].first += children[1].count;
   stats[0].triangles_visited += stats[1].triangles_rasterized + stats[1].queue_overflows + stats[1].reserved;
+  sources[0].weight += vec3(sources[1].a + sources[1].b + sources[1].c + sources[1].direct + sources[1].level);
+  point_lods[0].first_source += point_lods[1].first_level + point_lods[1].level_count + point_lods[1].flags;
+  states[0].flags += states[1].wait + states[1].lit_frame + states[1].level;
+  counters[0].kernel_groups_x += counters[1].kernel_groups_y + counters[1].kernel_groups_z + counters[1].apply_groups_x +
+                                 counters[1].apply_groups_y + counters[1].apply_groups_z + counters[1].queued +
+                                 counters[1].threshold_bucket + counters[1].threshold_take + counters[1].needed +
+                                 counters[1].waiting + counters[1].overdue + counters[1].visible +
+                                 counters[1].visible_pending + counters[1].changed + counters[1].changed_before +
+                                 counters[1].peak_irradiance;
 }

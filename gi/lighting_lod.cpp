@@ -1,0 +1,101 @@
+// Per-point lighting sources for every LOD level.
+#include "gi/lighting_lod.h"
+
+#include <limits>
+
+#include <glm/geometric.hpp>
+
+namespace nusselt::gi {
+
+glm::vec3 closest_point_weights(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+  // The Voronoi regions of the vertices, then of the edges, then the face (Ericson 5.1.5), with
+  // the weights instead of the point.
+  const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
+  const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0.0f && d2 <= 0.0f) return {1, 0, 0};
+  const glm::vec3 bp = p - b;
+  const float d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0.0f && d4 <= d3) return {0, 1, 0};
+  const float vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0f && d1 >= 0.0f && d3 <= 0.0f) {
+    const float v = d1 / (d1 - d3);
+    return {1 - v, v, 0};
+  }
+  const glm::vec3 cp = p - c;
+  const float d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0.0f && d5 <= d6) return {0, 0, 1};
+  const float vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0f && d2 >= 0.0f && d6 <= 0.0f) {
+    const float w = d2 / (d2 - d6);
+    return {1 - w, 0, w};
+  }
+  const float va = d3 * d6 - d5 * d4;
+  if (va <= 0.0f && (d4 - d3) >= 0.0f && (d5 - d6) >= 0.0f) {
+    const float w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {0, 1 - w, w};
+  }
+  const float sum = va + vb + vc;
+  if (!(sum > 0.0f)) return {1, 0, 0};  // degenerate: every region test failed on rounding
+  const float v = vb / sum, w = vc / sum;
+  return {1 - v - w, v, w};
+}
+
+LightingLod build_lighting_lod(const scene::FlatScene& scene) {
+  LightingLod out;
+  out.points.resize(scene.points.size());
+  // Parents from the child ranges (each triangle of a finer level has exactly one).
+  std::vector<std::uint32_t> parent(scene.triangles.size(), std::numeric_limits<std::uint32_t>::max());
+  for (std::uint32_t t = 0; t < scene.triangles.size(); ++t)
+    for (std::uint32_t k = 0; k < scene.children[t].count; ++k) parent[scene.children[t].first + k] = t;
+
+  for (const scene::FlatInstance& inst : scene.instances) {
+    const std::uint32_t levels = inst.level_count;
+    const gpu::GpuLodLevel& finest = scene.levels[inst.first_level + levels - 1];
+    // The finest triangles around each point of the instance.
+    std::vector<std::vector<std::uint32_t>> around(inst.point_count);
+    for (std::uint32_t t = finest.first_triangle; t < finest.first_triangle + finest.triangle_count; ++t)
+      for (std::uint32_t v : {scene.triangles[t].a, scene.triangles[t].b, scene.triangles[t].c})
+        around[v - inst.first_point].push_back(t);
+    std::vector<std::vector<bool>> vertex_of(levels, std::vector<bool>(inst.point_count, false));
+    for (std::uint32_t l = 0; l < levels; ++l) {
+      const gpu::GpuLodLevel& level = scene.levels[inst.first_level + l];
+      for (std::uint32_t t = level.first_triangle; t < level.first_triangle + level.triangle_count; ++t)
+        for (std::uint32_t v : {scene.triangles[t].a, scene.triangles[t].b, scene.triangles[t].c})
+          vertex_of[l][v - inst.first_point] = true;
+    }
+
+    for (std::uint32_t i = 0; i < inst.point_count; ++i) {
+      const std::uint32_t p = inst.first_point + i;
+      const gpu::GpuMaterial& m = scene.materials[scene.points[p].material];
+      gpu::GpuPointLod& lod = out.points[p];
+      lod.first_source = static_cast<std::uint32_t>(out.sources.size());
+      lod.first_level = inst.first_level;
+      lod.level_count = levels;
+      lod.flags = (m.albedo.x > 0 || m.albedo.y > 0 || m.albedo.z > 0) ? NU_POINT_RECEIVER : 0u;
+      for (std::uint32_t l = 0; l < levels; ++l) {
+        gpu::GpuPointSource s{p, p, p, 1u, glm::vec3(1, 0, 0), inst.first_level + l};
+        if (!vertex_of[l][i] && !around[i].empty()) {
+          const glm::vec3 x = scene.points[p].position;
+          float best = std::numeric_limits<float>::infinity();
+          for (std::uint32_t t : around[i]) {
+            for (std::uint32_t up = l; up + 1 < levels; ++up) t = parent[t];  // the ancestor at level l
+            const gpu::GpuTriangle& tri = scene.triangles[t];
+            const glm::vec3 a = scene.points[tri.a].position, b = scene.points[tri.b].position,
+                            c = scene.points[tri.c].position;
+            const glm::vec3 w = closest_point_weights(x, a, b, c);
+            const glm::vec3 q = w.x * a + w.y * b + w.z * c;
+            const float d = glm::dot(q - x, q - x);
+            if (d < best) {
+              best = d;
+              s = gpu::GpuPointSource{tri.a, tri.b, tri.c, 0u, w, inst.first_level + l};
+            }
+          }
+        }
+        out.sources.push_back(s);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace nusselt::gi

@@ -1,0 +1,32 @@
+// Lighting on a coarser LOD level (MISSION "Dynamic": far meshes interpolate lighting from a coarser
+// LOD through barycentric coordinates in the parent triangle). Every level of a mesh indexes the
+// one shared point table, so a level's vertices are real points whose views can be rendered; a
+// point that is not a vertex of a level takes its irradiance from the level's triangle nearest to
+// it: the ancestor, at that level, of one of its own finest triangles, weighted by the barycentric
+// coordinates of the closest point of that triangle. The scheduler (gi/update_scheduler.h) picks a
+// level per point by its distance to the player camera and renders views only for the vertices
+// that the chosen levels need.
+#pragma once
+#include <vector>
+
+#include "gpu_layout.h"
+#include "scene/flatten.h"
+
+namespace nusselt::gi {
+
+struct LightingLod {
+  std::vector<gpu::GpuPointLod> points;      // parallel to FlatScene::points
+  std::vector<gpu::GpuPointSource> sources;  // each point's level_count sources, coarsest first
+};
+
+// Builds every point's sources from the scene's levels and parent -> child links. Points with no
+// finest triangle (isolated vertices) light themselves at every level. A point receives light
+// (NU_POINT_RECEIVER) when its material reflects some.
+LightingLod build_lighting_lod(const scene::FlatScene& scene);
+
+// Barycentric weights of the point of triangle (a, b, c) closest to p: each in [0, 1], summing
+// to 1 (Ericson, Real-Time Collision Detection, 5.1.5). A degenerate triangle gives its nearest
+// vertex or edge point.
+glm::vec3 closest_point_weights(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
+
+}  // namespace nusselt::gi

@@ -1,0 +1,240 @@
+// The update scheduler's host side: buffers, the order of the passes, the counters read back.
+#include "gi/update_scheduler.h"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gi/lighting_lod.h"
+#include "gl/gpu_timer.h"
+
+namespace nusselt::gi {
+namespace {
+
+// A zero-sized SSBO cannot be bound: empty tables get one unused entry.
+template <class T>
+gl::Buffer table(const std::vector<T>& items) {
+  return items.empty() ? gl::Buffer(sizeof(T)) : gl::Buffer::from(items);
+}
+
+GLint uniform(const gl::ShaderProgram& program, const char* name) {
+  return glGetUniformLocation(program.id(), name);
+}
+
+// The counters block of shaders/gi/schedule/schedule_buffers.glsl: the counters, then the
+// priority and staleness histograms.
+constexpr std::size_t kCountersBytes =
+    sizeof(gpu::GpuScheduleCounters) + (NU_PRIORITY_BUCKETS + NU_STALENESS_BINS) * sizeof(std::uint32_t);
+
+constexpr GLbitfield kBarrier = GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT;
+
+}  // namespace
+
+struct UpdateScheduler::Passes {
+  gl::ShaderProgram begin = gl::ShaderProgram::compute("gi/schedule/schedule_begin.comp");
+  gl::ShaderProgram levels = gl::ShaderProgram::compute("gi/schedule/schedule_levels.comp");
+  gl::ShaderProgram needs = gl::ShaderProgram::compute("gi/schedule/schedule_needs.comp");
+  gl::ShaderProgram priority = gl::ShaderProgram::compute("gi/schedule/schedule_priority.comp");
+  gl::ShaderProgram select = gl::ShaderProgram::compute("gi/schedule/schedule_select.comp");
+  gl::ShaderProgram count = gl::ShaderProgram::compute("gi/schedule/schedule_count.comp");
+  gl::ShaderProgram scan = gl::ShaderProgram::compute("gi/schedule/schedule_scan.comp");
+  gl::ShaderProgram emit = gl::ShaderProgram::compute("gi/schedule/schedule_emit.comp");
+  gl::ShaderProgram apply = gl::ShaderProgram::compute("gi/schedule/schedule_apply.comp");
+  gl::ShaderProgram resolve = gl::ShaderProgram::compute("gi/schedule/schedule_resolve.comp");
+};
+
+UpdateScheduler::UpdateScheduler(const scene::FlatScene& scene, const SchedulerConfig& config)
+    : scene_(scene), config_(config) {
+  if (config.max_wait < 1) throw std::invalid_argument("the staleness bound must be at least one frame");
+  if (!(config.blend_time_s >= 0)) throw std::invalid_argument("the blend time must be >= 0");
+  if (!(config.lod_scale > 0) || !(config.near_distance > 0) || !(config.offscreen_weight > 0))
+    throw std::invalid_argument("lod scale, near distance and off-screen weight must be > 0");
+  if (!(config.tolerance >= 0)) throw std::invalid_argument("the change tolerance must be >= 0");
+  point_count_ = static_cast<std::uint32_t>(scene.points.size());
+  block_count_ = (point_count_ + NU_SCHEDULE_GROUP - 1) / NU_SCHEDULE_GROUP;
+  passes_ = std::make_unique<Passes>();
+  set_resolution(config.resolution);
+
+  const LightingLod lod = build_lighting_lod(scene);
+  roots_ = lod_roots(scene, config.lod);
+  std::vector<glm::vec4> emission(point_count_);
+  for (std::uint32_t i = 0; i < point_count_; ++i)
+    emission[i] = glm::vec4(scene.materials[scene.points[i].material].emission, 0.0f);
+  const std::vector<glm::vec4> zero(point_count_, glm::vec4(0.0f));
+  std::vector<gpu::GpuPointState> states(point_count_, gpu::GpuPointState{NU_POINT_DIRTY, 0, 0, 0});
+
+  points_ = table(scene.points);
+  materials_ = table(scene.materials);
+  point_lods_ = table(lod.points);
+  sources_ = table(lod.sources);
+  levels_ = table(scene.levels);
+  states_ = table(states);
+  marks_ = table(std::vector<glm::uvec2>(point_count_, glm::uvec2(0u, NU_PRIORITY_NONE)));
+  counters_ = gl::Buffer(kCountersBytes);
+  blocks_ = gl::Buffer(std::max<std::uint32_t>(block_count_, 1) * sizeof(glm::uvec4));
+  queue_ = table(std::vector<std::uint32_t>(point_count_, 0u));
+  lit_ = table(zero);
+  fresh_ = table(zero);
+  irradiance_ = table(zero);
+  radiance_ = table(emission);
+  display_ = table(emission);
+  triangles_ = table(scene.triangles);
+  children_ = table(scene.children);
+  root_buffer_ = table(roots_.ranges);
+  nudges_ = table(scene.view_nudges);
+  scratch_radiance_ = table(zero);
+  view_stats_ = gl::Buffer(std::max<std::uint32_t>(point_count_, 1) * sizeof(gpu::GpuViewStats));
+}
+
+UpdateScheduler::~UpdateScheduler() = default;
+
+void UpdateScheduler::set_resolution(int resolution) {
+  KernelConfig kernel{resolution, config_.coverage, uses_transmittance(scene_), false};
+  kernel_ = std::make_unique<HemisphereKernel>(kernel);
+  capture_kernel_.reset();
+  config_.resolution = resolution;
+}
+
+void UpdateScheduler::bind_tables() const {
+  const gl::Buffer* bound[] = {&points_, &materials_, &point_lods_, &sources_, &levels_,     &states_,   &marks_,  &counters_,
+                               &blocks_, &queue_,     &lit_,        &fresh_,   &irradiance_, &radiance_, &display_};
+  for (GLuint i = 0; i < 15; ++i) bound[i]->bind_storage(i);
+}
+
+void UpdateScheduler::set_points(std::uint32_t first, const std::vector<gpu::GpuPoint>& points) {
+  if (std::size_t(first) + points.size() > point_count_)
+    throw std::out_of_range(fmt::format("points {}..{} beyond the {} points", first, first + points.size(), point_count_));
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, points_.id());
+  glBufferSubData(GL_SHADER_STORAGE_BUFFER, GLintptr(first) * sizeof(gpu::GpuPoint),
+                  GLsizeiptr(points.size() * sizeof(gpu::GpuPoint)), points.data());
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+}
+
+FrameStats UpdateScheduler::update(const FrameInput& in) {
+  ++frame_;
+  if (in.lights_moved) lights_changed_frame_ = frame_;
+  const GLuint groups = std::max<std::uint32_t>(block_count_, 1);
+  auto per_point = [&](const gl::ShaderProgram& program) {
+    program.use();
+    glUniform1ui(uniform(program, "u_point_count"), point_count_);
+  };
+  FrameStats stats;
+  stats.frame = frame_;
+  gl::GpuTimer schedule_timer, kernel_timer, resolve_timer;
+
+  schedule_timer.begin();
+  bind_tables();
+  per_point(passes_->begin);
+  glDispatchCompute(1, 1, 1);
+  glMemoryBarrier(kBarrier);
+
+  per_point(passes_->levels);
+  glUniform3fv(uniform(passes_->levels, "u_camera"), 1, glm::value_ptr(in.camera));
+  glUniformMatrix4fv(uniform(passes_->levels, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(in.view_projection));
+  glUniform1f(uniform(passes_->levels, "u_lod_scale"), config_.lod_scale);
+  glUniform1ui(uniform(passes_->levels, "u_lights_moved"), in.lights_moved ? 1u : 0u);
+  glDispatchCompute(groups, 1, 1);
+  glMemoryBarrier(kBarrier);
+
+  per_point(passes_->needs);
+  glDispatchCompute(groups, 1, 1);
+  glMemoryBarrier(kBarrier);
+
+  per_point(passes_->priority);
+  glUniform3fv(uniform(passes_->priority, "u_camera"), 1, glm::value_ptr(in.camera));
+  glUniform1f(uniform(passes_->priority, "u_near"), config_.near_distance);
+  glUniform1f(uniform(passes_->priority, "u_offscreen_weight"), config_.offscreen_weight);
+  glUniform1ui(uniform(passes_->priority, "u_max_wait"), config_.max_wait);
+  glUniform1ui(uniform(passes_->priority, "u_lights_changed_frame"), lights_changed_frame_);
+  glDispatchCompute(groups, 1, 1);
+  glMemoryBarrier(kBarrier);
+
+  per_point(passes_->select);
+  glUniform1ui(uniform(passes_->select, "u_budget"), in.budget);
+  glDispatchCompute(1, 1, 1);
+  glMemoryBarrier(kBarrier);
+
+  per_point(passes_->count);
+  glDispatchCompute(groups, 1, 1);
+  glMemoryBarrier(kBarrier);
+  per_point(passes_->scan);
+  glUniform1ui(uniform(passes_->scan, "u_block_count"), block_count_);
+  glDispatchCompute(1, 1, 1);
+  glMemoryBarrier(kBarrier);
+  per_point(passes_->emit);
+  glDispatchCompute(groups, 1, 1);
+  glMemoryBarrier(kBarrier);
+  schedule_timer.end();
+
+  kernel_timer.begin();
+  const KernelBuffers buffers{&points_,     &triangles_, &materials_, &radiance_,   &queue_,
+                              &fresh_,      &scratch_radiance_, &view_stats_, &nudges_, &children_,
+                              &levels_,     &root_buffer_, static_cast<std::uint32_t>(roots_.ranges.size()),
+                              roots_.see_through};
+  kernel_->run_indirect(buffers, counters_, offsetof(gpu::GpuScheduleCounters, kernel_groups_x), scene_.background,
+                        config_.origin_offset);
+  kernel_timer.end();
+
+  resolve_timer.begin();
+  bind_tables();
+  per_point(passes_->apply);
+  glUniform1ui(uniform(passes_->apply, "u_frame"), frame_);
+  glUniform1f(uniform(passes_->apply, "u_tolerance"), config_.tolerance);
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, counters_.id());
+  glDispatchComputeIndirect(offsetof(gpu::GpuScheduleCounters, apply_groups_x));
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+  glMemoryBarrier(kBarrier);
+
+  per_point(passes_->resolve);
+  const double blend = config_.blend_time_s > 0 ? 1.0 - std::exp(-in.dt_s / config_.blend_time_s) : 1.0;
+  glUniform1f(uniform(passes_->resolve, "u_blend"), static_cast<float>(blend));
+  glDispatchCompute(groups, 1, 1);
+  glMemoryBarrier(kBarrier | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT);
+  resolve_timer.end();
+
+  gpu::GpuScheduleCounters c{};
+  counters_.read(&c, sizeof c);
+  std::array<std::uint32_t, NU_PRIORITY_BUCKETS + NU_STALENESS_BINS> histograms{};
+  counters_.read(histograms.data(), sizeof histograms, sizeof c);
+  stats.queued = c.queued;
+  stats.needed = c.needed;
+  stats.waiting = c.waiting;
+  stats.overdue = c.overdue;
+  stats.visible = c.visible;
+  stats.visible_pending = c.visible_pending;
+  stats.changed = c.changed != 0;
+  std::copy(histograms.begin() + NU_PRIORITY_BUCKETS, histograms.end(), stats.staleness.begin());
+  stats.schedule_ms = schedule_timer.elapsed_ms();
+  stats.kernel_ms = kernel_timer.elapsed_ms();
+  stats.resolve_ms = resolve_timer.elapsed_ms();
+  return stats;
+}
+
+std::vector<glm::vec4> UpdateScheduler::capture_view(std::uint32_t point) {
+  if (point >= point_count_) throw std::out_of_range(fmt::format("point {} beyond the {} points", point, point_count_));
+  if (!capture_kernel_) {
+    KernelConfig kernel = kernel_->config();
+    kernel.capture = true;
+    capture_kernel_ = std::make_unique<HemisphereKernel>(kernel);
+    capture_ = gl::Buffer(std::size_t(kernel.resolution) * kernel.resolution * sizeof(glm::vec4));
+  }
+  const gl::Buffer view = gl::Buffer::from(std::vector<std::uint32_t>{point});
+  const gl::Buffer irradiance(point_count_ * sizeof(glm::vec4)), radiance(point_count_ * sizeof(glm::vec4));
+  const gl::Buffer stats(sizeof(gpu::GpuViewStats));
+  KernelBuffers buffers{&points_,     &triangles_, &materials_, &radiance_,   &view,
+                        &irradiance,  &radiance,   &stats,      &nudges_,     &children_,
+                        &levels_,     &root_buffer_, static_cast<std::uint32_t>(roots_.ranges.size()),
+                        roots_.see_through};
+  buffers.capture = &capture_;
+  capture_kernel_->run(buffers, 0, 1, 1, scene_.background, config_.origin_offset);
+  return capture_.read_all<glm::vec4>();
+}
+
+std::vector<glm::vec4> UpdateScheduler::read_irradiance() const { return irradiance_.read_all<glm::vec4>(); }
+std::vector<glm::vec4> UpdateScheduler::read_display() const { return display_.read_all<glm::vec4>(); }
+std::vector<gpu::GpuPointState> UpdateScheduler::read_states() const {
+  return states_.read_all<gpu::GpuPointState>();
+}
+
+}  // namespace nusselt::gi

@@ -1,0 +1,115 @@
+// The GPU update scheduler (MISSION "Dynamic"): which points to relight each frame, within a
+// budget of views, and the per-point tables the display and the next frame read.
+//
+// Every frame, on the GPU (shaders/gi/schedule/, one pass per file, in this order):
+//  1. begin: reset the counters and histograms.
+//  2. levels: each point's lighting level from its distance to the player camera (far meshes are
+//     lit on a coarser level, gi/lighting_lod.h), whether it is in the view frustum, and whether
+//     its inputs changed (the lights moved, or some view of the last frame changed its point).
+//  3. needs: whose views the chosen levels need (a point, or its source triangle's corners).
+//  4. priority: a class per needed, changed point from the frames it waited, its distance, its
+//     visibility and its level; a histogram of the classes.
+//  5. select: the class where the budget runs out; the overdue class (waited the staleness bound)
+//     is always taken, so that no point waits longer than the bound.
+//  6-8. count, scan, emit: the queue of views in point order, by prefix sums (deterministic).
+//  9. the hemisphere kernel, dispatched indirectly on the queue.
+//  10. apply: the new irradiance becomes each rendered point's lit value; a change beyond the
+//     tolerance marks all inputs changed for the next frame (bounces propagate that way).
+//  11. resolve: each point's irradiance at its level, the radiance L = Le + albedo E / pi that
+//     the next frame's views see, and the displayed radiance blended towards it over time.
+// When nothing moves, after the last change has settled, the queue is empty: nothing is relit.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "gi/hemisphere_kernel.h"
+#include "gl/buffer.h"
+#include "gl/shader_program.h"
+#include "scene/flatten.h"
+
+namespace nusselt::gi {
+
+struct SchedulerConfig {
+  int resolution = 16;            // of the hemisphere views (8, 16, 32, 64)
+  Coverage coverage = Coverage::Area;
+  std::uint32_t max_wait = 120;   // frames: no needed point waits longer (the staleness bound)
+  float blend_time_s = 0.25f;     // displayed radiance moves 1 - 1/e of the way in this time (0: at once)
+  float lod_scale = 1.0f;         // multiplies each level's refinement distance for lighting levels
+  float near_distance = 100.0f;   // metres at which distance halves a point's priority
+  float offscreen_weight = 0.25f; // priority factor of points outside the view frustum
+  float tolerance = 1e-3f;        // relative irradiance change that counts as an input change
+  float origin_offset = kDefaultOriginOffset;
+  bool lod = true;                // the kernel's own LOD selection per view
+};
+
+struct FrameInput {
+  glm::vec3 camera{0.0f};          // the player's eye, world space
+  glm::mat4 view_projection{1.0f}; // of the player camera (for the frustum)
+  std::uint32_t budget = 256;      // views this frame (the overdue ones are taken beyond it)
+  bool lights_moved = false;       // an emitter moved or changed since the last frame
+  double dt_s = 1.0 / 60.0;        // frame time, for blending
+};
+
+struct FrameStats {
+  std::uint32_t frame = 0;
+  std::uint32_t queued = 0;           // views rendered this frame
+  std::uint32_t needed = 0;           // points whose lighting the chosen levels need
+  std::uint32_t waiting = 0;          // of those, with changed inputs
+  std::uint32_t overdue = 0;          // taken because they reached the staleness bound
+  std::uint32_t visible = 0;          // needed points in the view frustum
+  std::uint32_t visible_pending = 0;  // of those, not lit since the lights last moved
+  bool changed = false;               // some view changed its point beyond the tolerance
+  std::array<std::uint32_t, NU_STALENESS_BINS> staleness{};  // waiting points by frames waited
+  double schedule_ms = 0, kernel_ms = 0, resolve_ms = 0;   // GPU time of the phases
+};
+
+class UpdateScheduler {
+ public:
+  // Uploads the scene's tables; needs a current GL 4.3 context. Every point starts unlit (E = 0,
+  // L = Le) with changed inputs.
+  UpdateScheduler(const scene::FlatScene& scene, const SchedulerConfig& config);
+  ~UpdateScheduler();
+
+  // One frame: schedule, render the queued views, apply, resolve. Reads the counters back.
+  FrameStats update(const FrameInput& input);
+
+  // New world-space points for [first, first + count) (a moving sun); the caller says
+  // lights_moved in the next update.
+  void set_points(std::uint32_t first, const std::vector<gpu::GpuPoint>& points);
+
+  // Recompiles the kernel at another resolution (the overlay's control).
+  void set_resolution(int resolution);
+  const SchedulerConfig& config() const { return config_; }
+  std::uint32_t frame() const { return frame_; }
+
+  // Renders one point's view with the capture kernel: R x R radiance, w = 1 inside the disk.
+  std::vector<glm::vec4> capture_view(std::uint32_t point);
+
+  const gl::Buffer& points() const { return points_; }
+  const gl::Buffer& display() const { return display_; }        // vec4 L per point, blended
+  std::vector<glm::vec4> read_irradiance() const;                // resolved E per point
+  std::vector<glm::vec4> read_display() const;
+  std::vector<gpu::GpuPointState> read_states() const;
+
+ private:
+  struct Passes;
+  void bind_tables() const;
+
+  const scene::FlatScene& scene_;
+  SchedulerConfig config_;
+  std::uint32_t point_count_ = 0, block_count_ = 0, frame_ = 0, lights_changed_frame_ = 0;
+  std::unique_ptr<Passes> passes_;
+  std::unique_ptr<HemisphereKernel> kernel_, capture_kernel_;
+  LodRoots roots_;
+  gl::Buffer points_, materials_, point_lods_, sources_, levels_, states_, marks_, counters_, blocks_, queue_, lit_,
+      fresh_, irradiance_, radiance_, display_;
+  gl::Buffer triangles_, children_, root_buffer_, nudges_, scratch_radiance_, view_stats_, capture_;
+};
+
+}  // namespace nusselt::gi

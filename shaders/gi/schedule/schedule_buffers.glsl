@@ -1,0 +1,32 @@
+// The update scheduler's buffers (gi/update_scheduler.h binds them): one binding per table for
+// every pass, so that a pass declares what it touches by using it. Per point unless noted.
+#include "gpu_layout.h"
+
+layout(std430, binding = 0) readonly buffer Points { GpuPoint points[]; };
+layout(std430, binding = 1) readonly buffer Materials { GpuMaterial materials[]; };
+layout(std430, binding = 2) readonly buffer PointLods { GpuPointLod point_lods[]; };
+layout(std430, binding = 3) readonly buffer Sources { GpuPointSource sources[]; };
+layout(std430, binding = 4) readonly buffer Levels { GpuLodLevel levels[]; };
+layout(std430, binding = 5) buffer States { GpuPointState states[]; };
+// x: whose lighting the chosen levels need (1 = needed, 2 = needed by a point in the view frustum);
+// y: the point's priority class this frame (NU_PRIORITY_NONE when it is not waiting).
+layout(std430, binding = 6) buffer Marks { uvec2 marks[]; };
+// The frame's counters, then the priority histogram and the staleness histogram.
+layout(std430, binding = 7) buffer Counters {
+  GpuScheduleCounters counters;
+  uint histogram[NU_PRIORITY_BUCKETS + NU_STALENESS_BINS];
+};
+// Per NU_SCHEDULE_GROUP points: (taken above the threshold class, in it, and the exclusive prefix
+// sums of both over the blocks before).
+layout(std430, binding = 8) buffer Blocks { uvec4 blocks[]; };
+layout(std430, binding = 9) buffer Queue { uint queue[]; };  // per view: the point it renders
+layout(std430, binding = 10) buffer Lit { vec4 lit[]; };     // E of the point's latest view
+layout(std430, binding = 11) buffer Fresh { vec4 fresh[]; }; // E the kernel wrote this frame
+layout(std430, binding = 12) buffer Irradiance { vec4 irradiance[]; };  // resolved E
+layout(std430, binding = 13) buffer Radiance { vec4 radiance[]; };      // resolved L: the kernel's input
+layout(std430, binding = 14) buffer Display { vec4 display[]; };        // L blended in over time
+
+uniform uint u_point_count;
+
+uint point_index() { return gl_GlobalInvocationID.x; }
+float max3(vec3 v) { return max(v.x, max(v.y, v.z)); }

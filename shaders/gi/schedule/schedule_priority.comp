@@ -1,0 +1,51 @@
+#version 430
+// Scheduler pass 4 (per point): the priority class of every needed point whose inputs changed,
+// and the frame's counters and histograms (integer atomics: the same in any order).
+// Priority grows with the frames waited, with closeness to the player camera, for points in the
+// view frustum, and for coarse levels (a coarse vertex carries the light of many finer points):
+//   score = (wait + 1) * u_near / (u_near + d) * (visible ? 1 : u_offscreen_weight) * 2^(levels - 1 - level),
+// in classes of half an octave. A point that has waited u_max_wait - 1 frames is overdue: its
+// class is taken whatever the budget, so that no point waits more than u_max_wait frames.
+#include "gi/schedule/schedule_buffers.glsl"
+
+layout(local_size_x = NU_SCHEDULE_GROUP) in;
+
+uniform vec3 u_camera;
+uniform float u_near;
+uniform float u_offscreen_weight;
+uniform uint u_max_wait;
+uniform uint u_lights_changed_frame;  // the frame the lights last moved
+
+void main() {
+  uint p = point_index();
+  if (p >= u_point_count) return;
+  uint bucket = NU_PRIORITY_NONE;
+  uint mark = marks[p].x;
+  GpuPointLod lod = point_lods[p];
+  GpuPointState state = states[p];
+  if (mark != 0u && (lod.flags & NU_POINT_RECEIVER) != 0u) {
+    atomicAdd(counters.needed, 1u);
+    bool visible = (mark & 2u) != 0u;
+    if (visible) {
+      atomicAdd(counters.visible, 1u);
+      if ((state.flags & NU_POINT_LIT) == 0u || state.lit_frame < u_lights_changed_frame)
+        atomicAdd(counters.visible_pending, 1u);
+    }
+    if ((state.flags & NU_POINT_DIRTY) != 0u) {
+      atomicAdd(counters.waiting, 1u);
+      atomicAdd(histogram[NU_PRIORITY_BUCKETS + min(state.wait, NU_STALENESS_BINS - 1u)], 1u);
+      if (state.wait + 1u >= u_max_wait) {
+        bucket = NU_PRIORITY_OVERDUE;
+        atomicAdd(counters.overdue, 1u);
+      } else {
+        float d = distance(points[p].position, u_camera);
+        uint level_step = lod.level_count - 1u - state.level;
+        float score = float(state.wait + 1u) * u_near / (u_near + d) * (visible ? 1.0 : u_offscreen_weight) *
+                      exp2(float(level_step));
+        bucket = uint(clamp(floor(2.0 * log2(score)) + 40.0, 0.0, float(NU_PRIORITY_OVERDUE - 1u)));
+      }
+      atomicAdd(histogram[bucket], 1u);
+    }
+  }
+  marks[p].y = bucket;
+}

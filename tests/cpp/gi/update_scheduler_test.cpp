@@ -1,0 +1,245 @@
+// The GPU update scheduler: with a budget for every point it is the Jacobi bounce iteration, bit
+// for bit; with a small budget it keeps the budget and the staleness bound; coarse-level lighting
+// interpolates through its sources; when nothing moves, nothing is relit; runs are bit-identical.
+#include <algorithm>
+#include <cstring>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "gi/irradiance_solver.h"
+#include "gi/lighting_lod.h"
+#include "gi/update_scheduler.h"
+#include "gl_test_context.h"
+#include "scene/builtin_scenes.h"
+#include "scene/flatten.h"
+#include "scene/scene_json.h"
+
+namespace nusselt::gi {
+namespace {
+
+scene::Scene hillside() { return scene::read_scene_json(NUSSELT_TEST_DATA "/scenes/hillside.json"); }
+
+FrameInput looking_from(const scene::Camera& camera, std::uint32_t budget) {
+  FrameInput in;
+  in.camera = camera.position;
+  in.view_projection = glm::perspective(glm::radians(camera.vertical_fov_deg), 16.0f / 9.0f, 0.1f, 1e5f) *
+                       glm::lookAt(camera.position, camera.target, camera.up);
+  in.budget = budget;
+  return in;
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(LightingLod, SourcesAreVerticesOrClosestPointsOfCoarserTriangles) {
+  const scene::FlatScene flat = scene::flatten(hillside());
+  const LightingLod lod = build_lighting_lod(flat);
+  ASSERT_EQ(lod.points.size(), flat.points.size());
+  std::size_t interpolated = 0;
+  for (const scene::FlatInstance& inst : flat.instances)
+    for (std::uint32_t p = inst.first_point; p < inst.first_point + inst.point_count; ++p) {
+      const gpu::GpuPointLod& pl = lod.points[p];
+      ASSERT_EQ(pl.level_count, inst.level_count);
+      const gpu::GpuPointSource& finest = lod.sources[pl.first_source + pl.level_count - 1];
+      EXPECT_EQ(finest.direct, 1u) << "every point is a vertex of its finest level";
+      for (std::uint32_t l = 0; l < pl.level_count; ++l) {
+        const gpu::GpuPointSource& s = lod.sources[pl.first_source + l];
+        EXPECT_EQ(s.level, inst.first_level + l);
+        const glm::vec3 w = s.weight;
+        EXPECT_NEAR(w.x + w.y + w.z, 1.0f, 1e-6f);
+        EXPECT_TRUE(w.x >= 0 && w.y >= 0 && w.z >= 0);
+        if (s.direct) {
+          EXPECT_EQ(s.a, p);
+          continue;
+        }
+        ++interpolated;
+        // The weighted corners are a point of the coarse surface within its level's geometric error.
+        const glm::vec3 q = w.x * flat.points[s.a].position + w.y * flat.points[s.b].position +
+                            w.z * flat.points[s.c].position;
+        EXPECT_LE(glm::length(q - flat.points[p].position), flat.levels[s.level].geometric_error * 1.001f + 1e-4f)
+            << "point " << p << " level " << l;
+      }
+    }
+  EXPECT_GT(interpolated, 500u) << "the terrain's coarse levels interpolate most of its points";
+}
+
+TEST(LightingLod, ClosestPointWeightsOfEveryRegion) {
+  const glm::vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  auto near = [](glm::vec3 x, glm::vec3 y) { return glm::length(x - y) < 1e-6f; };
+  EXPECT_TRUE(near(closest_point_weights({0.25f, 0.25f, 3}, a, b, c), {0.5f, 0.25f, 0.25f}));  // face
+  EXPECT_TRUE(near(closest_point_weights({-1, -1, 0}, a, b, c), {1, 0, 0}));                   // vertex a
+  EXPECT_TRUE(near(closest_point_weights({2, -1, 0}, a, b, c), {0, 1, 0}));                    // vertex b
+  EXPECT_TRUE(near(closest_point_weights({0.5f, -1, 0}, a, b, c), {0.5f, 0.5f, 0}));           // edge ab
+  EXPECT_TRUE(near(closest_point_weights({1, 1, 0}, a, b, c), {0, 0.5f, 0.5f}));               // edge bc
+  EXPECT_TRUE(near(closest_point_weights({0, 0, 0}, a, a, a), {1, 0, 0}));                     // degenerate
+}
+
+class Scheduler : public ::testing::Test {
+ protected:
+  void SetUp() override { context_ = test::debug_context(gl::Backend::Egl); }
+  std::unique_ptr<gl::Context> context_;
+};
+
+// Every point of the Cornell box (one level) relit every frame, nothing blended: frame f is the
+// Jacobi iteration's pass f - 1, to the bit (the same kernel reading the same radiance).
+TEST_F(Scheduler, WithABudgetForEveryPointItIsTheJacobiIteration) {
+  const scene::Scene s = scene::make_builtin_scene("cornell");
+  const scene::FlatScene flat = scene::flatten(s);
+  SchedulerConfig config;
+  config.resolution = 16;
+  config.blend_time_s = 0;
+  config.tolerance = 0;
+  UpdateScheduler scheduler(flat, config);
+  const auto n = static_cast<std::uint32_t>(flat.points.size());
+  for (int frame = 1; frame <= 3; ++frame) {
+    const FrameStats stats = scheduler.update(looking_from(s.cameras.at(0), n));
+    std::uint32_t receivers = 0;
+    for (const auto& p : flat.points) receivers += glm::length(flat.materials[p.material].albedo) > 0 ? 1 : 0;
+    EXPECT_EQ(stats.queued, receivers) << "frame " << frame;
+    EXPECT_EQ(stats.overdue, 0u);
+    SolveOptions options;
+    options.kernel.resolution = 16;
+    options.bounces = frame - 1;
+    const Solution solution = solve_irradiance(flat, options);
+    const std::vector<glm::vec4> e = scheduler.read_irradiance();
+    std::vector<glm::vec4> expected(n);
+    for (std::uint32_t i = 0; i < n; ++i)
+      expected[i] = glm::length(flat.materials[flat.points[i].material].albedo) > 0 ? glm::vec4(solution.irradiance[i], 0)
+                                                                                      : glm::vec4(0);
+    EXPECT_TRUE(same_bits(e, expected)) << "frame " << frame;
+  }
+}
+
+// A small budget and a staleness bound: every frame renders at most the budget plus the overdue
+// points, no point waits the bound or longer, and every needed point is lit within the bound.
+TEST_F(Scheduler, KeepsTheBudgetAndTheStalenessBound) {
+  const scene::Scene s = hillside();
+  const scene::FlatScene flat = scene::flatten(s);
+  SchedulerConfig config;
+  config.resolution = 8;
+  config.max_wait = 6;
+  UpdateScheduler scheduler(flat, config);
+  const std::uint32_t budget = 40;
+  std::uint32_t overdue_frames = 0;
+  for (int frame = 1; frame <= 14; ++frame) {
+    FrameInput in = looking_from(s.cameras.at(0), budget);
+    in.lights_moved = true;  // the sun moves every frame: everything is always waiting
+    const FrameStats stats = scheduler.update(in);
+    EXPECT_LE(stats.queued, std::max(budget, stats.overdue)) << "frame " << frame;
+    if (stats.overdue > 0) ++overdue_frames;
+    EXPECT_GT(stats.needed, budget);
+    for (const gpu::GpuPointState& state : scheduler.read_states()) EXPECT_LT(state.wait, config.max_wait);
+    if (frame >= int(config.max_wait)) {
+      // Everything needed was lit within the last max_wait frames.
+      const std::vector<gpu::GpuPointState> states = scheduler.read_states();
+      for (std::uint32_t p = 0; p < states.size(); ++p)
+        if (states[p].flags & NU_POINT_DIRTY && states[p].wait > 0)
+          EXPECT_GE(states[p].lit_frame + config.max_wait, scheduler.frame()) << "point " << p;
+    }
+  }
+  EXPECT_GT(overdue_frames, 0u) << "the budget is too small for the bound alone: the bound must have acted";
+}
+
+// The sun stops: after the last change settles, the queue stays empty and every table keeps its
+// bits, frame after frame.
+TEST_F(Scheduler, NothingIsRelitWhenNothingMoves) {
+  const scene::Scene s = hillside();
+  const scene::FlatScene flat = scene::flatten(s);
+  SchedulerConfig config;
+  config.resolution = 8;
+  config.tolerance = 1e-3f;
+  config.blend_time_s = 0.05f;
+  UpdateScheduler scheduler(flat, config);
+  const auto n = static_cast<std::uint32_t>(flat.points.size());
+  int settled_at = -1;
+  for (int frame = 1; frame <= 40 && settled_at < 0; ++frame) {
+    const FrameStats stats = scheduler.update(looking_from(s.cameras.at(0), n));
+    if (stats.queued == 0) settled_at = frame;
+  }
+  ASSERT_GT(settled_at, 1) << "the bounces settle within 40 full frames";
+  const std::vector<glm::vec4> e = scheduler.read_irradiance();
+  for (int frame = 0; frame < 30; ++frame) {
+    const FrameStats stats = scheduler.update(looking_from(s.cameras.at(0), n));
+    EXPECT_EQ(stats.queued, 0u);
+    EXPECT_EQ(stats.waiting, 0u);
+  }
+  EXPECT_TRUE(same_bits(scheduler.read_irradiance(), e));
+  const std::vector<glm::vec4> shown = scheduler.read_display();
+  scheduler.update(looking_from(s.cameras.at(0), n));
+  EXPECT_TRUE(same_bits(scheduler.read_display(), shown)) << "the blend has settled too";
+  // The sun moves once: the scheduler wakes up.
+  FrameInput in = looking_from(s.cameras.at(0), n);
+  scheduler.set_points(find_instance(flat, "sun")->first_point, sun_points(flat, s.suns.at(0), 5.0));
+  in.lights_moved = true;
+  EXPECT_GT(scheduler.update(in).queued, 0u);
+}
+
+// Far from the camera the terrain is lit on its coarse level: only that level's vertices get
+// views, and every other point is its source triangle's weighted corners.
+TEST_F(Scheduler, FarMeshesAreLitOnACoarseLevelAndInterpolated) {
+  const scene::Scene s = hillside();
+  const scene::FlatScene flat = scene::flatten(s);
+  SchedulerConfig config;
+  config.resolution = 8;
+  config.blend_time_s = 0;
+  UpdateScheduler scheduler(flat, config);
+  scene::Camera far = s.cameras.at(0);
+  far.position = glm::vec3(0, 5000, 0);
+  far.target = glm::vec3(0, 0, 0);
+  far.up = glm::vec3(0, 0, -1);
+  const auto n = static_cast<std::uint32_t>(flat.points.size());
+  const FrameStats stats = scheduler.update(looking_from(far, n));
+  const LightingLod lod = build_lighting_lod(flat);
+  const scene::FlatInstance& terrain = *find_instance(flat, "terrain");
+  std::uint32_t coarse_vertices = 0;
+  for (std::uint32_t p = terrain.first_point; p < terrain.first_point + terrain.point_count; ++p)
+    coarse_vertices += lod.sources[lod.points[p].first_source].direct;
+  const std::vector<gpu::GpuPointState> states = scheduler.read_states();
+  const std::vector<glm::vec4> e = scheduler.read_irradiance();
+  std::uint32_t lit_terrain = 0;
+  for (std::uint32_t p = terrain.first_point; p < terrain.first_point + terrain.point_count; ++p) {
+    EXPECT_EQ(states[p].level, 0u);
+    const gpu::GpuPointSource& src = lod.sources[lod.points[p].first_source];
+    if (states[p].flags & NU_POINT_LIT) {
+      ++lit_terrain;
+      EXPECT_EQ(src.direct, 1u) << "only coarse vertices get views";
+    } else {
+      const glm::vec3 expected = src.weight.x * glm::vec3(e[src.a]) + src.weight.y * glm::vec3(e[src.b]) +
+                                 src.weight.z * glm::vec3(e[src.c]);
+      EXPECT_LE(glm::length(glm::vec3(e[p]) - expected), 1e-4f * glm::length(expected) + 1e-6f);
+    }
+  }
+  EXPECT_EQ(lit_terrain, coarse_vertices);
+  EXPECT_LT(stats.queued, n / 2);
+  // Lit: the sun is up and reaches the terrain.
+  float brightest = 0;
+  for (std::uint32_t p = terrain.first_point; p < terrain.first_point + terrain.point_count; ++p)
+    brightest = std::max(brightest, e[p].y);
+  EXPECT_GT(brightest, 10.0f);
+}
+
+TEST_F(Scheduler, RunsAreBitIdentical) {
+  const scene::Scene s = hillside();
+  const scene::FlatScene flat = scene::flatten(s);
+  SchedulerConfig config;
+  config.resolution = 8;
+  std::vector<glm::vec4> first_run;
+  for (int run = 0; run < 2; ++run) {
+    UpdateScheduler scheduler(flat, config);
+    for (int frame = 1; frame <= 5; ++frame) {
+      FrameInput in = looking_from(s.cameras.at(0), 64);
+      scheduler.set_points(find_instance(flat, "sun")->first_point, sun_points(flat, s.suns.at(0), frame * 2.0));
+      in.lights_moved = true;
+      scheduler.update(in);
+    }
+    if (run == 0) first_run = scheduler.read_display();
+    else EXPECT_TRUE(same_bits(scheduler.read_display(), first_run));
+  }
+}
+
+}  // namespace
+}  // namespace nusselt::gi
