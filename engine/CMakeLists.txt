@@ -52,8 +52,26 @@ target_compile_definitions(nusselt_gl PUBLIC NUSSELT_SHADER_DIR="${NUSSELT_SHADE
 target_link_libraries(nusselt_gl PUBLIC nusselt_glad glm::glm fmt::fmt spdlog::spdlog
                                  PRIVATE OpenGL::EGL glfw ${CMAKE_DL_LIBS})
 
+# The display: the vertex-lit HDR pass, see-through compositing, exposure and tone map.
+add_library(nusselt_render STATIC render/display_pass.cpp)
+target_include_directories(nusselt_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(nusselt_render PUBLIC nusselt_gl nusselt_scene)
+
+# The game prototype: a session (scene, suns, player, scheduler, display) driven headless or in a
+# GLFW window with a Dear ImGui overlay (Debian's libimgui, with its GLFW and OpenGL 3 backends).
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(nusselt_game STATIC
+  game/game_session.cpp
+  game/headless_game.cpp
+  game/player.cpp
+  game/window_game.cpp)
+target_include_directories(nusselt_game PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(nusselt_game PUBLIC nusselt_gi nusselt_render nusselt_reference
+                                   PRIVATE PkgConfig::IMGUI glfw spdlog::spdlog ${CMAKE_DL_LIBS})
+
 add_executable(nusselt
   cli/main.cpp
+  cli/game_command.cpp
   cli/import_command.cpp
   cli/info_command.cpp
   cli/irradiance_command.cpp
@@ -62,4 +80,5 @@ add_executable(nusselt
   cli/selftest_command.cpp
   cli/shader_command.cpp
   cli/trace_command.cpp)
-target_link_libraries(nusselt PRIVATE nusselt_gl nusselt_scene nusselt_content nusselt_gi nusselt_reference CLI11::CLI11)
+target_link_libraries(nusselt PRIVATE nusselt_gl nusselt_scene nusselt_content nusselt_gi nusselt_reference nusselt_game
+                              CLI11::CLI11)

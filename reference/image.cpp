@@ -53,6 +53,15 @@ void write_image(const std::filesystem::path& path, const Image& image, float ex
   io::write_file_atomically(path, bytes);
 }
 
+void write_png_srgb8(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgb) {
+  if (width <= 0 || height <= 0 || rgb.size() != std::size_t(width) * height * 3)
+    throw std::invalid_argument(fmt::format("{}: {} bytes are not a {}x{} RGB image", path.string(), rgb.size(), width, height));
+  std::string bytes;
+  if (!stbi_write_png_to_func(append, &bytes, width, height, 3, rgb.data(), width * 3))
+    throw std::runtime_error(fmt::format("{}: PNG encoding failed", path.string()));
+  io::write_file_atomically(path, bytes);
+}
+
 Image read_image(const std::filesystem::path& path) {
   int w = 0, h = 0, channels = 0;
   stbi_uc* data = stbi_load(path.string().c_str(), &w, &h, &channels, 3);

@@ -30,6 +30,9 @@ void write_image(const std::filesystem::path& path, const Image& image, float ex
 
 // Reads an 8-bit PNG or JPEG into linear values (sRGB decoded), for image textures and tests.
 // Throws std::runtime_error naming the file and stb_image's reason.
+// Already encoded 8-bit sRGB pixels (RGB, rows top to bottom) as a PNG file, written atomically.
+void write_png_srgb8(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgb);
+
 Image read_image(const std::filesystem::path& path);
 
 }  // namespace nusselt::reference

@@ -5,6 +5,7 @@
 
 namespace nusselt::cli {
 
+void add_game_command(CLI::App& app, int& status);
 void add_import_command(CLI::App& app, int& status);
 void add_info_command(CLI::App& app, int& status);
 void add_irradiance_command(CLI::App& app, int& status);

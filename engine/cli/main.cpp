@@ -1,5 +1,5 @@
-// nusselt: the one program of the project. Subcommands: import, info, irradiance, reference, scene, selftest,
-// shader, trace (the game arrives with its issue).
+// nusselt: the one program of the project. Subcommands: game, import, info, irradiance, reference, scene,
+// selftest, shader, trace.
 #include <exception>
 
 #include <spdlog/spdlog.h>
@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "Log GL debug messages and details");
   int status = 0;
+  nusselt::cli::add_game_command(app, status);
   nusselt::cli::add_import_command(app, status);
   nusselt::cli::add_info_command(app, status);
   nusselt::cli::add_irradiance_command(app, status);

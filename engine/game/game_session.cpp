@@ -1,0 +1,89 @@
+// The game's frame: clocks, suns, player, scheduler; then the display.
+#include "game/game_session.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace nusselt::game {
+namespace {
+
+scene::Camera spawn_camera(const scene::Scene& s, const scene::FlatScene& flat) {
+  if (!s.cameras.empty()) return s.cameras.front();
+  scene::Camera c;
+  const glm::vec3 centre = 0.5f * (flat.bounds.min + flat.bounds.max);
+  const float radius = std::max(1.0f, 0.5f * glm::length(flat.bounds.max - flat.bounds.min));
+  c.target = centre;
+  c.position = centre + glm::vec3(0.0f, 0.3f * radius, 2.2f * radius);
+  return c;
+}
+
+}  // namespace
+
+GameSession::GameSession(scene::Scene scene, const GameOptions& options)
+    : scene_(std::move(scene)), options_(options), flat_(scene::flatten(scene_, options.start_time_s)) {
+  scene_time_s_ = options.start_time_s;
+  shown_scene_time_s_ = scene_time_s_;
+  player_ = std::make_unique<Player>(flat_, spawn_camera(scene_, flat_));
+  scheduler_ = std::make_unique<gi::UpdateScheduler>(flat_, options.scheduler);
+  display_ = std::make_unique<render::DisplayPass>(flat_, scheduler_->points(), scheduler_->display(), options.width,
+                                                   options.height);
+}
+
+GameSession::~GameSession() = default;
+
+void GameSession::resize(int width, int height) { display_->resize(width, height); }
+
+glm::mat4 GameSession::view_projection() const {
+  return player_->projection(float(display_->width()) / float(display_->height())) * player_->view();
+}
+
+FrameRecord GameSession::step(double dt_s, const PlayerInput& input) {
+  const auto start = std::chrono::steady_clock::now();
+  game_time_s_ += dt_s;
+  scene_time_s_ += dt_s * options_.time_speed;
+  player_->update(input, dt_s);
+
+  // Move the suns whose place changed.
+  bool lights_moved = false;
+  if (scene_time_s_ != shown_scene_time_s_) {
+    for (const scene::Sun& sun : scene_.suns) {
+      if (sun.period_s == 0) continue;
+      scheduler_->set_points(scene::find_instance(flat_, sun.name)->first_point,
+                             scene::sun_points(flat_, sun, scene_time_s_));
+      lights_moved = true;
+    }
+    shown_scene_time_s_ = scene_time_s_;
+  }
+
+  gi::FrameInput in;
+  in.camera = player_->eye();
+  in.view_projection = view_projection();
+  in.budget = options_.warm_start && frames_ == 0 ? static_cast<std::uint32_t>(flat_.points.size()) : options_.budget;
+  in.lights_moved = lights_moved;
+  in.dt_s = dt_s;
+  FrameRecord r;
+  r.gi = scheduler_->update(in);
+  ++frames_;
+  r.game_time_s = game_time_s_;
+  r.scene_time_s = scene_time_s_;
+  if (!scene_.suns.empty()) {
+    const glm::vec3 d = scene_.suns.front().direction_at(scene_time_s_);
+    r.sun_elevation_deg = glm::degrees(std::asin(std::clamp(d.y, -1.0f, 1.0f)));
+  }
+  r.cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  last_ = r;
+  return r;
+}
+
+void GameSession::render(GLuint framebuffer, double dt_s) {
+  display_->render(view_projection(), player_->eye(), dt_s, options_.exposure, framebuffer);
+}
+
+std::vector<std::uint8_t> GameSession::render_pixels(double dt_s) {
+  return display_->render_to_pixels(view_projection(), player_->eye(), dt_s, options_.exposure);
+}
+
+}  // namespace nusselt::game

@@ -1,0 +1,253 @@
+// The display pass's GL objects and the order of its passes.
+#include "render/display_pass.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gl/gpu_timer.h"
+
+namespace nusselt::render {
+namespace {
+
+GLuint make_texture(GLenum internal_format, int width, int height, bool mipmaps) {
+  GLuint id = 0;
+  glGenTextures(1, &id);
+  glBindTexture(GL_TEXTURE_2D, id);
+  const int levels = mipmaps ? 1 + int(std::floor(std::log2(std::max(width, height)))) : 1;
+  glTexStorage2D(GL_TEXTURE_2D, levels, internal_format, width, height);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return id;
+}
+
+GLuint make_framebuffer(std::initializer_list<GLuint> colours, GLuint depth) {
+  GLuint fbo = 0;
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  std::vector<GLenum> draw;
+  for (GLuint texture : colours) {
+    const GLenum attachment = GL_COLOR_ATTACHMENT0 + GLenum(draw.size());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, texture, 0);
+    draw.push_back(attachment);
+  }
+  if (depth) glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+  glDrawBuffers(GLsizei(draw.size()), draw.data());
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error(fmt::format("display: framebuffer incomplete (status 0x{:x})", status));
+  return fbo;
+}
+
+}  // namespace
+
+// Everything that depends on the size.
+struct DisplayPass::Targets {
+  GLuint opaque = 0, glow = 0, tau = 0, hdr = 0, luminance = 0, ldr = 0, depth = 0;
+  GLuint opaque_fbo = 0, see_through_fbo = 0, hdr_fbo = 0, ldr_fbo = 0;
+
+  Targets(int width, int height) {
+    opaque = make_texture(GL_RGBA32F, width, height, false);
+    glow = make_texture(GL_RGBA32F, width, height, false);
+    tau = make_texture(GL_R32F, width, height, false);
+    hdr = make_texture(GL_RGBA32F, width, height, false);
+    luminance = make_texture(GL_RG32F, width, height, true);
+    ldr = make_texture(GL_RGBA8, width, height, false);
+    glGenRenderbuffers(1, &depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    opaque_fbo = make_framebuffer({opaque}, depth);
+    see_through_fbo = make_framebuffer({glow, tau}, 0);
+    hdr_fbo = make_framebuffer({hdr, luminance}, 0);
+    ldr_fbo = make_framebuffer({ldr}, 0);
+  }
+  ~Targets() {
+    const GLuint fbos[] = {opaque_fbo, see_through_fbo, hdr_fbo, ldr_fbo};
+    glDeleteFramebuffers(4, fbos);
+    const GLuint textures[] = {opaque, glow, tau, hdr, luminance, ldr};
+    glDeleteTextures(6, textures);
+    glDeleteRenderbuffers(1, &depth);
+  }
+};
+
+DisplayPass::DisplayPass(const scene::FlatScene& scene, const gl::Buffer& points, const gl::Buffer& radiance, int width,
+                         int height)
+    : scene_(scene),
+      opaque_({{GL_VERTEX_SHADER, "display/mesh.vert"}, {GL_FRAGMENT_SHADER, "display/opaque.frag"}}),
+      see_through_({{GL_VERTEX_SHADER, "display/mesh.vert"}, {GL_FRAGMENT_SHADER, "display/see_through.frag"}}),
+      composite_({{GL_VERTEX_SHADER, "display/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "display/composite.frag"}}),
+      tonemap_({{GL_VERTEX_SHADER, "display/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "display/tonemap.frag"}}) {
+  // The finest triangles, opaque ones and see-through ones apart.
+  std::vector<std::uint32_t> opaque, see_through;
+  for (const gpu::GpuTriangle& t : scene.finest_triangles()) {
+    auto& list = scene.materials[t.material].kind >= NU_MATERIAL_TRANSPARENT ? see_through : opaque;
+    list.insert(list.end(), {t.a, t.b, t.c});
+  }
+  opaque_count_ = GLsizei(opaque.size());
+  see_through_count_ = GLsizei(see_through.size());
+  auto elements = [](const std::vector<std::uint32_t>& v) {
+    return v.empty() ? gl::Buffer(4) : gl::Buffer::from(v, GL_STATIC_DRAW);
+  };
+  opaque_elements_ = elements(opaque);
+  see_through_elements_ = elements(see_through);
+  materials_ = gl::Buffer::from(scene.materials, GL_STATIC_DRAW);
+
+  glGenVertexArrays(1, &vao_);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, points.id());
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(gpu::GpuPoint),
+                        reinterpret_cast<const void*>(offsetof(gpu::GpuPoint, position)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribIPointer(1, 1, GL_UNSIGNED_INT, sizeof(gpu::GpuPoint),
+                         reinterpret_cast<const void*>(offsetof(gpu::GpuPoint, material)));
+  glBindBuffer(GL_ARRAY_BUFFER, radiance.id());
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glGenVertexArrays(1, &empty_vao_);
+  resize(width, height);
+}
+
+DisplayPass::~DisplayPass() {
+  targets_.reset();
+  glDeleteVertexArrays(1, &vao_);
+  glDeleteVertexArrays(1, &empty_vao_);
+}
+
+void DisplayPass::resize(int width, int height) {
+  if (width < 1 || height < 1 || width > 16384 || height > 16384)
+    throw std::invalid_argument(fmt::format("display size {}x{} is not in 1..16384", width, height));
+  if (targets_ && width == width_ && height == height_) return;
+  targets_.reset();
+  targets_ = std::make_unique<Targets>(width, height);
+  width_ = width;
+  height_ = height;
+}
+
+void DisplayPass::draw_meshes(GLuint elements, GLsizei count) const {
+  if (count == 0) return;
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elements);
+  glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(0);
+}
+
+void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye, double dt_s,
+                         const ExposureSettings& exposure, GLuint framebuffer) {
+  const Targets& t = *targets_;
+  gl::GpuTimer timer;
+  timer.begin();
+  glViewport(0, 0, width_, height_);
+  glDisable(GL_CULL_FACE);  // cards are two-sided; closed meshes hide their back faces by depth
+  materials_.bind_storage(0);
+
+  // 1. Opaque surfaces; the background is the scene's background radiance, infinitely far.
+  glBindFramebuffer(GL_FRAMEBUFFER, t.opaque_fbo);
+  const glm::vec4 clear(scene_.background, 1e30f);
+  glClearBufferfv(GL_COLOR, 0, glm::value_ptr(clear));
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  opaque_.use();
+  glUniformMatrix4fv(glGetUniformLocation(opaque_.id(), "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniform3fv(glGetUniformLocation(opaque_.id(), "u_eye"), 1, glm::value_ptr(eye));
+  draw_meshes(opaque_elements_.id(), opaque_count_);
+  glDisable(GL_DEPTH_TEST);
+
+  // 2. See-through crossings, in any order (additive), each clamped to the opaque surface.
+  glBindFramebuffer(GL_FRAMEBUFFER, t.see_through_fbo);
+  const float zero[4] = {0, 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, zero);
+  glClearBufferfv(GL_COLOR, 1, zero);
+  if (see_through_count_ > 0) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    see_through_.use();
+    glUniformMatrix4fv(glGetUniformLocation(see_through_.id(), "u_view_projection"), 1, GL_FALSE,
+                       glm::value_ptr(view_projection));
+    glUniform3fv(glGetUniformLocation(see_through_.id(), "u_eye"), 1, glm::value_ptr(eye));
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, t.opaque);
+    glUniform1i(glGetUniformLocation(see_through_.id(), "u_opaque"), 0);
+    draw_meshes(see_through_elements_.id(), see_through_count_);
+    glDisable(GL_BLEND);
+  }
+
+  // 3. Composite into the HDR image, and the log luminance whose mipmaps average it.
+  glBindFramebuffer(GL_FRAMEBUFFER, t.hdr_fbo);
+  composite_.use();
+  const GLuint inputs[] = {t.opaque, t.glow, t.tau};
+  const char* names[] = {"u_opaque", "u_glow", "u_tau"};
+  for (int i = 0; i < 3; ++i) {
+    glActiveTexture(GL_TEXTURE0 + i);
+    glBindTexture(GL_TEXTURE_2D, inputs[i]);
+    glUniform1i(glGetUniformLocation(composite_.id(), names[i]), i);
+  }
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+
+  if (exposure.fixed > 0) {
+    exposure_ = exposure.fixed;
+  } else {
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, t.luminance);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    const int top = int(std::floor(std::log2(std::max(width_, height_))));
+    float mean[2] = {};
+    glGetTexImage(GL_TEXTURE_2D, top, GL_RG, GL_FLOAT, mean);
+    // The mean over lit pixels: (sum of w log L) / (sum of w); an unlit frame keeps the exposure.
+    const float target = mean[1] > 0 ? exposure.key / std::exp2(mean[0] / mean[1]) : exposure_;
+    if (!adapted_ || !(exposure.adaptation_s > 0)) {
+      exposure_ = target;
+    } else {
+      // Adapt in log space, as the eye does.
+      const double k = 1.0 - std::exp(-dt_s / exposure.adaptation_s);
+      exposure_ = float(std::exp2(std::log2(exposure_) + k * (std::log2(target) - std::log2(exposure_))));
+    }
+    if (!std::isfinite(exposure_) || exposure_ <= 0) exposure_ = 1.0f;
+    adapted_ = true;
+  }
+
+  // 4. Tone map.
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  tonemap_.use();
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, t.hdr);
+  glUniform1i(glGetUniformLocation(tonemap_.id(), "u_hdr"), 0);
+  glUniform1f(glGetUniformLocation(tonemap_.id(), "u_exposure"), exposure_);
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  timer.end();
+  gpu_ms_ = timer.elapsed_ms();
+}
+
+std::vector<std::uint8_t> DisplayPass::render_to_pixels(const glm::mat4& view_projection, const glm::vec3& eye,
+                                                        double dt_s, const ExposureSettings& exposure) {
+  render(view_projection, eye, dt_s, exposure, targets_->ldr_fbo);
+  std::vector<std::uint8_t> rgba(std::size_t(width_) * height_ * 4);
+  glBindFramebuffer(GL_FRAMEBUFFER, targets_->ldr_fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  std::vector<std::uint8_t> rgb(std::size_t(width_) * height_ * 3);
+  for (int y = 0; y < height_; ++y)  // GL's rows go bottom up
+    for (int x = 0; x < width_; ++x)
+      for (int c = 0; c < 3; ++c)
+        rgb[(std::size_t(y) * width_ + x) * 3 + c] = rgba[(std::size_t(height_ - 1 - y) * width_ + x) * 4 + c];
+  return rgb;
+}
+
+}  // namespace nusselt::render

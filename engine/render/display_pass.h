@@ -1,0 +1,69 @@
+// The game's display (MISSION "Engine and game"): a vertex-lit pass over the finest level of every
+// mesh from the per-point radiance the GI computed, HDR throughout, see-through materials
+// composited by the kernel's own rule, then exposure (fixed, or adapted to the frame's mean log
+// luminance) and a filmic tone map to sRGB. Shaders in shaders/display/.
+//  1. opaque: radiance and eye distance into an RGBA32F target (the sun, 1e7 W/(m^2 sr), must
+//     not overflow a half float);
+//  2. see-through: sheets and volumes summed additively into the glow and optical-depth targets;
+//  3. composite: opaque * exp(-tau) + glow * (1 - exp(-tau)), log luminance in alpha, mipmapped;
+//  4. tone map into the target framebuffer (the window's, or an RGBA8 one read back headless).
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "gl/buffer.h"
+#include "gl/shader_program.h"
+#include "scene/flatten.h"
+
+namespace nusselt::render {
+
+struct ExposureSettings {
+  float fixed = 0.0f;         // > 0: this exposure; 0: automatic
+  float key = 0.18f;          // automatic: the frame's mean log luminance maps to this grey
+  float adaptation_s = 0.5f;  // automatic: the eye adapts 1 - 1/e of the way in this time
+};
+
+class DisplayPass {
+ public:
+  // `points` (GpuPoint per point) and `radiance` (vec4 per point) are read as vertex attributes
+  // every frame; both must outlive the pass. Needs a current GL 4.3 context.
+  DisplayPass(const scene::FlatScene& scene, const gl::Buffer& points, const gl::Buffer& radiance, int width,
+              int height);
+  ~DisplayPass();
+  DisplayPass(const DisplayPass&) = delete;
+  DisplayPass& operator=(const DisplayPass&) = delete;
+
+  void resize(int width, int height);
+  // Renders the frame into `framebuffer` (0: the window's), `dt_s` after the last one.
+  void render(const glm::mat4& view_projection, const glm::vec3& eye, double dt_s, const ExposureSettings& exposure,
+              GLuint framebuffer);
+  // Renders into the pass's own RGBA8 target and reads it back: rows top to bottom, RGB.
+  std::vector<std::uint8_t> render_to_pixels(const glm::mat4& view_projection, const glm::vec3& eye, double dt_s,
+                                             const ExposureSettings& exposure);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  float exposure() const { return exposure_; }  // applied to the last frame
+  double gpu_ms() const { return gpu_ms_; }     // of the last frame
+
+ private:
+  struct Targets;
+  void draw_meshes(GLuint elements, GLsizei count) const;
+
+  const scene::FlatScene& scene_;
+  int width_ = 0, height_ = 0;
+  float exposure_ = 1.0f;
+  bool adapted_ = false;
+  double gpu_ms_ = 0;
+  gl::ShaderProgram opaque_, see_through_, composite_, tonemap_;
+  gl::Buffer materials_, opaque_elements_, see_through_elements_;
+  GLsizei opaque_count_ = 0, see_through_count_ = 0;
+  GLuint vao_ = 0, empty_vao_ = 0;
+  std::unique_ptr<Targets> targets_;
+};
+
+}  // namespace nusselt::render
