@@ -163,7 +163,7 @@ void run_window(GameSession& session, gl::Context& context, const WindowOptions&
     const auto now = std::chrono::steady_clock::now();
     const double dt = std::min(0.25, std::chrono::duration<double>(now - last).count());
     last = now;
-    fps = fps == 0 ? 1.0 / std::max(dt, 1e-6) : 0.9 * fps + 0.1 / std::max(dt, 1e-6);
+    if (frame > 0) fps = fps == 0 ? 1.0 / std::max(dt, 1e-6) : 0.9 * fps + 0.1 / std::max(dt, 1e-6);
     if (keys.pressed(GLFW_KEY_ESCAPE)) break;
 
     const bool ui = options.overlay && ImGui::GetIO().WantCaptureKeyboard;

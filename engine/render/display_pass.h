@@ -23,7 +23,7 @@ namespace nusselt::render {
 
 struct ExposureSettings {
   float fixed = 0.0f;         // > 0: this exposure; 0: automatic
-  float key = 0.18f;          // automatic: the frame's mean log luminance maps to this grey
+  float key = 0.1f;           // automatic: the frame's mean log luminance maps to this (before the filmic curve)
   float adaptation_s = 0.5f;  // automatic: the eye adapts 1 - 1/e of the way in this time
 };
 
