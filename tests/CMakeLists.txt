@@ -15,6 +15,7 @@ add_executable(nusselt_tests
   cpp/gi/lod_selection_test.cpp
   cpp/gi/update_scheduler_test.cpp
   cpp/reference/reference_test.cpp
+  cpp/render/display_pass_test.cpp
   cpp/reference/whitted_tracer_test.cpp
   cpp/scene/builtin_scenes_test.cpp
   cpp/scene/flatten_gpu_test.cpp
@@ -23,7 +24,7 @@ add_executable(nusselt_tests
   cpp/scene/scene_json_test.cpp)
 target_include_directories(nusselt_tests PRIVATE cpp)
 find_package(TBB REQUIRED)
-target_link_libraries(nusselt_tests PRIVATE nusselt_gl nusselt_scene nusselt_content nusselt_gi nusselt_reference TBB::tbb ZLIB::ZLIB GTest::gtest_main GTest::gmock)
+target_link_libraries(nusselt_tests PRIVATE nusselt_gl nusselt_scene nusselt_content nusselt_gi nusselt_reference nusselt_render TBB::tbb ZLIB::ZLIB GTest::gtest_main GTest::gmock)
 target_compile_definitions(nusselt_tests PRIVATE NUSSELT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(nusselt_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "NUSSELT_GL_DEBUG=1")
 

@@ -1,0 +1,109 @@
+// The display pass against closed forms: a surface of known radiance comes out as
+// sRGB(ACES(exposure x L)); a transparent sheet of opacity a in front of it as the blend
+// (1 - a) L_behind + a L_sheet; a cloud box of extinction s and depth h as exp(-s h) of what is
+// behind plus its own radiance times the rest; an opaque layer hides it.
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "gl/buffer.h"
+#include "gl_test_context.h"
+#include "render/display_pass.h"
+#include "scene/flatten.h"
+#include "scene/scene.h"
+
+namespace nusselt::render {
+namespace {
+
+double aces(double x) { return std::clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0); }
+double srgb(double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055; }
+double expected_byte(double radiance, double exposure) { return 255.0 * srgb(aces(radiance * exposure)); }
+
+scene::Material material(const std::string& id, scene::MaterialKind kind, float param) {
+  scene::Material m;
+  m.id = id;
+  m.albedo = glm::vec3(0.5f);
+  m.kind = kind;
+  m.param = param;
+  return m;
+}
+
+// A wall at z = -10 (radiance 2), and, over the left half of the view, a layer in front of it.
+struct Layered {
+  scene::FlatScene flat;
+  std::vector<glm::vec4> radiance;
+};
+
+Layered layered(const scene::Material& layer_material, bool box) {
+  scene::Scene s;
+  s.background = glm::vec3(0.25f);
+  s.materials = {material("wall", scene::MaterialKind::Diffuse, 0), layer_material};
+  const std::size_t wall = s.add_generated_mesh(
+      "wall", "quad",
+      scene::ParamSet{{"p0", glm::vec3(-20, -20, -10)}, {"p1", glm::vec3(20, -20, -10)}, {"p2", glm::vec3(20, 20, -10)},
+                      {"p3", glm::vec3(-20, 20, -10)}, {"material", std::string("wall")}});
+  const std::size_t layer =
+      box ? s.add_generated_mesh("layer", "box",
+                                 scene::ParamSet{{"min", glm::vec3(-30, -30, -6)}, {"max", glm::vec3(0, 30, -4)},
+                                                 {"material", layer_material.id}})
+          : s.add_generated_mesh("layer", "quad",
+                                 scene::ParamSet{{"p0", glm::vec3(-30, -30, -5)}, {"p1", glm::vec3(0, -30, -5)},
+                                                 {"p2", glm::vec3(0, 30, -5)}, {"p3", glm::vec3(-30, 30, -5)},
+                                                 {"material", layer_material.id}});
+  s.add_instance(wall);
+  s.add_instance(layer);
+  Layered out{scene::flatten(s), {}};
+  const scene::FlatInstance& w = *scene::find_instance(out.flat, "wall");
+  for (std::uint32_t i = 0; i < out.flat.points.size(); ++i)
+    out.radiance.emplace_back(i >= w.first_point && i < w.first_point + w.point_count ? glm::vec4(2.0f) : glm::vec4(0.5f));
+  return out;
+}
+
+class Display : public ::testing::Test {
+ protected:
+  void SetUp() override { context_ = test::debug_context(gl::Backend::Egl); }
+  std::unique_ptr<gl::Context> context_;
+
+  // Pixel (x, y) of a 64 x 32 frame looking down -z from the origin, exposure 0.5.
+  std::vector<std::uint8_t> render(const Layered& s) {
+    const gl::Buffer points = gl::Buffer::from(s.flat.points);
+    const gl::Buffer radiance = gl::Buffer::from(s.radiance);
+    DisplayPass pass(s.flat, points, radiance, 64, 32);
+    const glm::mat4 vp = glm::perspective(glm::radians(60.0f), 2.0f, 0.1f, 100.0f) *
+                         glm::lookAt(glm::vec3(0), glm::vec3(0, 0, -1), glm::vec3(0, 1, 0));
+    ExposureSettings exposure;
+    exposure.fixed = 0.5f;
+    return pass.render_to_pixels(vp, glm::vec3(0), 0.0, exposure);
+  }
+  static double at(const std::vector<std::uint8_t>& rgb, int x, int y) { return rgb[(y * 64 + x) * 3 + 1]; }
+};
+
+TEST_F(Display, ASheetBlendsByItsOpacity) {
+  const double a = 0.3;
+  const Layered s = layered(material("glass", scene::MaterialKind::Transparent, float(a)), false);
+  const auto rgb = render(s);
+  EXPECT_NEAR(at(rgb, 48, 16), expected_byte(2.0, 0.5), 1.0) << "the bare wall";
+  EXPECT_NEAR(at(rgb, 16, 16), expected_byte((1 - a) * 2.0 + a * 0.5, 0.5), 1.0) << "the wall through the sheet";
+}
+
+TEST_F(Display, ACloudAttenuatesByItsOpticalDepthAndGlows) {
+  const double extinction = 0.4, depth = 2.0;  // the box is 2 m deep along the view axis
+  const Layered s = layered(material("cloud", scene::MaterialKind::Cloud, float(extinction)), true);
+  const auto rgb = render(s);
+  const double through = std::exp(-extinction * depth);
+  // Near the view axis the rays cross the box's front and back faces; off-axis rays are longer
+  // by 1 / cos, under 2 % at this pixel.
+  EXPECT_NEAR(at(rgb, 28, 16), expected_byte(through * 2.0 + (1 - through) * 0.5, 0.5), 2.0);
+  EXPECT_NEAR(at(rgb, 48, 16), expected_byte(2.0, 0.5), 1.0);
+}
+
+TEST_F(Display, AnOpaqueLayerHidesTheWall) {
+  const Layered s = layered(material("stone", scene::MaterialKind::Diffuse, 0), false);
+  const auto rgb = render(s);
+  EXPECT_NEAR(at(rgb, 16, 16), expected_byte(0.5, 0.5), 1.0);
+  EXPECT_NEAR(at(rgb, 48, 16), expected_byte(2.0, 0.5), 1.0);
+}
+
+}  // namespace
+}  // namespace nusselt::render
