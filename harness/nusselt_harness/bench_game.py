@@ -27,13 +27,13 @@ from .paths import REPO_ROOT
 def run(nusselt: Path, scene: str, budget: int, resolution: int, width: int, height: int, step_s: float):
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp)
-        # Enough frames to relight every needed point once, and a few more.
+        # Enough frames to relight every needed point twice over.
         probe = subprocess.run([str(nusselt), "game", scene, "--headless", "--frames", "1", "--out", str(out),
                                 "--res", str(resolution), "--width", "64", "--height", "36", "--no-warm-start",
                                 "--budget", "0"], capture_output=True, text=True, check=True)
         with open(out / "stats.csv", newline="") as f:
             needed = int(next(csv.DictReader(f))["needed"])
-        frames = math.ceil(needed / budget) + 4
+        frames = 2 * math.ceil(needed / budget) + 4
         done = subprocess.run([str(nusselt), "game", scene, "--headless", "--frames", str(frames), "--out", str(out),
                                "--res", str(resolution), "--width", str(width), "--height", str(height),
                                "--budget", str(budget), "--time-speed", "0", "--step-at", "1", "--step", str(step_s)],

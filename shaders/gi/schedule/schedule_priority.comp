@@ -2,8 +2,11 @@
 // Scheduler pass 4 (per point): the priority class of every needed point whose inputs changed,
 // and the frame's counters and histograms (integer atomics: the same in any order).
 // Priority grows with the frames waited, with closeness to the player camera, for points in the
-// view frustum, and for coarse levels (a coarse vertex carries the light of many finer points):
-//   score = (wait + 1) * u_near / (u_near + d) * (visible ? 1 : u_offscreen_weight) * 2^(levels - 1 - level),
+// view frustum, for coarse levels (a coarse vertex carries the light of many finer points), and
+// most for points not lit since the lights last moved (their direct light changed; the others wait
+// only for bounce light to settle):
+//   score = (wait + 1) * u_near / (u_near + d) * (visible ? 1 : u_offscreen_weight) * 2^(levels - 1 - level)
+//           * (lit since the lights moved ? 1 : 64),
 // in classes of half an octave. A point that has waited u_max_wait - 1 frames is overdue: its
 // class is taken whatever the budget, so that no point waits more than u_max_wait frames.
 #include "gi/schedule/schedule_buffers.glsl"
@@ -26,10 +29,10 @@ void main() {
   if (mark != 0u && (lod.flags & NU_POINT_RECEIVER) != 0u) {
     atomicAdd(counters.needed, 1u);
     bool visible = (mark & 2u) != 0u;
+    bool behind_the_lights = (state.flags & NU_POINT_LIT) == 0u || state.lit_frame < u_lights_changed_frame;
     if (visible) {
       atomicAdd(counters.visible, 1u);
-      if ((state.flags & NU_POINT_LIT) == 0u || state.lit_frame < u_lights_changed_frame)
-        atomicAdd(counters.visible_pending, 1u);
+      if (behind_the_lights) atomicAdd(counters.visible_pending, 1u);
     }
     if ((state.flags & NU_POINT_DIRTY) != 0u) {
       atomicAdd(counters.waiting, 1u);
@@ -41,7 +44,7 @@ void main() {
         float d = distance(points[p].position, u_camera);
         uint level_step = lod.level_count - 1u - state.level;
         float score = float(state.wait + 1u) * u_near / (u_near + d) * (visible ? 1.0 : u_offscreen_weight) *
-                      exp2(float(level_step));
+                      exp2(float(level_step)) * (behind_the_lights ? 64.0 : 1.0);
         bucket = uint(clamp(floor(2.0 * log2(score)) + 40.0, 0.0, float(NU_PRIORITY_OVERDUE - 1u)));
       }
       atomicAdd(histogram[bucket], 1u);

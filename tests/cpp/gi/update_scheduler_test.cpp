@@ -222,6 +222,33 @@ TEST_F(Scheduler, FarMeshesAreLitOnACoarseLevelAndInterpolated) {
   EXPECT_GT(brightest, 10.0f);
 }
 
+// The overlay's enlarged view: inside the furnace every disk pixel shows the radiance the walls
+// send out now (their emission 1 before any frame, 1 + 0.5 x pi / pi after one), the corners of
+// the square outside the disk are marked empty.
+TEST_F(Scheduler, TheCapturedViewShowsWhatThePointSees) {
+  const scene::Scene s = scene::make_builtin_scene("furnace");  // Le = 1, albedo 0.5 everywhere
+  const scene::FlatScene flat = scene::flatten(s);
+  SchedulerConfig config;
+  config.resolution = 16;
+  config.blend_time_s = 0;
+  UpdateScheduler scheduler(flat, config);
+  for (int frame = 0; frame < 2; ++frame) {
+    const std::vector<glm::vec4> pixels = scheduler.capture_view(7);
+    ASSERT_EQ(pixels.size(), 256u);
+    std::uint32_t inside = 0;
+    for (const glm::vec4& p : pixels) {
+      if (p.w == 0) {
+        EXPECT_EQ(glm::vec3(p), glm::vec3(0));
+        continue;
+      }
+      ++inside;
+      EXPECT_NEAR(p.y, frame == 0 ? 1.0f : 1.5f, 1e-5f);
+    }
+    EXPECT_EQ(inside, NU_DISK_PIXELS_16);
+    scheduler.update(looking_from(scene::Camera{}, 100000));
+  }
+}
+
 TEST_F(Scheduler, RunsAreBitIdentical) {
   const scene::Scene s = hillside();
   const scene::FlatScene flat = scene::flatten(s);
