@@ -1,6 +1,9 @@
 // The update scheduler's host side: buffers, the order of the passes, the counters read back.
 #include "gi/update_scheduler.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <stdexcept>
 
 #include <fmt/format.h>

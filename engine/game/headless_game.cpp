@@ -1,6 +1,8 @@
 // Headless frames, PNG files and the stats CSV.
 #include "game/headless_game.h"
 
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 #include "io/atomic_file.h"

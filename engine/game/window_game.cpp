@@ -2,9 +2,10 @@
 #include "game/window_game.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <chrono>
 #include <cmath>
-#include <deque>
+#include <limits>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -16,6 +17,7 @@
 #include <spdlog/spdlog.h>
 
 #include "reference/image.h"
+#include "render/read_pixels.h"
 
 namespace nusselt::game {
 namespace {
@@ -36,19 +38,6 @@ class Keys {
   GLFWwindow* window_;
   bool down_[GLFW_KEY_LAST + 1] = {};
 };
-
-std::vector<std::uint8_t> read_window(int width, int height) {
-  std::vector<std::uint8_t> rgba(std::size_t(width) * height * 4), rgb(std::size_t(width) * height * 3);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  glReadBuffer(GL_BACK);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x)
-      for (int c = 0; c < 3; ++c)
-        rgb[(std::size_t(y) * width + x) * 3 + c] = rgba[(std::size_t(height - 1 - y) * width + x) * 4 + c];
-  return rgb;
-}
 
 // The lit point nearest the line of sight, in front of the eye (for the hemisphere panel).
 std::uint32_t point_in_sight(const scene::FlatScene& flat, const glm::vec3& eye, const glm::vec3& forward) {
@@ -210,11 +199,11 @@ void run_window(GameSession& session, gl::Context& context, const WindowOptions&
     const bool last_frame = options.max_frames > 0 && frame + 1 == options.max_frames;
     if (!ui && keys.pressed(GLFW_KEY_F12)) {
       const auto path = options.screenshot_dir / fmt::format("nusselt_{:03d}.png", screenshots++);
-      reference::write_png_srgb8(path, width, height, read_window(width, height));
+      reference::write_png_srgb8(path, width, height, render::read_pixels_rgb(0, width, height));
       spdlog::info("screenshot: {}", path.string());
     }
     if (last_frame && !options.screenshot.empty())
-      reference::write_png_srgb8(options.screenshot, width, height, read_window(width, height));
+      reference::write_png_srgb8(options.screenshot, width, height, render::read_pixels_rgb(0, width, height));
     glfwSwapBuffers(window);
   }
   ImGui_ImplOpenGL3_Shutdown();

@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gl/gpu_timer.h"
+#include "render/read_pixels.h"
 
 namespace nusselt::render {
 namespace {
@@ -237,17 +238,7 @@ void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye,
 std::vector<std::uint8_t> DisplayPass::render_to_pixels(const glm::mat4& view_projection, const glm::vec3& eye,
                                                         double dt_s, const ExposureSettings& exposure) {
   render(view_projection, eye, dt_s, exposure, targets_->ldr_fbo);
-  std::vector<std::uint8_t> rgba(std::size_t(width_) * height_ * 4);
-  glBindFramebuffer(GL_FRAMEBUFFER, targets_->ldr_fbo);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  std::vector<std::uint8_t> rgb(std::size_t(width_) * height_ * 3);
-  for (int y = 0; y < height_; ++y)  // GL's rows go bottom up
-    for (int x = 0; x < width_; ++x)
-      for (int c = 0; c < 3; ++c)
-        rgb[(std::size_t(y) * width_ + x) * 3 + c] = rgba[(std::size_t(height_ - 1 - y) * width_ + x) * 4 + c];
-  return rgb;
+  return read_pixels_rgb(targets_->ldr_fbo, width_, height_);
 }
 
 }  // namespace nusselt::render
