@@ -42,7 +42,7 @@ struct SchedulerConfig {
   float blend_time_s = 0.25f;     // displayed radiance moves 1 - 1/e of the way in this time (0: at once)
   float lod_scale = 1.0f;         // multiplies each level's refinement distance for lighting levels
   float near_distance = 100.0f;   // metres at which distance halves a point's priority
-  float offscreen_weight = 0.25f; // priority factor of points outside the view frustum
+  float offscreen_weight = 0.0625f;  // priority factor of points outside the view frustum
   float tolerance = 1e-3f;        // relative irradiance change that counts as an input change
   float origin_offset = kDefaultOriginOffset;
   bool lod = true;                // the kernel's own LOD selection per view

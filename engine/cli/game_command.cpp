@@ -11,6 +11,7 @@
 #include "game/headless_game.h"
 #include "game/window_game.h"
 #include "gl/context.h"
+#include "gl/gl_error.h"
 #include "scene_loader.h"
 
 namespace nusselt::cli {
@@ -58,7 +59,13 @@ void run(const GameArgs& a) {
   const gl::Backend backend =
       a.headless ? (a.backend.empty() ? gl::default_backend() : gl::parse_backend(a.backend)) : gl::Backend::Glfw;
   if (a.headless && backend == gl::Backend::Glfw) throw std::invalid_argument("--headless runs on egl or osmesa");
-  auto context = gl::create_context(backend, context_options);
+  std::unique_ptr<gl::Context> context;
+  try {
+    context = gl::create_context(backend, context_options);
+  } catch (const gl::ContextError& e) {
+    if (backend != gl::Backend::Glfw) throw;
+    throw gl::ContextError(std::string(e.what()) + "; without a display, run the game with --headless --frames N --out DIR");
+  }
   const auto start = std::chrono::steady_clock::now();
   game::GameSession session(std::move(s), options);
   fmt::print("{}: {} points, {} finest triangles; views at {}x{}, budget {} per frame, staleness bound {} frames\n",

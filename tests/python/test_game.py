@@ -3,6 +3,7 @@ stability against the consistent reference (flicker), nothing relit when nothing
 game in a real window under Xvfb, whose screenshot must be lit."""
 import csv
 import json
+import os
 import subprocess
 
 import numpy as np
@@ -62,6 +63,24 @@ def test_bad_arguments_are_refused_with_the_reason(nusselt_bin, tmp_path):
                            "--out", str(tmp_path / "o")], capture_output=True, text=True, timeout=60)
     assert done.returncode != 0 and "missing.json" in done.stdout + done.stderr
     assert not (tmp_path / "o" / "stats.csv").exists()
+
+
+def test_without_a_display_the_window_says_to_run_headless(nusselt_bin):
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    done = subprocess.run([str(nusselt_bin), "game", str(HILLSIDE), "--frames", "1"], capture_output=True, text=True,
+                          timeout=60, env=env)
+    assert done.returncode != 0
+    assert "--headless" in done.stdout + done.stderr
+
+
+def test_headless_runs_are_bit_identical(nusselt_bin, tmp_path):
+    args = ["--frames", "3", "--res", "8", "--budget", "60", "--time", "15", "--width", "96", "--height", "54"]
+    game(nusselt_bin, tmp_path / "a", *args)
+    game(nusselt_bin, tmp_path / "b", *args)
+    for f in range(3):
+        assert (tmp_path / "a" / f"frame_{f:04d}.png").read_bytes() == (tmp_path / "b" / f"frame_{f:04d}.png").read_bytes()
+    views = lambda out: [r["views"] for r in stats(out)]  # noqa: E731
+    assert views(tmp_path / "a") == views(tmp_path / "b")
 
 
 def dim_hillside(path, albedo_scale):

@@ -1,13 +1,15 @@
 #version 430
 // Scheduler pass 4 (per point): the priority class of every needed point whose inputs changed,
 // and the frame's counters and histograms (integer atomics: the same in any order).
-// Priority grows with the frames waited, with closeness to the player camera, for points in the
-// view frustum, for coarse levels (a coarse vertex carries the light of many finer points), and
-// most for points not lit since the lights last moved (their direct light changed; the others wait
-// only for bounce light to settle):
-//   score = (wait + 1) * u_near / (u_near + d) * (visible ? 1 : u_offscreen_weight) * 2^(levels - 1 - level)
+// Priority is staleness times the share of the screen the point's lighting covers: the frames
+// waited, times its footprint over its squared distance (a vertex of a level `step` levels above the
+// finest stands for 4^step finest triangles; the lighting levels follow distance, so far coarse
+// vertices and near fine ones weigh alike), for points in the view frustum more, and most for points
+// not lit since the lights last moved (their direct light changed; the others wait only for bounce
+// light to settle):
+//   score = (wait + 1) * 4^step * u_near^2 / (u_near^2 + d^2) * (visible ? 1 : u_offscreen_weight)
 //           * (lit since the lights moved ? 1 : 64),
-// in classes of half an octave. A point that has waited u_max_wait - 1 frames is overdue: its
+// in classes of one octave (2^-31 .. 2^31). A point that has waited u_max_wait - 1 frames is overdue: its
 // class is taken whatever the budget, so that no point waits more than u_max_wait frames.
 #include "gi/schedule/schedule_buffers.glsl"
 
@@ -43,9 +45,9 @@ void main() {
       } else {
         float d = distance(points[p].position, u_camera);
         uint level_step = lod.level_count - 1u - state.level;
-        float score = float(state.wait + 1u) * u_near / (u_near + d) * (visible ? 1.0 : u_offscreen_weight) *
-                      exp2(float(level_step)) * (behind_the_lights ? 64.0 : 1.0);
-        bucket = uint(clamp(floor(2.0 * log2(score)) + 40.0, 0.0, float(NU_PRIORITY_OVERDUE - 1u)));
+        float score = float(state.wait + 1u) * exp2(2.0 * float(level_step)) * u_near * u_near / (u_near * u_near + d * d) *
+                      (visible ? 1.0 : u_offscreen_weight) * (behind_the_lights ? 64.0 : 1.0);
+        bucket = uint(clamp(floor(log2(score)) + 31.0, 0.0, float(NU_PRIORITY_OVERDUE - 1u)));
       }
       atomicAdd(histogram[bucket], 1u);
     }

@@ -2,6 +2,7 @@
 // for bit; with a small budget it keeps the budget and the staleness bound; coarse-level lighting
 // interpolates through its sources; when nothing moves, nothing is relit; runs are bit-identical.
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include <glm/geometric.hpp>
@@ -142,6 +143,49 @@ TEST_F(Scheduler, KeepsTheBudgetAndTheStalenessBound) {
     }
   }
   EXPECT_GT(overdue_frames, 0u) << "the budget is too small for the bound alone: the bound must have acted";
+}
+
+// With a budget far below the needed points, the first frame takes the points in the view
+// frustum first, and among those the ones whose lighting covers most of the screen (footprint
+// 4^levels-above-finest over squared distance): more of the lit points are visible than of those
+// left waiting, and of the visible ones the five of largest footprint are lit, the five of
+// smallest are not (they differ by many octaves of priority).
+TEST_F(Scheduler, VisibleAndNearPointsComeFirst) {
+  const scene::Scene s = hillside();
+  const scene::FlatScene flat = scene::flatten(s);
+  SchedulerConfig config;
+  config.resolution = 8;
+  config.near_distance = 20;
+  UpdateScheduler scheduler(flat, config);
+  const FrameStats stats = scheduler.update(looking_from(s.cameras.at(0), 60));
+  ASSERT_EQ(stats.queued, 60u);
+  ASSERT_GT(stats.needed, 300u);
+  const std::vector<gpu::GpuPointState> states = scheduler.read_states();
+  const LightingLod lod = build_lighting_lod(flat);
+  std::uint32_t lit = 0, lit_visible = 0, waiting = 0, waiting_visible = 0;
+  std::vector<std::pair<double, bool>> visible_points;  // (footprint, lit)
+  for (std::uint32_t p = 0; p < states.size(); ++p) {
+    const bool is_lit = states[p].flags & NU_POINT_LIT, visible = states[p].flags & NU_POINT_VISIBLE;
+    const gpu::GpuPointSource& src = lod.sources[lod.points[p].first_source + states[p].level];
+    if (!is_lit && !(src.direct && states[p].flags & NU_POINT_DIRTY && lod.points[p].flags & NU_POINT_RECEIVER)) continue;
+    (is_lit ? lit : waiting) += 1;
+    (is_lit ? lit_visible : waiting_visible) += visible;
+    if (visible) {
+      const double d = glm::length(flat.points[p].position - s.cameras.at(0).position);
+      const int step = int(lod.points[p].level_count - 1 - states[p].level);
+      visible_points.emplace_back(std::pow(4.0, step) / (400.0 + d * d), is_lit);
+    }
+  }
+  ASSERT_EQ(lit, 60u);
+  EXPECT_GT(double(lit_visible) / lit, double(waiting_visible) / waiting);
+  std::sort(visible_points.begin(), visible_points.end());
+  ASSERT_GE(visible_points.size(), 100u);
+  ASSERT_GT(visible_points.back().first, 16 * visible_points.front().first);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_FALSE(visible_points[k].second) << "footprint " << visible_points[k].first;
+    EXPECT_TRUE(visible_points[visible_points.size() - 1 - k].second)
+        << "footprint " << visible_points[visible_points.size() - 1 - k].first;
+  }
 }
 
 // The sun stops: after the last change settles, the queue stays empty and every table keeps its
