@@ -79,11 +79,22 @@ FrameRecord GameSession::step(double dt_s, const PlayerInput& input) {
 }
 
 void GameSession::render(GLuint framebuffer, double dt_s) {
+  const auto start = std::chrono::steady_clock::now();
   display_->render(view_projection(), player_->eye(), dt_s, options_.exposure, framebuffer);
+  add_display_times(start);
 }
 
 std::vector<std::uint8_t> GameSession::render_pixels(double dt_s) {
-  return display_->render_to_pixels(view_projection(), player_->eye(), dt_s, options_.exposure);
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::uint8_t> rgb = display_->render_to_pixels(view_projection(), player_->eye(), dt_s, options_.exposure);
+  add_display_times(start);
+  return rgb;
+}
+
+void GameSession::add_display_times(std::chrono::steady_clock::time_point start) {
+  last_.cpu_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  last_.display_ms = display_->gpu_ms();
+  last_.exposure = display_->exposure();
 }
 
 }  // namespace nusselt::game

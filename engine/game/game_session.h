@@ -2,6 +2,7 @@
 // advanced a frame at a time. The window (game/window_game.h) and the headless run
 // (game/headless_game.h) drive the same session.
 #pragma once
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -29,7 +30,7 @@ struct FrameRecord {
   double game_time_s = 0;   // since the start
   double scene_time_s = 0;  // the suns' clock
   double sun_elevation_deg = 0;  // of the first sun, seen from its orbit centre
-  double cpu_ms = 0;        // wall time of the frame's work, display included
+  double cpu_ms = 0;        // wall time of the frame's work: step() and the display (render or render_pixels)
   double display_ms = 0;    // GPU time of the display pass
   float exposure = 1;
 };
@@ -43,7 +44,9 @@ class GameSession {
   // Advances the clocks by dt (the suns by dt * time_speed), moves the player, relights within
   // the budget. Call render() after it.
   FrameRecord step(double dt_s, const PlayerInput& input = {});
-  // Draws the frame into `framebuffer` (0: the window) or returns its RGB pixels.
+  const FrameRecord& last_frame() const { return last_; }
+  // Draws the frame into `framebuffer` (0: the window) or returns its RGB pixels; step()'s record
+  // gets the display's times added.
   void render(GLuint framebuffer, double dt_s);
   std::vector<std::uint8_t> render_pixels(double dt_s);
 
@@ -59,6 +62,8 @@ class GameSession {
   glm::mat4 view_projection() const;
 
  private:
+  void add_display_times(std::chrono::steady_clock::time_point start);
+
   scene::Scene scene_;
   GameOptions options_;
   scene::FlatScene flat_;

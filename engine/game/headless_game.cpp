@@ -23,10 +23,9 @@ FrameRecord run_headless(GameSession& session, const HeadlessOptions& options) {
   FrameRecord r;
   for (int f = 0; f < options.frames; ++f) {
     if (f == options.step_frame) session.advance_scene_time(options.step_s);
-    r = session.step(options.frame_time_s);
+    session.step(options.frame_time_s);
     const std::vector<std::uint8_t> rgb = session.render_pixels(options.frame_time_s);
-    r.display_ms = session.display().gpu_ms();
-    r.exposure = session.display().exposure();
+    r = session.last_frame();
     if (options.write_frames)
       reference::write_png_srgb8(options.out / fmt::format("frame_{:04d}.png", f), session.display().width(),
                                  session.display().height(), rgb);

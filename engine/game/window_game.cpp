@@ -181,10 +181,9 @@ void run_window(GameSession& session, gl::Context& context, const WindowOptions&
     int width = 0, height = 0;
     glfwGetFramebufferSize(window, &width, &height);
     if (width > 0 && height > 0) session.resize(width, height);
-    FrameRecord r = session.step(dt, in);
+    session.step(dt, in);
     session.render(0, dt);
-    r.display_ms = session.display().gpu_ms();
-    r.exposure = session.display().exposure();
+    const FrameRecord& r = session.last_frame();
     if (options.overlay) {
       if (show_view && frame % 15 == 0) panel.update(session);
       ImGui_ImplOpenGL3_NewFrame();
