@@ -10,6 +10,7 @@ add_executable(nusselt_tests
   cpp/shader_program_test.cpp
   cpp/shader_source_test.cpp
   cpp/content/lod_builder_test.cpp
+  cpp/game/player_test.cpp
   cpp/content/mesh_import_test.cpp
   cpp/gi/irradiance_solver_test.cpp
   cpp/gi/lod_selection_test.cpp
@@ -24,7 +25,7 @@ add_executable(nusselt_tests
   cpp/scene/scene_json_test.cpp)
 target_include_directories(nusselt_tests PRIVATE cpp)
 find_package(TBB REQUIRED)
-target_link_libraries(nusselt_tests PRIVATE nusselt_gl nusselt_scene nusselt_content nusselt_gi nusselt_reference nusselt_render TBB::tbb ZLIB::ZLIB GTest::gtest_main GTest::gmock)
+target_link_libraries(nusselt_tests PRIVATE nusselt_gl nusselt_scene nusselt_content nusselt_gi nusselt_reference nusselt_render nusselt_game TBB::tbb ZLIB::ZLIB GTest::gtest_main GTest::gmock)
 target_compile_definitions(nusselt_tests PRIVATE NUSSELT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(nusselt_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "NUSSELT_GL_DEBUG=1")
 
