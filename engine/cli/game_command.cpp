@@ -81,10 +81,11 @@ void run(const GameArgs& a) {
     h.step_frame = a.step_frame;
     h.step_s = a.step;
     h.on_frame = [](int f, const game::FrameRecord& r) {
+      // The GI passes' GPU time as one sum: llvmpipe's timestamps move the kernel's share between them.
       fmt::print("frame {:4d}: sun {:6.2f} deg, {:6d} views, {:6d} waiting, {:6d} of {:6d} visible not yet relit, "
-                 "kernel {:8.1f} ms, display {:6.1f} ms\n",
-                 f, r.sun_elevation_deg, r.gi.queued, r.gi.waiting, r.gi.visible_pending, r.gi.visible, r.gi.kernel_ms,
-                 r.display_ms);
+                 "GI {:8.1f} ms, display {:6.1f} ms\n",
+                 f, r.sun_elevation_deg, r.gi.queued, r.gi.waiting, r.gi.visible_pending, r.gi.visible,
+                 r.gi.schedule_ms + r.gi.kernel_ms + r.gi.resolve_ms, r.display_ms);
       std::fflush(stdout);
     };
     game::run_headless(session, h);
