@@ -63,14 +63,10 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
   config.transmittance = uses_transmittance(scene);
   const HemisphereKernel kernel(config);
   const gl::Buffer points = gl::Buffer::from(scene.points);
-  // A zero-sized SSBO cannot be bound: empty tables get one unused entry.
-  auto table = [](const auto& items, std::size_t item_bytes) {
-    return items.empty() ? gl::Buffer(item_bytes) : gl::Buffer::from(items);
-  };
-  const gl::Buffer tris = table(scene.triangles, sizeof(gpu::GpuTriangle));
-  const gl::Buffer children = table(scene.children, sizeof(gpu::GpuChildRange));
-  const gl::Buffer levels = table(scene.levels, sizeof(gpu::GpuLodLevel));
-  const gl::Buffer root_buffer = table(roots, sizeof(glm::uvec2));
+  const gl::Buffer tris = gl::Buffer::table(scene.triangles);
+  const gl::Buffer children = gl::Buffer::table(scene.children);
+  const gl::Buffer levels = gl::Buffer::table(scene.levels);
+  const gl::Buffer root_buffer = gl::Buffer::table(roots);
   const gl::Buffer materials = gl::Buffer::from(scene.materials);
   const gl::Buffer view_buffer = gl::Buffer::from(views);
   gl::Buffer radiance[2] = {gl::Buffer::from(emission), gl::Buffer::from(emission)};

@@ -15,20 +15,17 @@
 namespace nusselt::gi {
 namespace {
 
-// A zero-sized SSBO cannot be bound: empty tables get one unused entry.
-template <class T>
-gl::Buffer table(const std::vector<T>& items) {
-  return items.empty() ? gl::Buffer(sizeof(T)) : gl::Buffer::from(items);
-}
-
 GLint uniform(const gl::ShaderProgram& program, const char* name) {
   return glGetUniformLocation(program.id(), name);
 }
 
 // The counters block of shaders/gi/schedule/schedule_buffers.glsl: the counters, then the
-// priority and staleness histograms.
-constexpr std::size_t kCountersBytes =
-    sizeof(gpu::GpuScheduleCounters) + (NU_PRIORITY_BUCKETS + NU_STALENESS_BINS) * sizeof(std::uint32_t);
+// priority and staleness histograms (uints follow the struct's uints without padding).
+struct CountersBlock {
+  gpu::GpuScheduleCounters counters;
+  std::uint32_t histogram[NU_PRIORITY_BUCKETS + NU_STALENESS_BINS];
+};
+static_assert(sizeof(CountersBlock) == sizeof(gpu::GpuScheduleCounters) + 4 * (NU_PRIORITY_BUCKETS + NU_STALENESS_BINS));
 
 constexpr GLbitfield kBarrier = GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT;
 
@@ -67,26 +64,26 @@ UpdateScheduler::UpdateScheduler(const scene::FlatScene& scene, const SchedulerC
   const std::vector<glm::vec4> zero(point_count_, glm::vec4(0.0f));
   std::vector<gpu::GpuPointState> states(point_count_, gpu::GpuPointState{NU_POINT_DIRTY, 0, 0, 0});
 
-  points_ = table(scene.points);
-  materials_ = table(scene.materials);
-  point_lods_ = table(lod.points);
-  sources_ = table(lod.sources);
-  levels_ = table(scene.levels);
-  states_ = table(states);
-  marks_ = table(std::vector<glm::uvec2>(point_count_, glm::uvec2(0u, NU_PRIORITY_NONE)));
-  counters_ = gl::Buffer(kCountersBytes);
+  points_ = gl::Buffer::table(scene.points);
+  materials_ = gl::Buffer::table(scene.materials);
+  point_lods_ = gl::Buffer::table(lod.points);
+  sources_ = gl::Buffer::table(lod.sources);
+  levels_ = gl::Buffer::table(scene.levels);
+  states_ = gl::Buffer::table(states);
+  marks_ = gl::Buffer::table(std::vector<glm::uvec2>(point_count_, glm::uvec2(0u, NU_PRIORITY_NONE)));
+  counters_ = gl::Buffer(sizeof(CountersBlock));
   blocks_ = gl::Buffer(std::max<std::uint32_t>(block_count_, 1) * sizeof(glm::uvec4));
-  queue_ = table(std::vector<std::uint32_t>(point_count_, 0u));
-  lit_ = table(zero);
-  fresh_ = table(zero);
-  irradiance_ = table(zero);
-  radiance_ = table(emission);
-  display_ = table(emission);
-  triangles_ = table(scene.triangles);
-  children_ = table(scene.children);
-  root_buffer_ = table(roots_.ranges);
-  nudges_ = table(scene.view_nudges);
-  scratch_radiance_ = table(zero);
+  queue_ = gl::Buffer::table(std::vector<std::uint32_t>(point_count_, 0u));
+  lit_ = gl::Buffer::table(zero);
+  fresh_ = gl::Buffer::table(zero);
+  irradiance_ = gl::Buffer::table(zero);
+  radiance_ = gl::Buffer::table(emission);
+  display_ = gl::Buffer::table(emission);
+  triangles_ = gl::Buffer::table(scene.triangles);
+  children_ = gl::Buffer::table(scene.children);
+  root_buffer_ = gl::Buffer::table(roots_.ranges);
+  nudges_ = gl::Buffer::table(scene.view_nudges);
+  scratch_radiance_ = gl::Buffer::table(zero);
   view_stats_ = gl::Buffer(std::max<std::uint32_t>(point_count_, 1) * sizeof(gpu::GpuViewStats));
 }
 
@@ -196,10 +193,9 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
   glMemoryBarrier(kBarrier | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT);
   resolve_timer.end();
 
-  gpu::GpuScheduleCounters c{};
-  counters_.read(&c, sizeof c);
-  std::array<std::uint32_t, NU_PRIORITY_BUCKETS + NU_STALENESS_BINS> histograms{};
-  counters_.read(histograms.data(), sizeof histograms, sizeof c);
+  CountersBlock block{};
+  counters_.read(&block, sizeof block);
+  const gpu::GpuScheduleCounters& c = block.counters;
   stats.queued = c.queued;
   stats.needed = c.needed;
   stats.waiting = c.waiting;
@@ -207,7 +203,7 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
   stats.visible = c.visible;
   stats.visible_pending = c.visible_pending;
   stats.changed = c.changed != 0;
-  std::copy(histograms.begin() + NU_PRIORITY_BUCKETS, histograms.end(), stats.staleness.begin());
+  std::copy(block.histogram + NU_PRIORITY_BUCKETS, std::end(block.histogram), stats.staleness.begin());
   stats.schedule_ms = schedule_timer.elapsed_ms();
   stats.kernel_ms = kernel_timer.elapsed_ms();
   stats.resolve_ms = resolve_timer.elapsed_ms();
@@ -222,12 +218,11 @@ std::vector<glm::vec4> UpdateScheduler::capture_view(std::uint32_t point) {
     capture_kernel_ = std::make_unique<HemisphereKernel>(kernel);
     capture_ = gl::Buffer(std::size_t(kernel.resolution) * kernel.resolution * sizeof(glm::vec4));
   }
+  // Between frames the kernel's scratch outputs are free: the next frame writes them before reading.
   const gl::Buffer view = gl::Buffer::from(std::vector<std::uint32_t>{point});
-  const gl::Buffer irradiance(point_count_ * sizeof(glm::vec4)), radiance(point_count_ * sizeof(glm::vec4));
-  const gl::Buffer stats(sizeof(gpu::GpuViewStats));
-  KernelBuffers buffers{&points_,     &triangles_, &materials_, &radiance_,   &view,
-                        &irradiance,  &radiance,   &stats,      &nudges_,     &children_,
-                        &levels_,     &root_buffer_, static_cast<std::uint32_t>(roots_.ranges.size()),
+  KernelBuffers buffers{&points_,  &triangles_,        &materials_,  &radiance_, &view,
+                        &fresh_,   &scratch_radiance_, &view_stats_, &nudges_,   &children_,
+                        &levels_,  &root_buffer_,      static_cast<std::uint32_t>(roots_.ranges.size()),
                         roots_.see_through};
   buffers.capture = &capture_;
   capture_kernel_->run(buffers, 0, 1, 1, scene_.background, config_.origin_offset);

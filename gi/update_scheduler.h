@@ -7,8 +7,9 @@
 //     lit on a coarser level, gi/lighting_lod.h), whether it is in the view frustum, and whether
 //     its inputs changed (the lights moved, or some view of the last frame changed its point).
 //  3. needs: whose views the chosen levels need (a point, or its source triangle's corners).
-//  4. priority: a class per needed, changed point from the frames it waited, its distance, its
-//     visibility and its level; a histogram of the classes.
+//  4. priority: a class per needed, changed point from the frames it waited, the screen share of
+//     its lighting (its level's footprint over its squared distance), whether it is on screen and
+//     whether it was lit since the lights moved; a histogram of the classes.
 //  5. select: the class where the budget runs out; the overdue class (waited the staleness bound)
 //     is always taken, so that no point waits longer than the bound.
 //  6-8. count, scan, emit: the queue of views in point order, by prefix sums (deterministic).

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "cli/commands.h"
+#include "cli/exposure_option.h"
 #include "game/game_session.h"
 #include "game/headless_game.h"
 #include "game/window_game.h"
@@ -24,15 +25,6 @@ struct GameArgs {
   std::uint32_t budget = 256, max_wait = 120;
   double frame_time = 1.0 / 30.0, time = 0, time_speed = 10, blend = 0.25, lod_scale = 1, step = 0;
 };
-
-float parse_exposure(const std::string& spec) {
-  if (spec == "auto") return 0.0f;
-  char* end = nullptr;
-  const float e = std::strtof(spec.c_str(), &end);
-  if (!end || *end || !(e > 0) || !std::isfinite(e))
-    throw std::invalid_argument(fmt::format("--exposure {}: expected 'auto' or a positive number", spec));
-  return e;
-}
 
 void run(const GameArgs& a) {
   if (a.headless && a.out.empty()) throw std::invalid_argument("--headless needs --out DIR");

@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "cli/commands.h"
+#include "cli/exposure_option.h"
 #include "cli/progress_bar.h"
 #include "gl/gl_error.h"
 #include "reference/progressive_view.h"
@@ -29,29 +30,17 @@ struct TraceArgs {
   bool interactive = false;
 };
 
-// The named camera, the scene's first, or one that frames the scene's bounds from +z.
+// The named camera, the scene's first, or one that frames the scene's bounds.
 scene::Camera pick_camera(const scene::Scene& s, const scene::FlatScene& flat, const std::string& name) {
   for (const scene::Camera& c : s.cameras)
     if (name.empty() || c.name == name) return c;
   if (!name.empty()) throw std::invalid_argument(fmt::format("the scene has no camera '{}'", name));
-  scene::Camera c;
-  c.name = "framing";
-  const glm::vec3 centre = 0.5f * (flat.bounds.min + flat.bounds.max);
-  const float radius = std::max(1e-3f, 0.5f * glm::length(flat.bounds.max - flat.bounds.min));
-  c.target = centre;
-  c.position = centre + glm::vec3(0.0f, 0.3f * radius, 2.2f * radius);
-  c.vertical_fov_deg = 45.0f;
-  return c;
+  return scene::framing_camera(flat);
 }
 
 // Exposure that maps the image's mean luminance to 18 % grey (or the number given).
 float exposure_for(const std::string& spec, const reference::Image& image) {
-  if (spec != "auto") {
-    char* end = nullptr;
-    const float e = std::strtof(spec.c_str(), &end);
-    if (!end || *end || !(e > 0) || !std::isfinite(e)) throw std::invalid_argument(fmt::format("--exposure {}: expected 'auto' or a positive number", spec));
-    return e;
-  }
+  if (const float e = parse_exposure(spec); e > 0) return e;
   double log_sum = 0;
   for (const glm::vec3& p : image.pixels) log_sum += std::log(1e-4 + 0.2126 * p.x + 0.7152 * p.y + 0.0722 * p.z);
   const double mean = std::exp(log_sum / std::max<std::size_t>(1, image.pixels.size()));

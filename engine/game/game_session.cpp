@@ -8,25 +8,11 @@
 #include <glm/geometric.hpp>
 
 namespace nusselt::game {
-namespace {
-
-scene::Camera spawn_camera(const scene::Scene& s, const scene::FlatScene& flat) {
-  if (!s.cameras.empty()) return s.cameras.front();
-  scene::Camera c;
-  const glm::vec3 centre = 0.5f * (flat.bounds.min + flat.bounds.max);
-  const float radius = std::max(1.0f, 0.5f * glm::length(flat.bounds.max - flat.bounds.min));
-  c.target = centre;
-  c.position = centre + glm::vec3(0.0f, 0.3f * radius, 2.2f * radius);
-  return c;
-}
-
-}  // namespace
-
 GameSession::GameSession(scene::Scene scene, const GameOptions& options)
     : scene_(std::move(scene)), options_(options), flat_(scene::flatten(scene_, options.start_time_s)) {
   scene_time_s_ = options.start_time_s;
   shown_scene_time_s_ = scene_time_s_;
-  player_ = std::make_unique<Player>(flat_, spawn_camera(scene_, flat_));
+  player_ = std::make_unique<Player>(flat_, scene_.cameras.empty() ? scene::framing_camera(flat_) : scene_.cameras.front());
   scheduler_ = std::make_unique<gi::UpdateScheduler>(flat_, options.scheduler);
   display_ = std::make_unique<render::DisplayPass>(flat_, scheduler_->points(), scheduler_->display(), options.width,
                                                    options.height);

@@ -26,9 +26,8 @@ FrameRecord run_headless(GameSession& session, const HeadlessOptions& options) {
     session.step(options.frame_time_s);
     const std::vector<std::uint8_t> rgb = session.render_pixels(options.frame_time_s);
     r = session.last_frame();
-    if (options.write_frames)
-      reference::write_png_srgb8(options.out / fmt::format("frame_{:04d}.png", f), session.display().width(),
-                                 session.display().height(), rgb);
+    reference::write_png_srgb8(options.out / fmt::format("frame_{:04d}.png", f), session.display().width(),
+                               session.display().height(), rgb);
     if (options.write_points) {
       const std::vector<glm::vec4> e4 = session.scheduler().read_irradiance();
       const std::vector<glm::vec4> l4 = session.scheduler().read_display();

@@ -12,8 +12,7 @@ namespace nusselt::game {
 struct HeadlessOptions {
   int frames = 8;
   double frame_time_s = 1.0 / 30.0;   // game seconds per frame
-  std::filesystem::path out;          // the folder (created)
-  bool write_frames = true;           // frame_NNNN.png
+  std::filesystem::path out;          // the folder (created): frame_NNNN.png, stats.csv
   bool write_points = false;          // points_NNNN.npy: the resolved per-point table of each frame
   // At this frame (>= 0) the suns' clock jumps by step_s, all at once: the full-refresh benchmark.
   int step_frame = -1;

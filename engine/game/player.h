@@ -38,7 +38,6 @@ class Player {
   glm::mat4 view() const;
   glm::mat4 projection(float aspect) const;
   bool flying() const { return flying_; }
-  float vertical_fov_deg() const { return fov_deg_; }
   float speed() const { return speed_; }
   // Height of the opaque ground under (x, z), or none (returns false).
   bool ground_height(float x, float z, float& height) const;

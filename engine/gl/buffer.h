@@ -16,6 +16,12 @@ class Buffer {
   static Buffer from(const std::vector<T>& items, GLenum usage = GL_DYNAMIC_COPY) {
     return Buffer(items.size() * sizeof(T), items.data(), usage);
   }
+  // A shader storage table of `items`; an empty one gets one unused item, because a zero-sized
+  // buffer cannot be bound.
+  template <class T>
+  static Buffer table(const std::vector<T>& items) {
+    return items.empty() ? Buffer(sizeof(T)) : from(items);
+  }
   ~Buffer();
   Buffer(Buffer&& other) noexcept;
   Buffer& operator=(Buffer&& other) noexcept;

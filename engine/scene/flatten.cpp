@@ -1,6 +1,7 @@
 // Scene graph -> flat GPU tables.
 #include "scene/flatten.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -15,6 +16,21 @@ namespace nusselt::scene {
 namespace {
 
 constexpr std::size_t kMaxIndex = std::numeric_limits<std::uint32_t>::max() - 1;
+
+// Point i of `mesh` in world space: the position by the node's matrix, the normal by its inverse
+// transpose (`normals`), renormalized. Throws SceneError for a normal mapped to zero length or a
+// non-finite position.
+gpu::GpuPoint place_point(const Mesh& mesh, std::size_t i, const glm::mat4& world, const glm::mat3& normals,
+                          std::uint32_t material, const std::string& name) {
+  const glm::vec3 p = glm::vec3(world * glm::vec4(mesh.points.positions[i], 1.0f));
+  const glm::vec3 n = normals * mesh.points.normals[i];
+  const float length = glm::length(n);
+  if (!(length > 0) || !std::isfinite(length))
+    throw SceneError(fmt::format("instance '{}' point {}: the transform maps its normal to zero length", name, i));
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+    throw SceneError(fmt::format("instance '{}' point {}: the transform makes its position non-finite", name, i));
+  return gpu::GpuPoint{p, material, n / length, 0u};
+}
 
 class Flattener {
  public:
@@ -36,16 +52,10 @@ class Flattener {
     inst.point_count = static_cast<std::uint32_t>(mesh.points.size());
     const glm::mat3 normals = normal_matrix(world);
     for (std::size_t i = 0; i < mesh.points.size(); ++i) {
-      const glm::vec3 p = glm::vec3(world * glm::vec4(mesh.points.positions[i], 1.0f));
-      glm::vec3 n = normals * mesh.points.normals[i];
-      const float length = glm::length(n);
-      if (!(length > 0) || !std::isfinite(length))
-        throw SceneError(fmt::format("instance '{}' point {}: the transform maps its normal to zero length", name, i));
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        throw SceneError(fmt::format("instance '{}' point {}: the transform makes its position non-finite", name, i));
-      out_.points.push_back(gpu::GpuPoint{p, material_map[mesh.points.materials[i]], n / length, 0u});
+      const gpu::GpuPoint p = place_point(mesh, i, world, normals, material_map[mesh.points.materials[i]], name);
+      out_.points.push_back(p);
       out_.point_colours.emplace_back(mesh.points.colours[i], 1.0f);
-      out_.bounds.extend(p);
+      out_.bounds.extend(p.position);
     }
     // A transform with negative determinant mirrors the mesh: swap two indices so that the front
     // stays counter-clockwise.
@@ -181,6 +191,17 @@ FlatScene flatten(const Scene& scene, double time) {
   return out;
 }
 
+Camera framing_camera(const FlatScene& flat) {
+  Camera c;
+  c.name = "framing";
+  const glm::vec3 centre = 0.5f * (flat.bounds.min + flat.bounds.max);
+  const float radius = std::max(1e-3f, 0.5f * glm::length(flat.bounds.max - flat.bounds.min));
+  c.target = centre;
+  c.position = centre + glm::vec3(0.0f, 0.3f * radius, 2.2f * radius);
+  c.vertical_fov_deg = 45.0f;
+  return c;
+}
+
 const FlatInstance* find_instance(const FlatScene& flat, const std::string& name) {
   for (const FlatInstance& inst : flat.instances)
     if (inst.name == name) return &inst;
@@ -192,12 +213,11 @@ std::vector<gpu::GpuPoint> sun_points(const FlatScene& flat, const Sun& sun, dou
   const Mesh mesh = sun.mesh(time);
   if (!inst || inst->point_count != mesh.points.size())
     throw SceneError(fmt::format("the flat scene has no sun '{}' of {} points", sun.name, mesh.points.size()));
-  std::vector<gpu::GpuPoint> out(flat.points.begin() + inst->first_point,
-                                 flat.points.begin() + inst->first_point + inst->point_count);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    out[i].position = mesh.points.positions[i];
-    out[i].normal = mesh.points.normals[i];
-  }
+  // As flatten places a sun: the identity transform, the materials the flat scene resolved.
+  const glm::mat4 world(1.0f);
+  std::vector<gpu::GpuPoint> out;
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    out.push_back(place_point(mesh, i, world, normal_matrix(world), flat.points[inst->first_point + i].material, sun.name));
   return out;
 }
 

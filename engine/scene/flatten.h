@@ -65,6 +65,8 @@ FlatScene flatten(const Scene& scene, double time = 0.0);
 // time) would give them (the same order and materials), for moving the sun without flattening
 // again. Throws SceneError if `flat` has no instance of that name and size.
 std::vector<gpu::GpuPoint> sun_points(const FlatScene& flat, const Sun& sun, double time);
+// A camera that frames the flat scene's bounds from +z (for scenes that have none).
+Camera framing_camera(const FlatScene& flat);
 // The instance named `name`, or nullptr.
 const FlatInstance* find_instance(const FlatScene& flat, const std::string& name);
 

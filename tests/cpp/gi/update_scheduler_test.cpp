@@ -293,6 +293,29 @@ TEST_F(Scheduler, TheCapturedViewShowsWhatThePointSees) {
   }
 }
 
+// The displayed radiance starts at the emission and moves 1 - exp(-dt / blend time) of the way
+// towards the new radiance each frame; the radiance the views see is the new value at once.
+TEST_F(Scheduler, TheDisplayBlendsTowardsNewLightingOverTheBlendTime) {
+  const scene::FlatScene flat = scene::flatten(scene::make_builtin_scene("furnace"));  // Le = 1, albedo 0.5
+  SchedulerConfig config;
+  config.resolution = 8;
+  config.blend_time_s = 0.5f;
+  UpdateScheduler scheduler(flat, config);
+  FrameInput in = looking_from(scene::Camera{}, 100000);
+  in.dt_s = 0.25;
+  const float step = 1.0f - std::exp(-0.5f);
+  float expected = 1.0f;  // the emission
+  for (int frame = 1; frame <= 3; ++frame) {
+    scheduler.update(in);
+    const std::vector<glm::vec4> e = scheduler.read_irradiance();
+    const std::vector<glm::vec4> shown = scheduler.read_display();
+    const float l = 1.0f + 0.5f * e[7].y / 3.14159265f;  // what the point sends out now
+    expected += (l - expected) * step;
+    EXPECT_NEAR(shown[7].y, expected, 1e-5f) << "frame " << frame;
+    EXPECT_LT(shown[7].y, l - 1e-3f) << "still on its way";
+  }
+}
+
 TEST_F(Scheduler, RunsAreBitIdentical) {
   const scene::Scene s = hillside();
   const scene::FlatScene flat = scene::flatten(s);

@@ -5,8 +5,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "scene/builtin_scenes.h"
 #include "scene/flatten.h"
 #include "scene/procedural.h"
+#include "scene/scene_error.h"
 #include "scene_test_util.h"
 
 namespace nusselt::scene {
@@ -91,6 +93,28 @@ TEST(Flatten, LodTablesLinkEachInstancesLevels) {
   EXPECT_EQ(flat.children[flat.levels[3].first_triangle].first, flat.levels[4].first_triangle);
   EXPECT_EQ(flat.finest_triangles().size(), 2 * mesh.finest().triangles.size());
   EXPECT_EQ(flat.triangles[flat.levels[4].first_triangle].a, flat.instances[1].first_point + mesh.levels[1].triangles[0].v[0]);
+}
+
+// Moving a sun without flattening again gives its points exactly what flattening at that time
+// gives them; the framing camera looks at the middle of the bounds from outside them.
+TEST(Flatten, SunPointsAtATimeMatchFlatteningAtThatTime) {
+  const Scene s = make_builtin_scene("valley");
+  const FlatScene start = flatten(s, 0.0), later = flatten(s, 123.0);
+  const FlatInstance& sun = *find_instance(later, "sun");
+  const std::vector<gpu::GpuPoint> moved = sun_points(start, s.suns.at(0), 123.0);
+  const std::vector<gpu::GpuPoint> expected(later.points.begin() + sun.first_point,
+                                            later.points.begin() + sun.first_point + sun.point_count);
+  EXPECT_TRUE(test::same_bytes(moved, expected));
+  EXPECT_FALSE(test::same_bytes(moved, std::vector<gpu::GpuPoint>(start.points.begin() + sun.first_point,
+                                                                   start.points.begin() + sun.first_point + sun.point_count)));
+  EXPECT_EQ(find_instance(start, "no such mesh"), nullptr);
+  Sun other = s.suns.at(0);
+  other.name = "moon";
+  EXPECT_THROW(sun_points(start, other, 0.0), SceneError);
+
+  const Camera c = framing_camera(start);
+  EXPECT_EQ(c.target, 0.5f * (start.bounds.min + start.bounds.max));
+  EXPECT_GT(c.position.z, start.bounds.max.z);
 }
 
 TEST(Flatten, RefusesAnInvalidScene) {
