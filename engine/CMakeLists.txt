@@ -7,6 +7,7 @@ add_library(nusselt_scene STATIC
   io/byte_cursor.cpp
   io/npy_writer.cpp
   scene/builtin_scenes.cpp
+  scene/cluster_tree.cpp
   scene/flat_scene_files.cpp
   scene/flatten.cpp
   scene/material.cpp
@@ -21,7 +22,9 @@ add_library(nusselt_scene STATIC
   scene/texture.cpp
   scene/transform.cpp)
 target_include_directories(nusselt_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
-target_link_libraries(nusselt_scene PUBLIC glm::glm fmt::fmt PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
+find_package(meshoptimizer REQUIRED)
+target_link_libraries(nusselt_scene PUBLIC glm::glm fmt::fmt
+                                    PRIVATE meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 if(NUSSELT_FUZZ)
   return()

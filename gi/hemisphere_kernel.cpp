@@ -2,6 +2,7 @@
 #include "gi/hemisphere_kernel.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -12,6 +13,8 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
   const int r = config.resolution;
   if (r != 8 && r != 16 && r != 32 && r != 64)
     throw std::invalid_argument(fmt::format("view resolution {} is not one of 8, 16, 32, 64", r));
+  if (!(config.lod_pixels > 0) || !std::isfinite(config.lod_pixels))
+    throw std::invalid_argument(fmt::format("LOD error of {} pixels: expected a positive number", config.lod_pixels));
   program_ = gl::ShaderProgram::compute(
       "gi/hemisphere_view.comp",
       {{"NU_VIEW_RES", std::to_string(r)},
@@ -23,12 +26,15 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
   see_through_root_count_ = glGetUniformLocation(program_.id(), "u_see_through_root_count");
   background_ = glGetUniformLocation(program_.id(), "u_background");
   origin_offset_ = glGetUniformLocation(program_.id(), "u_origin_offset");
+  lod_scale_ = glGetUniformLocation(program_.id(), "u_lod_scale");
 }
 
 void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background, float origin_offset) const {
   const gl::Buffer* bound[] = {b.points, b.triangles, b.materials, b.radiance_in, b.views, b.irradiance,
                                b.radiance_out, b.stats, b.nudges, b.children, b.levels, b.roots};
   for (GLuint i = 0; i < 12; ++i) bound[i]->bind_storage(i);
+  if (!b.nodes) throw std::invalid_argument("the kernel needs the cluster node table (binding 13)");
+  b.nodes->bind_storage(13);
   if (config_.capture) {
     if (!b.capture) throw std::invalid_argument("the capture kernel needs a capture buffer");
     b.capture->bind_storage(12);
@@ -38,7 +44,10 @@ void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background,
   glUniform1ui(see_through_root_count_, b.see_through_root_count);
   glUniform3f(background_, background.x, background.y, background.z);
   glUniform1f(origin_offset_, origin_offset);
+  glUniform1f(lod_scale_, lod_scale(config_));
 }
+
+float lod_scale(const KernelConfig& config) { return float(config.resolution) / 32.0f / config.lod_pixels; }
 
 void HemisphereKernel::run_indirect(const KernelBuffers& buffers, const gl::Buffer& dispatch, GLintptr offset,
                                     const glm::vec3& background, float origin_offset) const {
@@ -67,7 +76,11 @@ bool uses_transmittance(const scene::FlatScene& scene) {
                      [](const gpu::GpuMaterial& m) { return m.kind >= NU_MATERIAL_TRANSPARENT; });
 }
 
+gl::Buffer cluster_node_table(const scene::FlatScene& scene) { return gl::Buffer::table(scene.cluster_tree.nodes); }
+
 LodRoots lod_roots(const scene::FlatScene& scene, bool lod) {
+  if (lod && !scene.cluster_tree.empty())
+    return LodRoots{scene.cluster_tree.roots, scene.cluster_tree.see_through_roots};
   auto see_through = [&](const scene::FlatInstance& inst) {
     for (std::uint32_t l = inst.first_level; l < inst.first_level + inst.level_count; ++l) {
       const gpu::GpuLodLevel& level = scene.levels[l];

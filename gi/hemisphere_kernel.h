@@ -18,6 +18,9 @@ namespace nusselt::gi {
 
 enum class Coverage { Area, Point };  // NU_COVERAGE_AREA, NU_COVERAGE_POINT
 
+// The default of KernelConfig::lod_pixels (chosen on bench_accuracy, BENCHMARKS.md).
+inline constexpr float kDefaultLodPixels = 1.0f;
+
 struct KernelConfig {
   int resolution = 32;  // 8, 16, 32 or 64
   Coverage coverage = Coverage::Area;
@@ -26,13 +29,17 @@ struct KernelConfig {
   // The NU_CAPTURE variant: every view also writes its pixels' radiance (R x R vec4, w = 1 inside
   // the disk) to the capture buffer, for showing one view enlarged (the game's overlay).
   bool capture = false;
+  // Refinement by error seen from the view: a triangle is refined where its level's geometric
+  // error would span more than this many pixels of this view's resolution (levels store the
+  // distance at which it spans one pixel of an R = 32 view). Larger: coarser cuts.
+  float lod_pixels = kDefaultLodPixels;
 };
 
 // Whether a scene's materials need the NU_TRANSMITTANCE variant: any transparent sheet, cloud or
 // atmosphere. Other scenes get the kernel without it and never pay for it (DESIGN-NOTES section 5).
 bool uses_transmittance(const scene::FlatScene& scene);
 
-// The buffers a pass reads and writes, bound to the kernel's bindings 0-11.
+// The buffers a pass reads and writes, bound to the kernel's bindings 0-11 and 13.
 struct KernelBuffers {
   const gl::Buffer* points;        // GpuPoint per point
   const gl::Buffer* triangles;     // GpuTriangle, every level of every instance
@@ -49,18 +56,26 @@ struct KernelBuffers {
   std::uint32_t root_count;
   std::uint32_t see_through_root_count;  // the first roots: instances with see-through materials
   const gl::Buffer* capture = nullptr;   // binding 12, the capture variant only: R x R vec4
+  const gl::Buffer* nodes = nullptr;     // binding 13: GpuClusterNode, the view hierarchy the roots may enter
 };
 
-// The walk's starting ranges (see shaders/gi/hemisphere_view.comp): the coarsest level of every
-// instance with `lod`, else the finest (every view then draws the source meshes), in ranges of
-// at most 65535 triangles; the instances that hold see-through materials first (`see_through`
-// ranges), so that the kernel's see-through passes walk only them. Throws std::invalid_argument
-// beyond 65535 levels.
+// The view hierarchy's nodes as a GPU table (one unused node when the scene has none).
+gl::Buffer cluster_node_table(const scene::FlatScene& scene);
+
+// The walk's starting entries (see shaders/gi/hemisphere_view.comp). With `lod`, the roots of the
+// scene's view hierarchy (scene/cluster_tree.h) where it has one, else the coarsest level of every
+// instance; without, the finest level of every instance (every view then draws the source meshes,
+// nothing culled); triangle ranges of at most 65535. The instances that hold see-through
+// materials come first (`see_through` entries), so that the kernel's see-through passes walk only
+// them. Throws std::invalid_argument beyond 65535 levels.
 struct LodRoots {
   std::vector<glm::uvec2> ranges;
   std::uint32_t see_through = 0;
 };
 LodRoots lod_roots(const scene::FlatScene& scene, bool lod);
+
+// What the kernel multiplies the levels' refinement distances by (u_lod_scale): R / 32 / lod_pixels.
+float lod_scale(const KernelConfig& config);
 
 class HemisphereKernel {
  public:
@@ -84,7 +99,7 @@ class HemisphereKernel {
 
   KernelConfig config_;
   gl::ShaderProgram program_;
-  GLint view_base_, root_count_, see_through_root_count_, background_, origin_offset_;
+  GLint view_base_, root_count_, see_through_root_count_, background_, origin_offset_, lod_scale_;
 };
 
 // Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).

@@ -67,6 +67,7 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
   const gl::Buffer children = gl::Buffer::table(scene.children);
   const gl::Buffer levels = gl::Buffer::table(scene.levels);
   const gl::Buffer root_buffer = gl::Buffer::table(roots);
+  const gl::Buffer nodes = cluster_node_table(scene);
   const gl::Buffer materials = gl::Buffer::from(scene.materials);
   const gl::Buffer view_buffer = gl::Buffer::from(views);
   gl::Buffer radiance[2] = {gl::Buffer::from(emission), gl::Buffer::from(emission)};
@@ -80,7 +81,7 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
     const int out = 1 - in;
     const KernelBuffers buffers{&points,     &tris,  &materials, &radiance[in], &view_buffer, &irradiance, &radiance[out],
                                 &stats,      &nudges, &children, &levels,       &root_buffer, static_cast<std::uint32_t>(roots.size()),
-                                lod.see_through};
+                                lod.see_through, nullptr, &nodes};
     gl::GpuTimer timer;
     timer.begin();
     if (options.mode == BounceMode::Jacobi) {

@@ -82,6 +82,7 @@ UpdateScheduler::UpdateScheduler(const scene::FlatScene& scene, const SchedulerC
   triangles_ = gl::Buffer::table(scene.triangles);
   children_ = gl::Buffer::table(scene.children);
   root_buffer_ = gl::Buffer::table(roots_.ranges);
+  nodes_ = cluster_node_table(scene);
   nudges_ = gl::Buffer::table(scene.view_nudges);
   scratch_radiance_ = gl::Buffer::table(zero);
   view_stats_ = gl::Buffer(std::max<std::uint32_t>(point_count_, 1) * sizeof(gpu::GpuViewStats));
@@ -100,6 +101,15 @@ void UpdateScheduler::bind_tables() const {
   const gl::Buffer* bound[] = {&points_, &materials_, &point_lods_, &sources_, &levels_,     &states_,   &marks_,  &counters_,
                                &blocks_, &queue_,     &lit_,        &fresh_,   &irradiance_, &radiance_, &display_};
   for (GLuint i = 0; i < 15; ++i) bound[i]->bind_storage(i);
+}
+
+void UpdateScheduler::set_cluster_nodes(const std::vector<gpu::GpuClusterNode>& nodes) {
+  if (nodes.size() != scene_.cluster_tree.nodes.size())
+    throw std::invalid_argument(fmt::format("{} cluster nodes for a tree of {}", nodes.size(), scene_.cluster_tree.nodes.size()));
+  if (nodes.empty()) return;
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, nodes_.id());
+  glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(nodes.size() * sizeof(gpu::GpuClusterNode)), nodes.data());
+  glMemoryBarrier(kBarrier);
 }
 
 void UpdateScheduler::set_points(std::uint32_t first, const std::vector<gpu::GpuPoint>& points) {
@@ -171,7 +181,7 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
   const KernelBuffers buffers{&points_,     &triangles_, &materials_, &radiance_,   &queue_,
                               &fresh_,      &scratch_radiance_, &view_stats_, &nudges_, &children_,
                               &levels_,     &root_buffer_, static_cast<std::uint32_t>(roots_.ranges.size()),
-                              roots_.see_through};
+                              roots_.see_through, nullptr, &nodes_};
   kernel_->run_indirect(buffers, counters_, offsetof(gpu::GpuScheduleCounters, kernel_groups_x), scene_.background,
                         config_.origin_offset);
   kernel_timer.end();
@@ -223,8 +233,7 @@ std::vector<glm::vec4> UpdateScheduler::capture_view(std::uint32_t point) {
   KernelBuffers buffers{&points_,  &triangles_,        &materials_,  &radiance_, &view,
                         &fresh_,   &scratch_radiance_, &view_stats_, &nudges_,   &children_,
                         &levels_,  &root_buffer_,      static_cast<std::uint32_t>(roots_.ranges.size()),
-                        roots_.see_through};
-  buffers.capture = &capture_;
+                        roots_.see_through, &capture_, &nodes_};
   capture_kernel_->run(buffers, 0, 1, 1, scene_.background, config_.origin_offset);
   return capture_.read_all<glm::vec4>();
 }

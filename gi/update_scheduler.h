@@ -83,6 +83,9 @@ class UpdateScheduler {
   // New world-space points for [first, first + count) (a moving sun); the caller says
   // lights_moved in the next update.
   void set_points(std::uint32_t first, const std::vector<gpu::GpuPoint>& points);
+  // The view hierarchy's nodes refitted to moved points (scene::refit_cluster_tree), as many as
+  // the scene's tree has.
+  void set_cluster_nodes(const std::vector<gpu::GpuClusterNode>& nodes);
 
   // Recompiles the kernel at another resolution (the overlay's control).
   void set_resolution(int resolution);
@@ -110,7 +113,7 @@ class UpdateScheduler {
   LodRoots roots_;
   gl::Buffer points_, materials_, point_lods_, sources_, levels_, states_, marks_, counters_, blocks_, queue_, lit_,
       fresh_, irradiance_, radiance_, display_;
-  gl::Buffer triangles_, children_, root_buffer_, nudges_, scratch_radiance_, view_stats_, capture_;
+  gl::Buffer triangles_, children_, root_buffer_, nodes_, nudges_, scratch_radiance_, view_stats_, capture_;
 };
 
 }  // namespace nusselt::gi

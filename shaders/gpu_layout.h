@@ -29,6 +29,20 @@ using glm::vec4;
 #define NU_LOD_QUEUE_CAPACITY 2048u
 // Most LOD levels a mesh set may hold (level 0 is the coarsest).
 #define NU_MAX_LOD_LEVELS 8u
+// The view hierarchy (engine/scene/cluster_tree.h): a tree of GpuClusterNode over clusters of
+// the coarsest level of every instance. A walk entry whose level field is NU_NODE_LEVEL is a range
+// of nodes, not of triangles.
+#define NU_NODE_LEVEL 0xffffu
+// Children per inner node of the tree.
+#define NU_CLUSTER_TREE_FANOUT 8u
+// Most clusters a tree holds: one walk round queues one entry per visible cluster, and at R = 64
+// a list holds 192 entries (shaders/gi/hemisphere_view.comp).
+#define NU_MAX_CLUSTERS 128u
+// Deepest tree: NU_CLUSTER_TREE_FANOUT^4 clusters is more than NU_MAX_CLUSTERS.
+#define NU_MAX_CLUSTER_TREE_DEPTH 4u
+// Triangles per cluster that meshoptimizer's meshlet builder aims for; clusters of consecutive
+// meshlets are merged when a scene would exceed NU_MAX_CLUSTERS.
+#define NU_CLUSTER_TRIANGLES 64u
 
 // ---- Hemisphere views -------------------------------------------------------------------------
 // Invocations per view workgroup (one workgroup renders one view).
@@ -130,6 +144,23 @@ struct GpuViewStats {
   uint triangles_visited;     // triangles tested against LOD thresholds
   uint triangles_rasterized;  // triangles that reached the rasterizer
   uint queue_overflows;       // refinements refused because the queue was full
+  uint triangles_culled;      // coarsest-level triangles under the tree nodes the view culled whole
+};
+
+// One node of the view hierarchy (engine/scene/cluster_tree.h): a cluster (a range of triangles of
+// an instance's coarsest level) or an inner node over up to NU_CLUSTER_TREE_FANOUT nodes. The
+// bounds hold for everything below the node, every LOD level included, so that a view skips the
+// node whole when the sphere lies below its horizon, or when every front normal below faces away
+// from the view origin (cone_cos > 0: only for closed, opaque, one-sided meshes, whose back faces
+// never show).
+struct GpuClusterNode {
+  vec3 centre;       // bounding sphere, world space
+  float radius;
+  vec3 cone_axis;    // unit
+  float cone_cos;    // every triangle normal below is within acos(cone_cos) of cone_axis; <= 0: no cone
+  uint first;        // the children, as a walk entry: first node or triangle,
+  uint count_level;  // count << 16 | level (NU_NODE_LEVEL: a range of nodes)
+  uint triangles;    // coarsest-level triangles below (statistics)
   uint reserved;
 };
 
@@ -179,6 +210,7 @@ static_assert(sizeof(GpuTriangle) == 16, "GpuTriangle must match its std430 layo
 static_assert(sizeof(GpuLodLevel) == 16, "GpuLodLevel must match its std430 layout");
 static_assert(sizeof(GpuChildRange) == 8, "GpuChildRange must match its std430 layout");
 static_assert(sizeof(GpuViewStats) == 16, "GpuViewStats must match its std430 layout");
+static_assert(sizeof(GpuClusterNode) == 48, "GpuClusterNode must match its std430 layout");
 static_assert(sizeof(GpuPointSource) == 32, "GpuPointSource must match its std430 layout");
 static_assert(sizeof(GpuPointLod) == 16, "GpuPointLod must match its std430 layout");
 static_assert(sizeof(GpuPointState) == 16, "GpuPointState must match its std430 layout");

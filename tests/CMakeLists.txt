@@ -19,6 +19,7 @@ add_executable(nusselt_tests
   cpp/render/display_pass_test.cpp
   cpp/reference/whitted_tracer_test.cpp
   cpp/scene/builtin_scenes_test.cpp
+  cpp/scene/cluster_tree_test.cpp
   cpp/scene/flatten_gpu_test.cpp
   cpp/scene/flatten_test.cpp
   cpp/scene/mesh_format_test.cpp

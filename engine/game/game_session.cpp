@@ -37,10 +37,15 @@ FrameRecord GameSession::step(double dt_s, const PlayerInput& input) {
   if (scene_time_s_ != shown_scene_time_s_) {
     for (const scene::Sun& sun : scene_.suns) {
       if (sun.period_s == 0) continue;
-      scheduler_->set_points(scene::find_instance(flat_, sun.name)->first_point,
-                             scene::sun_points(flat_, sun, scene_time_s_));
+      // The flat scene follows, so that the view hierarchy's bounds can be refitted around the sun.
+      const scene::FlatInstance* inst = scene::find_instance(flat_, sun.name);
+      const std::vector<gpu::GpuPoint> moved = scene::sun_points(flat_, sun, scene_time_s_);
+      std::copy(moved.begin(), moved.end(), flat_.points.begin() + inst->first_point);
+      scene::refit_cluster_tree(flat_, flat_.cluster_tree, static_cast<std::uint32_t>(inst - flat_.instances.data()));
+      scheduler_->set_points(inst->first_point, moved);
       lights_moved = true;
     }
+    if (lights_moved) scheduler_->set_cluster_nodes(flat_.cluster_tree.nodes);
     shown_scene_time_s_ = scene_time_s_;
   }
 

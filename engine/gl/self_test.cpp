@@ -111,7 +111,7 @@ void check_layouts(SelfTestReport& report) {
                {{"triangles_visited", offsetof(GpuViewStats, triangles_visited)},
                 {"triangles_rasterized", offsetof(GpuViewStats, triangles_rasterized)},
                 {"queue_overflows", offsetof(GpuViewStats, queue_overflows)},
-                {"reserved", offsetof(GpuViewStats, reserved)}});
+                {"triangles_culled", offsetof(GpuViewStats, triangles_culled)}});
   using gpu::GpuPointLod;
   using gpu::GpuPointSource;
   using gpu::GpuPointState;
@@ -140,6 +140,16 @@ void check_layouts(SelfTestReport& report) {
                 {"visible_pending", offsetof(GpuScheduleCounters, visible_pending)},
                 {"changed_before", offsetof(GpuScheduleCounters, changed_before)},
                 {"peak_irradiance", offsetof(GpuScheduleCounters, peak_irradiance)}});
+  using gpu::GpuClusterNode;
+  check_struct(report, probe.id(), "nodes", sizeof(GpuClusterNode),
+               {{"centre", offsetof(GpuClusterNode, centre)},
+                {"radius", offsetof(GpuClusterNode, radius)},
+                {"cone_axis", offsetof(GpuClusterNode, cone_axis)},
+                {"cone_cos", offsetof(GpuClusterNode, cone_cos)},
+                {"first", offsetof(GpuClusterNode, first)},
+                {"count_level", offsetof(GpuClusterNode, count_level)},
+                {"triangles", offsetof(GpuClusterNode, triangles)},
+                {"reserved", offsetof(GpuClusterNode, reserved)}});
 }
 
 }  // namespace

@@ -188,6 +188,7 @@ FlatScene flatten(const Scene& scene, double time) {
   for (const Sun& sun : scene.suns) flat.instance(sun.mesh(time), glm::mat4(1.0f), sun.name);
   FlatScene out = flat.take();
   check_optical_depths(out);
+  out.cluster_tree = build_cluster_tree(out);
   return out;
 }
 

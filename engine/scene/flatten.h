@@ -2,7 +2,8 @@
 // shaders/gpu_layout.h. Points are world-space (positions by the node's matrix, normals by its
 // inverse transpose, renormalized); every LOD level of every instance goes into one triangle
 // table with global point indices, one level table and one child-range table parallel to the
-// triangles; materials are resolved by id (scene/scene.h) into one global table.
+// triangles; materials are resolved by id (scene/scene.h) into one global table; the view
+// hierarchy over the coarsest levels (scene/cluster_tree.h) is built last.
 #pragma once
 #include <memory>
 #include <string>
@@ -11,6 +12,7 @@
 #include <glm/vec4.hpp>
 
 #include "gpu_layout.h"
+#include "scene/cluster_tree.h"
 #include "scene/scene.h"
 
 namespace nusselt::scene {
@@ -49,6 +51,9 @@ struct FlatScene {
   std::vector<std::string> material_ids;      // parallel to materials
   std::vector<MaterialExtra> material_extras; // parallel to materials
   std::vector<FlatInstance> instances;
+  // The tree a view walks (scene/cluster_tree.h); the coarsest level of every instance is in its
+  // clusters' order.
+  ClusterTree cluster_tree;
   glm::vec3 background{0.0f};
   Bounds bounds;  // of every point, suns included
 

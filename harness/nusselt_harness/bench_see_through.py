@@ -25,7 +25,7 @@ def main():
     views = np.arange(0, len(flat.points), 1000, dtype=np.uint32)
     see = flat.materials["kind"] >= CONSTANTS["NU_MATERIAL_TRANSPARENT"]
     roots, see_through = flat.lod_roots(True)
-    opaque_roots = roots[~see[flat.triangles["material"][roots[:, 0]]]]
+    opaque_roots = roots[see_through:]  # the see-through instances' roots come first
     plain = flat.materials.copy()
     plain["kind"][see] = CONSTANTS["NU_MATERIAL_DIFFUSE"]
     for mode in ("area", "point"):
@@ -34,7 +34,7 @@ def main():
         def run(materials, r):
             return k.run_tables(flat.points, flat.triangles, materials, flat.emission(), views, flat.background,
                                 DEFAULT_ORIGIN_OFFSET, 4096, flat.nudges, flat.children, flat.levels, r,
-                                see_through)
+                                see_through if len(r) == len(roots) else 0, flat.nodes)
 
         run(flat.materials, roots)  # compile both variants
         run(plain, opaque_roots)

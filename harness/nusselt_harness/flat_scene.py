@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .layout import CONSTANTS, GPU_CHILD_RANGE, GPU_LOD_LEVEL, GPU_MATERIAL, GPU_POINT, GPU_TRIANGLE
+from .layout import CONSTANTS, GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_LOD_LEVEL, GPU_MATERIAL, GPU_POINT, GPU_TRIANGLE
 
 
 @dataclass
@@ -23,17 +23,25 @@ class FlatScene:
     nudges: np.ndarray      # (points, 3) float32, world space
     background: tuple
     instances: list         # dicts: name, first_point, point_count, first_level, level_count
+    nodes: np.ndarray       # GPU_CLUSTER_NODE: the view hierarchy (engine/scene/cluster_tree.h), maybe empty
+    tree_roots: np.ndarray  # (entries, 2) uint32: its root entries, the see-through group's first
+    see_through_tree_roots: int
 
     def emission(self) -> np.ndarray:
         return self.materials["emission"][self.points["material"]].astype(np.float64)
 
     def lod_roots(self, lod: bool = True) -> tuple[np.ndarray, int]:
-        """Where each view's LOD walk starts (gi::lod_roots): the coarsest (or, without LOD, the
-        finest) level of every instance, in ranges of at most 65535 triangles, the instances that
-        hold see-through materials first; and how many ranges those are."""
-        return self._roots(lod)
+        """Where each view's LOD walk starts (gi::lod_roots): with LOD the view hierarchy's roots
+        where the scene has one, else the coarsest (or, without LOD, the finest) level of every
+        instance, in ranges of at most 65535 triangles; the instances that hold see-through
+        materials first; and how many entries those are."""
+        if lod and len(self.nodes):
+            return self.tree_roots, self.see_through_tree_roots
+        return self.instance_roots(lod)
 
-    def _roots(self, lod: bool):
+    def instance_roots(self, lod: bool):
+        """One root range per instance (no view hierarchy): its coarsest level with `lod`, else its
+        finest; see-through instances first. Returns the entries and how many are see-through."""
         see = self.materials["kind"] >= CONSTANTS["NU_MATERIAL_TRANSPARENT"]
 
         def has_see_through(inst):
@@ -73,10 +81,12 @@ def load_flat_scene(folder: Path | str) -> FlatScene:
     folder = Path(folder)
     meta = json.loads((folder / "flat.json").read_text())
     nudges = np.load(folder / "nudges.npy")["xyzw"][:, :3]
+    tree = meta["cluster_tree"]
     return FlatScene(_load(folder / "points.npy", GPU_POINT), _load(folder / "triangles.npy", GPU_TRIANGLE),
                      _load(folder / "children.npy", GPU_CHILD_RANGE), _load(folder / "levels.npy", GPU_LOD_LEVEL),
                      _load(folder / "materials.npy", GPU_MATERIAL), nudges, tuple(meta["background"]),
-                     meta["instances"])
+                     meta["instances"], _load(folder / "nodes.npy", GPU_CLUSTER_NODE),
+                     np.array(tree["roots"], dtype=np.uint32).reshape(-1, 2), int(tree["see_through_roots"]))
 
 
 def flatten_with_engine(nusselt: Path | str, scene: str, folder: Path | str, time: float = 0.0) -> FlatScene:

@@ -9,11 +9,13 @@ import numpy as np
 
 from .buffers import read_array, storage_buffer
 from .gl import compile_compute
-from .layout import CONSTANTS, GPU_CHILD_RANGE, GPU_LOD_LEVEL, GPU_VIEW_STATS
+from .layout import CONSTANTS, GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_LOD_LEVEL, GPU_VIEW_STATS
 from .scene import Scene
 
 # Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).
 DEFAULT_ORIGIN_OFFSET = 1e-5
+# Refinement tolerance in pixels of the view's resolution (gi::kDefaultLodPixels).
+DEFAULT_LOD_PIXELS = 1.0
 
 
 @dataclass
@@ -36,10 +38,12 @@ class HemisphereKernel:
     """The kernel at one resolution and coverage mode; each run compiles (once) and uses the
     variant its materials need, as the engine does: NU_TRANSMITTANCE only for see-through kinds."""
 
-    def __init__(self, ctx: moderngl.Context, res: int = 32, coverage: str = "area"):
+    def __init__(self, ctx: moderngl.Context, res: int = 32, coverage: str = "area",
+                 lod_pixels: float = DEFAULT_LOD_PIXELS):
         self.ctx = ctx
         self.res = res
         self.coverage = coverage
+        self.lod_pixels = lod_pixels
         self._variants: dict[bool, moderngl.ComputeShader] = {}
         self.shader = self.variant(False)
 
@@ -73,15 +77,18 @@ class HemisphereKernel:
     def run_flat(self, flat, radiance_in: np.ndarray, views=None, lod: bool = True,
                  origin_offset: float = DEFAULT_ORIGIN_OFFSET, chunk: int = 4096) -> ViewResult:
         """Renders views of an engine-flattened scene (flat_scene.FlatScene), with its LOD
-        levels, nudges and background, as `nusselt irradiance` does."""
+        levels, view hierarchy, nudges and background, as `nusselt irradiance` does."""
         roots, see_through = flat.lod_roots(lod)
         return self.run_tables(flat.points, flat.triangles, flat.materials, radiance_in, views, flat.background,
-                               origin_offset, chunk, flat.nudges, flat.children, flat.levels, roots, see_through)
+                               origin_offset, chunk, flat.nudges, flat.children, flat.levels, roots, see_through,
+                               flat.nodes)
 
     def run_tables(self, points, triangles, materials, radiance_in, views, background, origin_offset, chunk,
-                   nudges, children, levels, roots, see_through_roots: int | None = None) -> ViewResult:
+                   nudges, children, levels, roots, see_through_roots: int | None = None,
+                   nodes: np.ndarray | None = None) -> ViewResult:
         """`see_through_roots`: how many of the first roots hold the see-through materials (the
-        only ones the see-through passes walk); default all."""
+        only ones the see-through passes walk); default all. `nodes`: the view hierarchy
+        (GPU_CLUSTER_NODE) that roots of level NU_NODE_LEVEL enter."""
         count = len(points)
         views = np.arange(count, dtype=np.uint32) if views is None else np.asarray(views, dtype=np.uint32)
         radiance4 = np.zeros((count, 4), dtype=np.float32)
@@ -106,6 +113,7 @@ class HemisphereKernel:
             storage_buffer(self.ctx, table(children), binding=9),
             storage_buffer(self.ctx, table(levels), binding=10),
             storage_buffer(self.ctx, table(np.ascontiguousarray(roots, dtype=np.uint32)), binding=11),
+            storage_buffer(self.ctx, table(np.zeros(0, GPU_CLUSTER_NODE) if nodes is None else nodes), binding=13),
         ]
         shader = self.variant(uses_transmittance(materials))
         shader["u_root_count"] = len(roots) if len(triangles) else 0
@@ -114,6 +122,7 @@ class HemisphereKernel:
                 if len(triangles) else 0
         shader["u_background"] = tuple(float(x) for x in np.broadcast_to(background, 3))
         shader["u_origin_offset"] = origin_offset
+        shader["u_lod_scale"] = self.res / 32 / self.lod_pixels  # gi::lod_scale
         for base in range(0, len(views), chunk):
             shader["u_view_base"] = base
             shader.run(min(chunk, len(views) - base))

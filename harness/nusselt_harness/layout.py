@@ -1,6 +1,6 @@
 """The std430 structs and constants of shaders/gpu_layout.h, read from the header itself (no
 hand-copied mirror to drift): every `struct Gpu...` becomes a numpy dtype (GpuPoint ->
-GPU_POINT), every `#define NU_... <integer>u` an entry of CONSTANTS, and each dtype's size is
+GPU_POINT), every `#define NU_... <integer>u` (decimal or hex) an entry of CONSTANTS, and each dtype's size is
 checked against the header's own static_assert. The driver's offsets are checked by
 `nusselt selftest` and the C++ tests."""
 import re
@@ -29,7 +29,7 @@ def _parse(header: str):
                 fields.append((member, code, count) if count else (member, code))
         structs[name] = np.dtype(fields)
     sizes = dict((n, int(v)) for n, v in re.findall(r"static_assert\(sizeof\((Gpu\w+)\) == (\d+)", text))
-    constants = dict((n, int(v)) for n, v in re.findall(r"#define (NU_\w+) (\d+)u\b", text))
+    constants = dict((n, int(v, 0)) for n, v in re.findall(r"#define (NU_\w+) (0x[0-9a-fA-F]+|\d+)u\b", text))
     return structs, sizes, constants
 
 
@@ -40,6 +40,7 @@ STRUCTS = {_snake(name): dtype for name, dtype in _STRUCTS.items()}  # every str
 
 GPU_POINT, GPU_MATERIAL, GPU_TRIANGLE = _STRUCTS["GpuPoint"], _STRUCTS["GpuMaterial"], _STRUCTS["GpuTriangle"]
 GPU_LOD_LEVEL, GPU_CHILD_RANGE, GPU_VIEW_STATS = _STRUCTS["GpuLodLevel"], _STRUCTS["GpuChildRange"], _STRUCTS["GpuViewStats"]
+GPU_CLUSTER_NODE = _STRUCTS["GpuClusterNode"]
 
 VIEW_RESOLUTIONS = (8, 16, 32, 64)
 

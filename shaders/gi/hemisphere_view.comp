@@ -20,15 +20,19 @@
 //   error of the areas. Unoccluded emitters are exact at any resolution, a uniform environment
 //   stays exactly pi * L, and a moving sun changes smoothly instead of popping at pixel centres.
 //
-// Triangle selection (DESIGN-NOTES section 3): every pass walks the same LOD cut. The walk
-// starts from the roots (ranges of the coarsest level of every mesh instance, from the host)
-// and goes level by level: a triangle with children whose nearest point is closer to the view
-// origin than its level's refinement distance hands its child range on to the next round's
-// list in shared memory; every other triangle is drawn. Positions in the next list come from a
-// workgroup prefix sum over the triangles in order, never from atomics, so the cut, the thread
+// Triangle selection (gi/lod_walk.glsl, DESIGN-NOTES section 3): every pass walks the same cut.
+// The walk starts from the roots the host gives: the top of the scene's view hierarchy (a tree of
+// clusters of every instance's coarsest level, engine/scene/cluster_tree.h), or plain triangle
+// ranges. A node whose bounds lie wholly below the view's horizon, or whose every triangle faces
+// away from the view origin, is skipped with everything below it; other nodes hand on their
+// children. A triangle with children whose nearest point is closer to the view origin than its
+// level's refinement distance (scaled by the view's resolution: the distance is the one at which
+// the level's geometric error is a pixel of an R = 32 view) hands its child range on to the next
+// round's list in shared memory; every other triangle is drawn. Positions in the next list come
+// from a workgroup prefix sum over the items in order, never from atomics, so the cut, the thread
 // that draws each triangle and therefore every sum are the same on every run. When the list is
-// full, the parent is drawn instead and the overflow counted. Roots at the finest levels turn
-// LOD off.
+// full, the parent is drawn instead and the overflow counted. Roots at the finest levels turn LOD
+// off.
 //
 // See-through materials (NU_TRANSMITTANCE = 1; the host compiles this variant only for scenes
 // that have transparent sheets, clouds or atmospheres, so that others never pay for it). They take
@@ -72,6 +76,14 @@
 #include "gi/projected_solid_angle.glsl"
 #include "gi/closest_point.glsl"
 
+// The passes over the cut. See-through triangles take part in PASS_SHADE to PASS_GLOW only, opaque
+// ones in PASS_DEPTH to PASS_SHADE.
+#define PASS_DEPTH 0          // lowers each covered pixel's depth (atomicMin on float bits)
+#define PASS_ID 1             // claims the pixel for the smallest triangle index at the final depth
+#define PASS_SHADE 2          // area-weighted shading of every triangle
+#define PASS_OPTICAL_DEPTH 3  // NU_TRANSMITTANCE: see-through triangles add their optical depth
+#define PASS_GLOW 4           // NU_TRANSMITTANCE, point-sampled: the glow of see-through crossings
+
 // Entries per LOD list (two lists, ping-pong). A 64 x 64 view's pixels leave little shared memory.
 #if NU_VIEW_RES == 64
 #define NU_LOD_LIST_CAPACITY 192u
@@ -93,8 +105,10 @@ layout(std430, binding = 7) writeonly buffer Stats { GpuViewStats stats[]; };   
 layout(std430, binding = 8) readonly buffer Nudges { vec4 point_nudge[]; };
 layout(std430, binding = 9) readonly buffer Children { GpuChildRange children[]; };  // per triangle
 layout(std430, binding = 10) readonly buffer Levels { GpuLodLevel levels[]; };
-// Where the walk starts: (first triangle, count << 16 | level), count at most 65535.
+// Where the walk starts: entries (first, count << 16 | level), count at most 65535; level
+// NU_NODE_LEVEL: a range of nodes of the view hierarchy (binding 13), else of triangles.
 layout(std430, binding = 11) readonly buffer Roots { uvec2 roots[]; };
+layout(std430, binding = 13) readonly buffer Nodes { GpuClusterNode nodes[]; };
 #if NU_CAPTURE
 // R x R pixels, row by row: the radiance each pixel shows (w = 1 inside the disk, 0 outside).
 layout(std430, binding = 12) writeonly buffer Capture { vec4 capture[]; };
@@ -107,6 +121,9 @@ uniform uint u_root_count;
 uniform uint u_see_through_root_count;
 uniform vec3 u_background;       // radiance seen where no triangle is
 uniform float u_origin_offset;   // metres between the point and its view origin, along the normal
+// Refinement distances are multiplied by this: R / 32 for a level's error to stay about a pixel
+// of this view's resolution, times the host's tolerance.
+uniform float u_lod_scale;
 
 // This invocation's view: world -> view rotation, the point, and the origin's offset from it in
 // view space (set once in main).
@@ -129,6 +146,7 @@ shared float partial_sky[NU_VIEW_THREADS];  // area mode: transmittance summed o
 shared uint rasterized;
 shared uint visited;
 shared uint overflows;
+shared uint culled;
 shared uint background_pixels;  // area mode: pixel centres that see no triangle
 shared uvec2 lod_list[2][NU_LOD_LIST_CAPACITY];  // entries as in Roots
 shared uint lod_prefix[NU_LOD_LIST_CAPACITY + 1u];  // triangles before each entry of the list walked now
@@ -161,51 +179,18 @@ vec3 interpolate_radiance(uint index, SphericalTriangle t, vec3 d) {
   return w.x * radiance_in[tri.a].rgb + w.y * radiance_in[tri.b].rgb + w.z * radiance_in[tri.c].rgb;
 }
 
-#if NU_TRANSMITTANCE
-bool see_through(uint index) { return materials[triangles[index].material].kind >= NU_MATERIAL_TRANSPARENT; }
+#include "gi/see_through.glsl"
 
-// Distance to the opaque surface pixel k shows along d (+inf for the background): recomputed
-// from the winning triangle exactly as the depth pass computed it.
-float opaque_depth(uint k, vec3 d) {
-  uint shown = pixel_triangle[k];
-  if (shown == NU_NO_TRIANGLE) return uintBitsToFloat(0x7f800000u);
-  SphericalTriangle s;
-  vec4 unused;
-  load_triangle(shown, false, s, unused);
-  return spherical_triangle_depth(s, d);
-}
-
-// Optical depth in front of what pixel k shows, and the see-through crossings there.
-float pixel_tau(uint k) { return max(0.0, float(int(pixel_optics[k]) >> int(NU_OPTICAL_COUNT_BITS)) / NU_OPTICAL_DEPTH_STEPS); }
-uint pixel_crossings(uint k) { return pixel_optics[k] & ((1u << NU_OPTICAL_COUNT_BITS) - 1u); }
-float pixel_transmittance(uint k) { return exp(-pixel_tau(k)); }
-
-// What see-through triangle `index`, hit at distance t_hit along d from the side given by
-// `facing` (dot of its normal with d), adds to the optical depth of a pixel showing t_o.
-int optical_depth_steps(uint index, float t_hit, float facing, float t_o) {
-  GpuMaterial m = materials[triangles[index].material];
-  if (m.kind == NU_MATERIAL_TRANSPARENT) {
-    if (!(t_hit < t_o)) return 0;
-    float tau = min(-log(max(1.0 - m.param, 0.0)), NU_MAX_SHEET_OPTICAL_DEPTH);
-    return int(round(tau * NU_OPTICAL_DEPTH_STEPS));
-  }
-  float signed_extinction = facing < 0.0 ? -m.param : m.param;  // entering : leaving
-  return int(round(signed_extinction * min(t_hit, t_o) * NU_OPTICAL_DEPTH_STEPS));
-}
-#else
-float pixel_transmittance(uint k) { return 1.0; }
-#endif
-
-// Visits every disk pixel inside `bounds` that the triangle covers. Pass 0 lowers the depth,
-// pass 1 claims the pixel for the smallest triangle index at the final depth, pass 2 (area
-// shading) counts the covered and the won pixels and sums the radiance seen in the won ones
-// (back faces weigh `back`), times what lets it through. With NU_TRANSMITTANCE, pass 3 adds a
-// see-through triangle's optical depth to the pixels, and in pass 2 (and pass 4, point-sampled
-// glow) `seen` sums its glow over the pixels it covers in front of their opaque surface.
+// Visits every disk pixel inside `bounds` that the triangle covers. PASS_DEPTH lowers the depth,
+// PASS_ID claims the pixel for the smallest triangle index at the final depth, PASS_SHADE counts
+// the covered and the won pixels and sums the radiance seen in the won ones (back faces weigh
+// `back`), times what lets it through. With NU_TRANSMITTANCE, PASS_OPTICAL_DEPTH adds a
+// see-through triangle's optical depth to the pixels, and in PASS_SHADE (and PASS_GLOW,
+// point-sampled) `seen` sums its glow over the pixels it covers in front of their opaque surface.
 void rasterize(uint index, SphericalTriangle t, vec4 bounds, int pass, float back, inout uint covered,
                inout uint won, inout vec3 seen) {
 #if NU_TRANSMITTANCE
-  bool glows = (pass == 2 || pass == 4) && see_through(index);
+  bool glows = (pass == PASS_SHADE || pass == PASS_GLOW) && see_through(index);
 #endif
   uvec2 cols = pixel_range(bounds.x, bounds.z);
   uvec2 rows = pixel_range(bounds.y, bounds.w);
@@ -225,7 +210,7 @@ void rasterize(uint index, SphericalTriangle t, vec4 bounds, int pass, float bac
         if (absorbed > 0.0) seen += interpolate_radiance(index, t, d) * (absorbed / float(pixel_crossings(k)));
         continue;
       }
-      if (pass == 3) {
+      if (pass == PASS_OPTICAL_DEPTH) {
         float t_hit = spherical_triangle_depth(t, d), t_o = opaque_depth(k, d);
         if (!(t_hit > 0.0)) continue;
         int steps = optical_depth_steps(index, t_hit, dot(t.normal, d), t_o);
@@ -234,7 +219,7 @@ void rasterize(uint index, SphericalTriangle t, vec4 bounds, int pass, float bac
         continue;
       }
 #endif
-      if (pass == 2) {
+      if (pass == PASS_SHADE) {
         ++covered;
         if (pixel_triangle[k] != index) continue;
         ++won;
@@ -243,7 +228,7 @@ void rasterize(uint index, SphericalTriangle t, vec4 bounds, int pass, float bac
         continue;
       }
       uint depth = floatBitsToUint(spherical_triangle_depth(t, d));
-      if (pass == 0)
+      if (pass == PASS_DEPTH)
         atomicMin(pixel_depth[k], depth);
       else if (depth == pixel_depth[k])
         atomicMin(pixel_triangle[k], index);
@@ -311,7 +296,7 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
   uint covered = 0u, won = 0u;
   vec3 seen = vec3(0.0);
   float back = back_weight(index);
-  rasterize(index, t, spherical_triangle_bounds(a, b, c, t), 2, back, covered, won, seen);
+  rasterize(index, t, spherical_triangle_bounds(a, b, c, t), PASS_SHADE, back, covered, won, seen);
   if (covered > 0u) {
     sum += seen * (area / float(covered));
     weight += area * (float(won) / float(covered));
@@ -358,113 +343,26 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
   weight += area;
 }
 
-// What a pass does with a drawn triangle: 0 depth, 1 id, 2 area-weighted shading; with
-// NU_TRANSMITTANCE, 3 optical depth and 4 point-sampled glow. See-through triangles take part
-// in passes 2 to 4 only, opaque ones in passes 0 to 2.
+// What a pass does with a drawn triangle (see the PASS_ names).
 void draw(uint index, int pass, inout vec3 sum, inout float weight) {
 #if NU_TRANSMITTANCE
-  if (pass != 2 && see_through(index) != (pass >= 3)) return;
+  if (pass != PASS_SHADE && see_through(index) != (pass >= PASS_OPTICAL_DEPTH)) return;
 #endif
-  if (pass == 2) {
+  if (pass == PASS_SHADE) {
     shade_triangle(index, sum, weight);
     return;
   }
   SphericalTriangle t;
   vec4 bounds;
   if (!load_triangle(index, true, t, bounds)) return;
-  if (pass == 0 || pass == 3) atomicAdd(rasterized, 1u);
+  if (pass == PASS_DEPTH || pass == PASS_OPTICAL_DEPTH) atomicAdd(rasterized, 1u);
   uint unused_covered = 0u, unused_won = 0u;
   vec3 seen = vec3(0.0);
   rasterize(index, t, bounds, pass, 0.0, unused_covered, unused_won, seen);
-  sum += seen;  // point-sampled glow (pass 4); zero otherwise
+  sum += seen;  // point-sampled glow (PASS_GLOW); zero otherwise
 }
 
-bool refine(uint index, uint level) {
-  GpuTriangle tri = triangles[index];
-  return distance_to_triangle(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c)) < levels[level].distance_threshold;
-}
-
-uvec2 lod_entry(uint list, uint e) { return list == 2u ? roots[e] : lod_list[list][e]; }
-
-// The entry e of the list walked now that holds its k-th triangle: lod_prefix[e] <= k < lod_prefix[e + 1].
-uint lod_entry_of(uint k, uint entries) {
-  uint lo = 0u, hi = entries - 1u;
-  while (lo < hi) {
-    uint mid = (lo + hi + 1u) / 2u;
-    if (lod_prefix[mid] <= k) lo = mid; else hi = mid - 1u;
-  }
-  return lo;
-}
-
-// Walks the LOD cut (see the header) and draws it with `pass`. Every invocation must call it.
-void walk(int pass, inout vec3 sum, inout float weight) {
-  uint thread = gl_LocalInvocationID.x;
-  uint source = 2u;  // 2: the roots
-  uint entries = pass >= 3 ? u_see_through_root_count : u_root_count;
-  for (uint round = 0u; round <= NU_MAX_LOD_LEVELS && entries > 0u; ++round) {
-    uint target = round & 1u;
-    if (thread == 0u) {
-      uint triangles_before = 0u;
-      bool can_refine = false;
-      for (uint e = 0u; e < entries; ++e) {
-        uvec2 entry = lod_entry(source, e);
-        lod_prefix[e] = triangles_before;
-        triangles_before += entry.y >> 16;
-        can_refine = can_refine || levels[entry.y & 0xffffu].distance_threshold > 0.0;
-      }
-      lod_can_refine = can_refine;
-      lod_prefix[entries] = triangles_before;
-      lod_filled[target] = 0u;
-      if (pass == 0) visited += triangles_before;
-    }
-    barrier();
-    uint total = lod_prefix[entries];
-    if (!lod_can_refine) {
-      // Finest levels only (or LOD off): draw every triangle, no list to fill.
-      for (uint k = thread; k < total; k += NU_VIEW_THREADS) {
-        uint e = lod_entry_of(k, entries);
-        draw(lod_entry(source, e).x + (k - lod_prefix[e]), pass, sum, weight);
-      }
-      break;
-    }
-    for (uint base = 0u; base < total; base += NU_VIEW_THREADS) {
-      uint k = base + thread;
-      uint index = 0u, emit = 0u;
-      uvec2 child = uvec2(0u);
-      if (k < total) {
-        uint e = lod_entry_of(k, entries);
-        uvec2 entry = lod_entry(source, e);
-        index = entry.x + (k - lod_prefix[e]);
-        uint level = entry.y & 0xffffu;
-        GpuChildRange range = children[index];
-        if (range.count > 0u && refine(index, level)) {
-          emit = 1u;
-          child = uvec2(range.first, (range.count << 16) | (level + 1u));
-        }
-      }
-      // Inclusive prefix sum of the emits (Hillis-Steele): slots in triangle order.
-      emit_scan[thread] = emit;
-      barrier();
-      for (uint offset = 1u; offset < NU_VIEW_THREADS; offset <<= 1u) {
-        uint add = thread >= offset ? emit_scan[thread - offset] : 0u;
-        barrier();
-        emit_scan[thread] += add;
-        barrier();
-      }
-      uint slot = lod_filled[target] + emit_scan[thread] - emit;
-      bool queued = emit == 1u && slot < NU_LOD_LIST_CAPACITY;
-      if (queued) lod_list[target][slot] = child;
-      if (k < total && !queued) draw(index, pass, sum, weight);
-      if (pass == 0 && emit == 1u && !queued) atomicAdd(overflows, 1u);
-      barrier();
-      if (thread == 0u) lod_filled[target] = min(lod_filled[target] + emit_scan[NU_VIEW_THREADS - 1u], NU_LOD_LIST_CAPACITY);
-      barrier();
-    }
-    entries = lod_filled[target];
-    source = target;
-    barrier();
-  }
-}
+#include "gi/lod_walk.glsl"
 
 void main() {
   uint thread = gl_LocalInvocationID.x;
@@ -484,21 +382,22 @@ void main() {
     rasterized = 0u;
     visited = 0u;
     overflows = 0u;
+    culled = 0u;
     background_pixels = 0u;
   }
   barrier();
 
   vec3 sum = vec3(0.0);
   float weight = 0.0;
-  walk(0, sum, weight);  // depth
+  walk(PASS_DEPTH, sum, weight);
   barrier();
-  walk(1, sum, weight);  // the winning triangle of every pixel
+  walk(PASS_ID, sum, weight);
   barrier();
 #if NU_TRANSMITTANCE
   // The depth buffer becomes the optical-depth buffer (depths are recomputed from the winners).
   for (uint k = thread; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS) pixel_optics[k] = 0u;
   barrier();
-  walk(3, sum, weight);
+  walk(PASS_OPTICAL_DEPTH, sum, weight);
   barrier();
 #endif
 
@@ -513,7 +412,7 @@ void main() {
   // changes. Point-sampled, thread `thread` owns pixels thread, thread + T, ... of the R x R
   // square; area-weighted, it owns the triangles the walk hands it (always the same ones).
 #if NU_COVERAGE == NU_COVERAGE_AREA
-  walk(2, sum, weight);
+  walk(PASS_SHADE, sum, weight);
   uint open_sky = 0u;
   float sky_through = 0.0;  // transmittance summed over the background pixels
   for (uint k = thread; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS)
@@ -531,7 +430,7 @@ void main() {
     if (disk_contains(i, j)) sum += shade(disk_index(i, j), disk_direction(i, j));
   }
 #if NU_TRANSMITTANCE
-  walk(4, sum, weight);  // the glow of see-through crossings, per pixel
+  walk(PASS_GLOW, sum, weight);  // the glow of see-through crossings, per pixel
 #endif
 #endif
   partial_sum[thread] = sum;
@@ -570,6 +469,6 @@ void main() {
     vec3 e = 3.14159265358979 * mean;
     irradiance_out[point_index] = vec4(e, 0.0);
     radiance_out[point_index] = vec4(material.emission + material.albedo * e * 0.318309886183791, 0.0);
-    stats[view] = GpuViewStats(visited, rasterized, overflows, 0u);
+    stats[view] = GpuViewStats(visited, rasterized, overflows, culled);
   }
 }

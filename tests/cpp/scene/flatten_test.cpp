@@ -90,7 +90,12 @@ TEST(Flatten, LodTablesLinkEachInstancesLevels) {
   // The second instance's tables follow the first's, offsets shifted, distances scaled by 2.
   EXPECT_EQ(flat.levels[3].first_triangle, mesh.triangle_count());
   EXPECT_FLOAT_EQ(flat.levels[3].geometric_error, 2 * mesh.levels[0].geometric_error);
-  EXPECT_EQ(flat.children[flat.levels[3].first_triangle].first, flat.levels[4].first_triangle);
+  // The coarsest level is in its clusters' order (scene/cluster_tree.h): its child ranges, in any
+  // order, still tile the next level.
+  std::uint32_t first_child = ~0u;
+  for (std::uint32_t t = flat.levels[3].first_triangle; t < flat.levels[4].first_triangle; ++t)
+    first_child = std::min(first_child, flat.children[t].first);
+  EXPECT_EQ(first_child, flat.levels[4].first_triangle);
   EXPECT_EQ(flat.finest_triangles().size(), 2 * mesh.finest().triangles.size());
   EXPECT_EQ(flat.triangles[flat.levels[4].first_triangle].a, flat.instances[1].first_point + mesh.levels[1].triangles[0].v[0]);
 }
