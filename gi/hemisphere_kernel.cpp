@@ -47,7 +47,11 @@ void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background,
   glUniform1f(lod_scale_, lod_scale(config_));
 }
 
-float lod_scale(const KernelConfig& config) { return float(config.resolution) / 32.0f / config.lod_pixels; }
+// An R = 64 view's shared-memory lists hold 192 entries, too few for a cut twice as deep as
+// R = 32's (they overflow and draw coarse parents near the view point): it takes R = 32's cut.
+float lod_scale(const KernelConfig& config) {
+  return float(std::min(config.resolution, 32)) / 32.0f / config.lod_pixels;
+}
 
 void HemisphereKernel::run_indirect(const KernelBuffers& buffers, const gl::Buffer& dispatch, GLintptr offset,
                                     const glm::vec3& background, float origin_offset) const {

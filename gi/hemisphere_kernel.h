@@ -19,7 +19,7 @@ namespace nusselt::gi {
 enum class Coverage { Area, Point };  // NU_COVERAGE_AREA, NU_COVERAGE_POINT
 
 // The default of KernelConfig::lod_pixels (chosen on bench_accuracy, BENCHMARKS.md).
-inline constexpr float kDefaultLodPixels = 1.0f;
+inline constexpr float kDefaultLodPixels = 2.0f;
 
 struct KernelConfig {
   int resolution = 32;  // 8, 16, 32 or 64
@@ -74,7 +74,8 @@ struct LodRoots {
 };
 LodRoots lod_roots(const scene::FlatScene& scene, bool lod);
 
-// What the kernel multiplies the levels' refinement distances by (u_lod_scale): R / 32 / lod_pixels.
+// What the kernel multiplies the levels' refinement distances by (u_lod_scale): min(R, 32) / 32 /
+// lod_pixels.
 float lod_scale(const KernelConfig& config);
 
 class HemisphereKernel {

@@ -40,6 +40,7 @@ struct PassStats {
   double gpu_ms = 0.0;
   double triangles_visited_per_view = 0.0;     // tested against LOD thresholds
   double triangles_rasterized_per_view = 0.0;  // drawn and above the horizon
+  double triangles_culled_per_view = 0.0;      // coarsest-level triangles under culled tree nodes
   std::uint64_t queue_overflows = 0;
 };
 

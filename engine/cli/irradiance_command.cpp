@@ -18,7 +18,7 @@ namespace {
 struct IrradianceArgs {
   std::string scene, out, backend, coverage = "area", mode = "jacobi";
   int res = 32, bounces = 0;
-  double tolerance = 0.0, time = 0.0;
+  double tolerance = 0.0, time = 0.0, lod_pixels = gi::kDefaultLodPixels;
   std::uint32_t chunk = 1024, stride = 1;
   bool float64 = false, no_lod = false;
 };
@@ -35,6 +35,7 @@ void run(const IrradianceArgs& a) {
   options.tolerance = a.tolerance;
   options.chunk = a.chunk;
   options.lod = !a.no_lod;
+  options.kernel.lod_pixels = static_cast<float>(a.lod_pixels);
   if (a.stride > 1)
     for (std::uint32_t i = 0; i < flat.points.size(); i += a.stride) options.views.push_back(i);
   const gi::Solution solution = gi::solve_irradiance(flat, options);
@@ -46,12 +47,13 @@ void run(const IrradianceArgs& a) {
   fmt::print("{}: {} points ({} rendered), {} finest-level triangles, R = {}, {} coverage, LOD {}, {} bounces ({})\n",
              a.scene, flat.points.size(), views, solution.finest_triangles, a.res, a.coverage, a.no_lod ? "off" : "on",
              a.bounces, a.mode);
-  fmt::print("| pass | relative change | GPU ms | views/s | visited per view | rasterized per view | queue overflows |\n");
-  fmt::print("|---|---|---|---|---|---|---|\n");
+  fmt::print("| pass | relative change | GPU ms | views/s | visited per view | rasterized per view | culled per view | "
+             "queue overflows |\n");
+  fmt::print("|---|---|---|---|---|---|---|---|\n");
   for (const gi::PassStats& p : solution.passes)
-    fmt::print("| {} | {:.3e} | {:.1f} | {:.0f} | {:.1f} | {:.1f} | {} |\n", p.pass, p.relative_change, p.gpu_ms,
+    fmt::print("| {} | {:.3e} | {:.1f} | {:.0f} | {:.1f} | {:.1f} | {:.1f} | {} |\n", p.pass, p.relative_change, p.gpu_ms,
                p.gpu_ms > 0 ? views / (p.gpu_ms / 1000) : 0.0, p.triangles_visited_per_view,
-               p.triangles_rasterized_per_view, p.queue_overflows);
+               p.triangles_rasterized_per_view, p.triangles_culled_per_view, p.queue_overflows);
   if (a.tolerance > 0)
     fmt::print("{} (tolerance {:g})\n", solution.converged ? "converged" : "not converged", a.tolerance);
   fmt::print("wrote {} ({} rows: {}) in {:.2f} s\n", a.out, flat.points.size(), scene::kPointColumns, seconds);
@@ -75,6 +77,9 @@ void add_irradiance_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--backend", a->backend, "GL backend (egl, osmesa, glfw); default NUSSELT_GL_BACKEND or egl");
   cmd->add_flag("--float64", a->float64, "Write .npy as float64 (default float32)");
   cmd->add_flag("--no-lod", a->no_lod, "Every view draws the finest levels (no LOD selection)");
+  cmd->add_option("--lod-pixels", a->lod_pixels,
+                  "Refine a triangle where its level's geometric error spans more than this many view pixels")
+      ->check(CLI::Range(1e-3, 1e3));
   cmd->add_option("--stride", a->stride, "Render every K-th point only (the others get E = 0): a probe of a large scene")
       ->check(CLI::Range(1u, 1u << 30));
   cmd->callback([a] { run(*a); });

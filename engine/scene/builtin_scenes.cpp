@@ -147,18 +147,21 @@ Scene make_valley() {
   s.materials = {diffuse("ground", {0.3f, 0.27f, 0.2f}), leaves, cloud, air};
   const ParamSet terrain{{"size", 2000.0}, {"amplitude", 120.0}, {"valley_depth", 150.0}, {"seed", 1.0}};
   ParamSet ground = terrain;
-  ground.set("base_cells", 45.0);  // 45 * 2^3 = 360 cells per side: 259,200 triangles at the finest level
-  ground.set("levels", 4.0);
+  // 6 * 2^6 = 384 cells per side: 294,912 triangles at the finest level, 72 at the coarsest, so
+  // that a view's cut follows its distance instead of starting from thousands of roots.
+  ground.set("base_cells", 6.0);
+  ground.set("levels", 7.0);
   ground.set("material", std::string("ground"));
   s.add_instance(s.add_generated_mesh("terrain", "heightfield", ground));
   ParamSet foliage = terrain;
   foliage.set("count", 3000.0);
   foliage.set("material", std::string("leaves"));
   s.add_instance(s.add_generated_mesh("foliage", "foliage", foliage));
-  s.add_instance(s.add_generated_mesh("clouds", "clouds",
-                                      ParamSet{{"count", 6.0}, {"altitude", 450.0}, {"material", std::string("cloud")}}));
+  s.add_instance(s.add_generated_mesh(
+      "clouds", "clouds",
+      ParamSet{{"count", 6.0}, {"altitude", 450.0}, {"levels", 3.0}, {"material", std::string("cloud")}}));
   s.add_instance(s.add_generated_mesh("atmosphere", "sphere",
-                                      ParamSet{{"radius", 3000.0}, {"segments", 48.0}, {"rings", 24.0},
+                                      ParamSet{{"radius", 3000.0}, {"segments", 48.0}, {"rings", 24.0}, {"levels", 4.0},
                                                {"material", std::string("atmosphere")}}));
   Sun sun;
   sun.name = "sun";

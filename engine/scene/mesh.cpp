@@ -1,7 +1,10 @@
 // Mesh invariants and bounds.
 #include "scene/mesh.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -49,6 +52,62 @@ Bounds Mesh::bounds() const {
 }
 
 float distance_threshold_for(float geometric_error) { return 16.0f * geometric_error; }
+
+namespace {
+
+// Distance from p to triangle (a, b, c), by the closest point's Voronoi region (Ericson,
+// Real-Time Collision Detection, 5.1.5).
+double point_triangle_distance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return glm::length(ap);
+  const glm::dvec3 bp = p - b;
+  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return glm::length(bp);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return glm::length(p - (a + ab * (d1 / (d1 - d3))));
+  const glm::dvec3 cp = p - c;
+  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return glm::length(cp);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return glm::length(p - (a + ac * (d2 / (d2 - d6))));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return glm::length(p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)))));
+  const double denom = 1.0 / (va + vb + vc);
+  return glm::length(p - (a + ab * (vb * denom) + ac * (vc * denom)));
+}
+
+}  // namespace
+
+void measure_level_errors(Mesh& mesh) {
+  const std::size_t finest = mesh.levels.size() - 1;
+  auto position = [&](std::uint32_t v) { return glm::dvec3(mesh.points.positions[v]); };
+  for (std::size_t l = 0; l < finest; ++l) {
+    double error = 0;
+    LodLevel& level = mesh.levels[l];
+    for (std::size_t t = 0; t < level.triangles.size(); ++t) {
+      const MeshTriangle& tri = level.triangles[t];
+      const glm::dvec3 a = position(tri.v[0]), b = position(tri.v[1]), c = position(tri.v[2]);
+      // Every finest triangle below t.
+      std::vector<std::pair<std::size_t, std::uint32_t>> stack{{l, static_cast<std::uint32_t>(t)}};
+      while (!stack.empty()) {
+        const auto [k, u] = stack.back();
+        stack.pop_back();
+        if (k == finest) {
+          for (const std::uint32_t v : mesh.levels[finest].triangles[u].v)
+            error = std::max(error, point_triangle_distance(position(v), a, b, c));
+          continue;
+        }
+        const ChildRange r = mesh.levels[k].children[u];
+        for (std::uint32_t child = r.first; child < r.first + r.count; ++child) stack.emplace_back(k + 1, child);
+      }
+    }
+    level.geometric_error = float(error);
+    level.distance_threshold = distance_threshold_for(level.geometric_error);
+  }
+  mesh.levels[finest].geometric_error = 0;
+  mesh.levels[finest].distance_threshold = 0;
+}
 
 std::string validate(const Mesh& mesh) {
   const MeshPoints& pts = mesh.points;

@@ -70,6 +70,12 @@ struct Mesh {
 // spans 2/32 of the unit disk, about 1/16 rad, so the threshold is 16 times the error.
 float distance_threshold_for(float geometric_error);
 
+// Sets the geometric error of every level above the finest, the largest distance of a finest-level
+// point below one of its triangles (through the child ranges) from that triangle, an upper bound on
+// the finest surface's distance from the level, and its distance threshold from it; the finest
+// level gets 0 and 0. For generators whose levels are linked but whose error has no closed form.
+void measure_level_errors(Mesh& mesh);
+
 // Empty if `mesh` satisfies every invariant the kernel relies on, else the first violation, with
 // the level and index it concerns: array sizes agree, indices and materials are in range,
 // positions and normals are finite, normals have unit length (within 1e-3), child ranges are

@@ -85,9 +85,20 @@ void add_patch(Mesh& mesh, LodLevel& level, const glm::vec3 (&p)[4], int n, std:
     }
 }
 
-// A latitude-longitude ellipsoid (a sphere when radii are equal); normals outward, or inward
-// with reversed winding when `inward`.
-void add_ellipsoid(Mesh& mesh, LodLevel& level, const glm::vec3& centre, const glm::vec3& radii, int segments, int rings,
+// A latitude-longitude ellipsoid (a sphere when radii are equal) with `levels` LOD levels, the
+// finest of `segments` x `rings` and each coarser one of half as many of both (so `segments` and
+// `rings` must be divisible by 2^(levels - 1), which the callers check); normals outward, or
+// inward with reversed winding when `inward`. Its triangles and child ranges are appended to
+// mesh.levels[0 .. levels - 1], coarsest first. Every level uses the finest level's points: a
+// coarse ring is every other finer ring, a coarse segment every other finer segment, so each
+// coarse quad holds exactly 2 x 2 finer quads and its two triangles split along the same
+// diagonal; a pole triangle holds two finer pole triangles and the two quads below them.
+struct LatLongTriangle {
+  enum Kind { Top, Bottom, Lower, Upper } kind;  // a pole fan triangle, or one half of a quad
+  int ring, segment;  // in the level's own units: the quad between rings r and r + 1 at segment s
+};
+
+void add_ellipsoid(Mesh& mesh, const glm::vec3& centre, const glm::vec3& radii, int segments, int rings, int levels,
                    bool inward, std::uint32_t material) {
   const std::uint32_t base = static_cast<std::uint32_t>(mesh.points.size());
   const float sign = inward ? -1.0f : 1.0f;
@@ -101,17 +112,86 @@ void add_ellipsoid(Mesh& mesh, LodLevel& level, const glm::vec3& centre, const g
     for (int s = 0; s < segments; ++s) add_point(kPi * r / rings, 2 * kPi * s / segments);
   const std::uint32_t bottom = add_point(kPi, 0.0);
   auto ring = [&](int r, int s) { return base + 1 + static_cast<std::uint32_t>((r - 1) * segments + (s % segments)); };
-  auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+
+  auto emit = [&](LodLevel& level, const LatLongTriangle& t, int step) {
+    const int s = t.segment * step, s1 = (t.segment + 1) * step, r = t.ring * step, r1 = (t.ring + 1) * step;
+    std::uint32_t a, b, c;
+    switch (t.kind) {
+      case LatLongTriangle::Top: a = top, b = ring(step, s), c = ring(step, s1); break;
+      case LatLongTriangle::Bottom: a = bottom, b = ring(rings - step, s1), c = ring(rings - step, s); break;
+      case LatLongTriangle::Lower: a = ring(r, s), b = ring(r1, s), c = ring(r1, s1); break;
+      default: a = ring(r, s), b = ring(r1, s1), c = ring(r, s1); break;
+    }
     if (inward) add_triangle(level, a, c, b, material);
     else add_triangle(level, a, b, c, material);
   };
-  for (int s = 0; s < segments; ++s) tri(top, ring(1, s), ring(1, s + 1));
-  for (int r = 1; r + 1 < rings; ++r)
-    for (int s = 0; s < segments; ++s) {
-      tri(ring(r, s), ring(r + 1, s), ring(r + 1, s + 1));
-      tri(ring(r, s), ring(r + 1, s + 1), ring(r, s + 1));
+  auto split = [&](const LatLongTriangle& t, int level_rings, std::vector<LatLongTriangle>& out) {
+    const int s = 2 * t.segment, r = 2 * t.ring;
+    using K = LatLongTriangle;
+    switch (t.kind) {
+      case K::Top:  // two pole triangles and the quads between the first two finer rings
+        out.insert(out.end(), {{K::Top, 0, s}, {K::Top, 0, s + 1}, {K::Lower, 1, s}, {K::Upper, 1, s},
+                               {K::Lower, 1, s + 1}, {K::Upper, 1, s + 1}});
+        break;
+      case K::Bottom: {
+        const int last = 2 * level_rings - 2;  // the finer level's last quad row
+        out.insert(out.end(), {{K::Bottom, 0, s}, {K::Bottom, 0, s + 1}, {K::Lower, last, s}, {K::Upper, last, s},
+                               {K::Lower, last, s + 1}, {K::Upper, last, s + 1}});
+        break;
+      }
+      case K::Lower:  // below the diagonal from (r, s) to (r + 1, s + 1)
+        out.insert(out.end(), {{K::Lower, r, s}, {K::Lower, r + 1, s}, {K::Upper, r + 1, s}, {K::Lower, r + 1, s + 1}});
+        break;
+      default:
+        out.insert(out.end(), {{K::Upper, r, s}, {K::Lower, r, s + 1}, {K::Upper, r, s + 1}, {K::Upper, r + 1, s + 1}});
+        break;
     }
-  for (int s = 0; s < segments; ++s) tri(bottom, ring(rings - 1, s + 1), ring(rings - 1, s));
+  };
+
+  // The coarsest level in the usual order: the top fan, the quad rows, the bottom fan.
+  const int coarse = 1 << (levels - 1);
+  int level_segments = segments / coarse, level_rings = rings / coarse;
+  std::vector<LatLongTriangle> current;
+  for (int s = 0; s < level_segments; ++s) current.push_back({LatLongTriangle::Top, 0, s});
+  for (int r = 1; r + 1 < level_rings; ++r)
+    for (int s = 0; s < level_segments; ++s)
+      current.push_back({LatLongTriangle::Lower, r, s}), current.push_back({LatLongTriangle::Upper, r, s});
+  for (int s = 0; s < level_segments; ++s) current.push_back({LatLongTriangle::Bottom, 0, s});
+  for (int l = 0; l < levels; ++l) {
+    LodLevel& level = mesh.levels[l];
+    const int step = coarse >> l;  // finest rings and segments per ring and segment of this level
+    for (const LatLongTriangle& t : current) emit(level, t, step);
+    if (l + 1 == levels) break;
+    std::vector<LatLongTriangle> next;
+    std::uint32_t first = static_cast<std::uint32_t>(mesh.levels[l + 1].triangles.size());
+    for (const LatLongTriangle& t : current) {
+      const std::size_t before = next.size();
+      split(t, level_rings, next);
+      const auto count = static_cast<std::uint32_t>(next.size() - before);
+      level.children.push_back(ChildRange{first, count});
+      first += count;
+    }
+    current = std::move(next);
+    level_segments *= 2, level_rings *= 2;
+  }
+}
+
+// `levels` levels of a latitude-longitude mesh: the counts must halve evenly down to at least 3
+// segments and 2 rings.
+int ellipsoid_levels(const ParamSet& params, int segments, int rings) {
+  const int levels = params.integer("levels", 1, 1, int(NU_MAX_LOD_LEVELS));
+  const int coarse = 1 << (levels - 1);
+  if (segments % coarse != 0 || rings % coarse != 0 || segments / coarse < 3 || rings / coarse < 2)
+    throw ParamError("levels", fmt::format("{} levels need segments and rings divisible by {} (at least 3 x {} segments and "
+                                           "2 x {} rings), not {} x {}",
+                                           levels, coarse, coarse, coarse, segments, rings));
+  return levels;
+}
+
+Mesh with_levels(int levels) {
+  Mesh mesh;
+  mesh.levels.resize(levels);
+  return mesh;
 }
 
 // Generators check their triangle count before they allocate, so that a scene file cannot ask
@@ -195,7 +275,6 @@ Mesh make_box(const ParamSet& params, std::size_t max_triangles) {
 }
 
 Mesh make_sphere(const ParamSet& params, std::size_t max_triangles) {
-  Mesh mesh = single_level();
   const glm::vec3 centre = checked_point(params, "centre", glm::vec3(0));
   const double radius = params.number("radius", 1.0, 1e-6, kBig);
   const glm::vec3 scale = params.vec3("scale", glm::vec3(1));
@@ -203,9 +282,12 @@ Mesh make_sphere(const ParamSet& params, std::size_t max_triangles) {
   const int segments = params.integer("segments", 32, 3, 4096);
   const int rings = params.integer("rings", 16, 2, 4096);
   const bool inward = params.boolean("inward", false);
-  check_budget(2.0 * segments * (rings - 1), max_triangles);
+  const int levels = ellipsoid_levels(params, segments, rings);
+  check_budget(2.0 * segments * (rings - 1) * 4.0 / 3.0, max_triangles);
+  Mesh mesh = with_levels(levels);
   const std::uint32_t material = add_material(mesh, params, "default");
-  add_ellipsoid(mesh, mesh.levels[0], centre, float(radius) * scale, segments, rings, inward, material);
+  add_ellipsoid(mesh, centre, float(radius) * scale, segments, rings, levels, inward, material);
+  if (levels > 1) measure_level_errors(mesh);
   return mesh;
 }
 
@@ -368,15 +450,17 @@ Mesh make_clouds(const ParamSet& params, std::size_t max_triangles) {
   const double max_radius = params.number("max_radius", 200.0, min_radius, kBig);
   const int segments = params.integer("segments", 16, 4, 1024);
   const std::uint64_t seed = static_cast<std::uint64_t>(params.integer("seed", 3, 0, 1 << 30));
-  check_budget(2.0 * count * segments * (segments / 2 - 1), max_triangles);
-  Mesh mesh = single_level();
+  const int levels = ellipsoid_levels(params, segments, segments / 2);
+  check_budget(2.0 * count * segments * (segments / 2 - 1) * 4.0 / 3.0, max_triangles);
+  Mesh mesh = with_levels(levels);
   const std::uint32_t material = add_material(mesh, params, "cloud");
   for (int k = 0; k < count; ++k) {
     const glm::vec3 centre(float(extent * (hash01(seed, k, 0) - 0.5)), float(altitude + 0.2 * max_radius * hash01(seed, k, 1)),
                            float(extent * (hash01(seed, k, 2) - 0.5)));
     const float r = float(min_radius + (max_radius - min_radius) * hash01(seed, k, 3));
-    add_ellipsoid(mesh, mesh.levels[0], centre, glm::vec3(r * 1.4f, r * 0.45f, r), segments, segments / 2, false, material);
+    add_ellipsoid(mesh, centre, glm::vec3(r * 1.4f, r * 0.45f, r), segments, segments / 2, levels, false, material);
   }
+  if (levels > 1) measure_level_errors(mesh);
   return mesh;
 }
 
@@ -387,7 +471,10 @@ const std::vector<Generator>& generators() {
       {"quad", "p0..p3 (corners, counter-clockwise from the front), subdivisions=1, material", make_quad},
       {"disk", "centre, normal=[0,1,0], radius=1, segments=32, rings=4, material", make_disk},
       {"box", "min, max, subdivisions=1, inward=false, material", make_box},
-      {"sphere", "centre, radius=1, scale=[1,1,1], segments=32, rings=16, inward=false, material", make_sphere},
+      {"sphere",
+       "centre, radius=1, scale=[1,1,1], segments=32, rings=16, inward=false, levels=1, material; each coarser level "
+       "halves segments and rings",
+       make_sphere},
       {"heightfield",
        "size=2000, amplitude=120, valley_depth=150, feature_size=400, seed=1, base_cells=45, levels=4, material; "
        "(base_cells * 2^(levels-1))^2 * 2 triangles at the finest level, a triangle-linked LOD hierarchy",
@@ -396,7 +483,9 @@ const std::vector<Generator>& generators() {
        "the heightfield's terrain parameters, count=2000, card_width=1.5, card_height=2, margin=50, "
        "placement_seed=7, material",
        make_foliage},
-      {"clouds", "count=5, extent=1600, altitude=450, min_radius=80, max_radius=200, segments=16, seed=3, material",
+      {"clouds",
+       "count=5, extent=1600, altitude=450, min_radius=80, max_radius=200, segments=16, seed=3, levels=1, material; "
+       "each coarser level halves the segments",
        make_clouds},
   };
   return all;

@@ -15,7 +15,7 @@ from .scene import Scene
 # Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).
 DEFAULT_ORIGIN_OFFSET = 1e-5
 # Refinement tolerance in pixels of the view's resolution (gi::kDefaultLodPixels).
-DEFAULT_LOD_PIXELS = 1.0
+DEFAULT_LOD_PIXELS = 2.0
 
 
 @dataclass
@@ -122,7 +122,7 @@ class HemisphereKernel:
                 if len(triangles) else 0
         shader["u_background"] = tuple(float(x) for x in np.broadcast_to(background, 3))
         shader["u_origin_offset"] = origin_offset
-        shader["u_lod_scale"] = self.res / 32 / self.lod_pixels  # gi::lod_scale
+        shader["u_lod_scale"] = min(self.res, 32) / 32 / self.lod_pixels  # gi::lod_scale
         for base in range(0, len(views), chunk):
             shader["u_view_base"] = base
             shader.run(min(chunk, len(views) - base))

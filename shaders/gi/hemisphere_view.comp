@@ -26,8 +26,8 @@
 // ranges. A node whose bounds lie wholly below the view's horizon, or whose every triangle faces
 // away from the view origin, is skipped with everything below it; other nodes hand on their
 // children. A triangle with children whose nearest point is closer to the view origin than its
-// level's refinement distance (scaled by the view's resolution: the distance is the one at which
-// the level's geometric error is a pixel of an R = 32 view) hands its child range on to the next
+// level's refinement distance (scaled by the view's resolution and the host's tolerance in pixels:
+// the stored distance is the one at which the level's geometric error is a pixel of an R = 32 view) hands its child range on to the next
 // round's list in shared memory; every other triangle is drawn. Positions in the next list come
 // from a workgroup prefix sum over the items in order, never from atomics, so the cut, the thread
 // that draws each triangle and therefore every sum are the same on every run. When the list is
@@ -121,8 +121,8 @@ uniform uint u_root_count;
 uniform uint u_see_through_root_count;
 uniform vec3 u_background;       // radiance seen where no triangle is
 uniform float u_origin_offset;   // metres between the point and its view origin, along the normal
-// Refinement distances are multiplied by this: R / 32 for a level's error to stay about a pixel
-// of this view's resolution, times the host's tolerance.
+// Refinement distances are multiplied by this: R / 32 (at most 1) for a level's error to stay
+// within the host's tolerance in pixels of this view's resolution (gi::lod_scale).
 uniform float u_lod_scale;
 
 // This invocation's view: world -> view rotation, the point, and the origin's offset from it in

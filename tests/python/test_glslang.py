@@ -51,3 +51,17 @@ def test_glslang_rejects_a_broken_shader(tmp_path):
     done = subprocess.run([GLSLANG, "-S", "comp", str(path)], capture_output=True, text=True, timeout=60)
     assert done.returncode != 0
     assert "bad_helper.glsl:4:" in map_log_to_files(done.stdout, expanded)
+
+
+# Every variant of the hemisphere kernel a host can compile (gi/hemisphere_kernel.cpp and the
+# harness): resolution x coverage x see-through x capture.
+KERNEL_VARIANTS = [{"NU_VIEW_RES": str(res), "NU_COVERAGE": coverage, "NU_TRANSMITTANCE": str(see), "NU_CAPTURE": str(cap)}
+                   for res in (8, 16, 32, 64) for coverage in ("NU_COVERAGE_AREA", "NU_COVERAGE_POINT")
+                   for see in (0, 1) for cap in (0, 1)]
+
+
+@pytest.mark.parametrize("defines", KERNEL_VARIANTS, ids=lambda d: "-".join(d.values()))
+def test_every_hemisphere_kernel_variant_validates(tmp_path, defines):
+    assert GLSLANG, "glslangValidator is required"
+    code, log, _ = validate(tmp_path, "gi/hemisphere_view.comp", defines)
+    assert code == 0, log

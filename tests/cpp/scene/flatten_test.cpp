@@ -1,5 +1,8 @@
 // Flattening: world-space points and normals through nested TRS transforms, mirrored
 // transforms keep the front counter-clockwise, material resolution by id, LOD tables.
+#include <cmath>
+#include <map>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -176,6 +179,57 @@ TEST(Generators, TerrainLevelsShareItsPointsAndNestExactly) {
       for (std::uint32_t k = r.first; k < r.first + r.count; ++k)
         for (std::uint32_t v : m.levels[l + 1].triangles[k].v) ASSERT_TRUE(inside(xz(v))) << "level " << l << " triangle " << t;
     }
+}
+
+// A latitude-longitude sphere with levels: each coarser level halves segments and rings, every
+// level is closed and consistently oriented, children lie in their parent's part of the sphere,
+// and the measured error shrinks level by level, below a sagitta bound; one level is the plain
+// sphere.
+TEST(Generators, SphereLevelsNestAndTheirErrorShrinks) {
+  const Mesh m = generate("sphere", ParamSet{{"segments", 32.0}, {"rings", 16.0}, {"levels", 4.0}, {"radius", 2.0},
+                                             {"material", std::string("g")}});
+  ASSERT_EQ(validate(m), "");
+  ASSERT_EQ(m.levels.size(), 4u);
+  for (std::size_t l = 0; l < 4; ++l) {
+    const int segments = 32 >> (3 - l), rings = 16 >> (3 - l);
+    EXPECT_EQ(m.levels[l].triangles.size(), std::size_t(2 * segments * (rings - 1))) << "level " << l;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+    for (const MeshTriangle& t : m.levels[l].triangles)
+      for (int k = 0; k < 3; ++k) ++directed[{t.v[k], t.v[(k + 1) % 3]}];
+    for (const auto& [edge, count] : directed) {
+      EXPECT_EQ(count, 1);
+      EXPECT_EQ(directed.count({edge.second, edge.first}), 1u) << "level " << l << ": an open edge";
+    }
+    if (l + 1 < 4) {
+      EXPECT_GT(m.levels[l].geometric_error, m.levels[l + 1].geometric_error);
+      EXPECT_EQ(m.levels[l].distance_threshold, distance_threshold_for(m.levels[l].geometric_error));
+      // A finest point is no farther from a coarse facet than the sagitta of a great-circle arc
+      // of twice the level's ring spacing: a loose bound that any measurement must meet.
+      EXPECT_LT(m.levels[l].geometric_error, 2.0f * 2.0f * (1.0f - std::cos(3.14159265f / float(rings))));
+    }
+  }
+  EXPECT_EQ(m.levels.back().geometric_error, 0.0f);
+  // Children lie in their parent's part of the sphere: no farther (in angle) from the direction
+  // of its centroid than its own corners are.
+  for (std::size_t l = 0; l + 1 < m.levels.size(); ++l)
+    for (std::size_t t = 0; t < m.levels[l].triangles.size(); ++t) {
+      const MeshTriangle& parent = m.levels[l].triangles[t];
+      glm::dvec3 centre(0.0);
+      for (std::uint32_t v : parent.v) centre += glm::normalize(glm::dvec3(m.points.positions[v]));
+      centre = glm::normalize(centre);
+      double reach = 1.0;  // the smallest cosine of a corner's angle from the centre
+      for (std::uint32_t v : parent.v) reach = std::min(reach, glm::dot(centre, glm::normalize(glm::dvec3(m.points.positions[v]))));
+      const ChildRange r = m.levels[l].children[t];
+      for (std::uint32_t k = r.first; k < r.first + r.count; ++k)
+        for (std::uint32_t v : m.levels[l + 1].triangles[k].v)
+          EXPECT_GE(glm::dot(centre, glm::normalize(glm::dvec3(m.points.positions[v]))), reach - 1e-6)
+              << "level " << l << " triangle " << t;
+    }
+  const Mesh plain = generate("sphere", ParamSet{{"segments", 32.0}, {"rings", 16.0}, {"material", std::string("g")}});
+  ASSERT_EQ(plain.levels.size(), 1u);
+  EXPECT_EQ(plain.levels[0].triangles.size(), m.levels.back().triangles.size());
+  EXPECT_THROW(generate("sphere", ParamSet{{"segments", 12.0}, {"rings", 6.0}, {"levels", 3.0}, {"material", std::string("g")}}),
+               ParamError);
 }
 
 TEST(Flatten, RefusesAVolumeTooDenseForTheKernelsOpticalDepth) {
