@@ -19,7 +19,7 @@ namespace nusselt::gi {
 enum class Coverage { Area, Point };  // NU_COVERAGE_AREA, NU_COVERAGE_POINT
 
 // The default of KernelConfig::lod_pixels (chosen on bench_accuracy, BENCHMARKS.md).
-inline constexpr float kDefaultLodPixels = 2.0f;
+inline constexpr float kDefaultLodPixels = 1.0f;
 
 struct KernelConfig {
   int resolution = 32;  // 8, 16, 32 or 64

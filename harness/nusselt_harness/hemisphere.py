@@ -15,7 +15,7 @@ from .scene import Scene
 # Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).
 DEFAULT_ORIGIN_OFFSET = 1e-5
 # Refinement tolerance in pixels of the view's resolution (gi::kDefaultLodPixels).
-DEFAULT_LOD_PIXELS = 2.0
+DEFAULT_LOD_PIXELS = 1.0
 
 
 @dataclass

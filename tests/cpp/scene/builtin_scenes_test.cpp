@@ -93,7 +93,9 @@ TEST(BuiltinScenes, ValleyMeetsItsBrief) {
   const Scene s = make_builtin_scene("valley");
   const Mesh& terrain = *s.meshes.at(*s.find_mesh("terrain")).mesh;
   EXPECT_GE(terrain.finest().triangles.size(), 250'000u);
-  ASSERT_EQ(terrain.levels.size(), 4u);
+  // A view's cut starts from a few dozen terrain triangles, not thousands.
+  ASSERT_EQ(terrain.levels.size(), 7u);
+  EXPECT_LE(terrain.levels[0].triangles.size(), 100u);
   for (std::size_t l = 0; l + 1 < terrain.levels.size(); ++l) {
     EXPECT_EQ(terrain.levels[l + 1].triangles.size(), 4 * terrain.levels[l].triangles.size());
     // Coarser levels are further from the source surface.
@@ -105,6 +107,9 @@ TEST(BuiltinScenes, ValleyMeetsItsBrief) {
   EXPECT_EQ(kind_of("foliage"), MaterialKind::Card);
   EXPECT_EQ(kind_of("clouds"), MaterialKind::Cloud);
   EXPECT_EQ(kind_of("atmosphere"), MaterialKind::Atmosphere);
+  // The see-through layers have coarse levels too, refined by distance like the terrain.
+  EXPECT_EQ(s.meshes.at(*s.find_mesh("atmosphere")).mesh->levels.size(), 4u);
+  EXPECT_EQ(s.meshes.at(*s.find_mesh("clouds")).mesh->levels.size(), 3u);
   ASSERT_EQ(s.suns.size(), 1u);
   EXPECT_GT(s.suns[0].period_s, 0.0);
 }
