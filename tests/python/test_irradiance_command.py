@@ -173,5 +173,5 @@ def test_scene_list_and_info(run_nusselt):
     for name in ("cornell", "coaxial_disk", "half_occluded_disk", "furnace", "valley", "heightfield", "foliage"):
         assert name in listed
     info = run_nusselt("scene", "info", "valley").decode()
-    assert "triangles per level 4050 / 16200 / 64800 / 259200" in info
+    assert "triangles per level 72 / 288 / 1152 / 4608 / 18432 / 73728 / 294912" in info
     assert "scene 'valley': 5 materials" in info
