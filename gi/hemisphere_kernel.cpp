@@ -47,10 +47,12 @@ void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background,
   glUniform1f(lod_scale_, lod_scale(config_));
 }
 
-// An R = 64 view's shared-memory lists hold 192 entries, too few for a cut twice as deep as
-// R = 32's (they overflow and draw coarse parents near the view point): it takes R = 32's cut.
+// Views finer than R = 16 keep R = 16's cut: an R = 64 view's shared-memory lists hold only 192
+// entries, too few for a deeper cut of the valley (they overflow and draw coarse parents near the
+// view point: 18 % mean error on bench_accuracy), and at R = 32 the deeper cut was no more
+// accurate there, only slower (BENCHMARKS.md).
 float lod_scale(const KernelConfig& config) {
-  return float(std::min(config.resolution, 32)) / 32.0f / config.lod_pixels;
+  return float(std::min(config.resolution, 16)) / 32.0f / config.lod_pixels;
 }
 
 void HemisphereKernel::run_indirect(const KernelBuffers& buffers, const gl::Buffer& dispatch, GLintptr offset,

@@ -74,7 +74,7 @@ struct LodRoots {
 };
 LodRoots lod_roots(const scene::FlatScene& scene, bool lod);
 
-// What the kernel multiplies the levels' refinement distances by (u_lod_scale): min(R, 32) / 32 /
+// What the kernel multiplies the levels' refinement distances by (u_lod_scale): min(R, 16) / 32 /
 // lod_pixels.
 float lod_scale(const KernelConfig& config);
 

@@ -121,7 +121,7 @@ uniform uint u_root_count;
 uniform uint u_see_through_root_count;
 uniform vec3 u_background;       // radiance seen where no triangle is
 uniform float u_origin_offset;   // metres between the point and its view origin, along the normal
-// Refinement distances are multiplied by this: R / 32 (at most 1) for a level's error to stay
+// Refinement distances are multiplied by this: R / 32 (at most 1/2) for a level's error to stay
 // within the host's tolerance in pixels of this view's resolution (gi::lod_scale).
 uniform float u_lod_scale;
 
