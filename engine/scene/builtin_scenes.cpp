@@ -155,6 +155,7 @@ Scene make_valley() {
   s.add_instance(s.add_generated_mesh("terrain", "heightfield", ground));
   ParamSet foliage = terrain;
   foliage.set("count", 3000.0);
+  foliage.set("levels", 5.0);  // 3,000 cards (6,000 triangles), then 750, 188, 47 and 12 stand-ins
   foliage.set("material", std::string("leaves"));
   s.add_instance(s.add_generated_mesh("foliage", "foliage", foliage));
   s.add_instance(s.add_generated_mesh(

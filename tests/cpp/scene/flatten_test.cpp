@@ -232,6 +232,40 @@ TEST(Generators, SphereLevelsNestAndTheirErrorShrinks) {
                ParamError);
 }
 
+// Foliage with levels: every level covers the same card area (what a far view sees of it), each
+// stand-in stays within its quadtree cell of what it stands for (the measured error is below the
+// cell's diagonal plus a card), the finest level is the cards, and one level is the plain cards.
+TEST(Generators, FoliageLevelsKeepTheCardAreaAndStayInTheirCells) {
+  const ParamSet params{{"size", 400.0}, {"count", 500.0}, {"margin", 0.0}, {"levels", 4.0}, {"material", std::string("leaves")}};
+  const Mesh m = generate("foliage", params);
+  ASSERT_EQ(validate(m), "");
+  ASSERT_EQ(m.levels.size(), 4u);
+  EXPECT_EQ(m.finest().triangles.size(), 1000u);
+  auto area_of = [](const Mesh& mesh, const LodLevel& level) {
+    double sum = 0;
+    for (const MeshTriangle& t : level.triangles) {
+      const glm::dvec3 a(mesh.points.positions[t.v[0]]), b(mesh.points.positions[t.v[1]]), c(mesh.points.positions[t.v[2]]);
+      sum += 0.5 * glm::length(glm::cross(b - a, c - a));
+    }
+    return sum;
+  };
+  auto area = [&](const LodLevel& level) { return area_of(m, level); };
+  const double cards = area(m.finest());
+  for (std::size_t l = 0; l + 1 < m.levels.size(); ++l) {
+    EXPECT_NEAR(area(m.levels[l]), cards, 1e-4 * cards) << "level " << l;
+    EXPECT_LT(m.levels[l].triangles.size(), m.levels[l + 1].triangles.size());
+    // Level l's cells: the level above the cards has about one per four cards (500 / 4 -> 8 x 8
+    // of 50 m here), each coarser level half as many per side.
+    const double cell = 400.0 / double(8 >> (2 - l));
+    EXPECT_LT(m.levels[l].geometric_error, cell * std::sqrt(2.0) + 4.0) << "level " << l;
+    EXPECT_GT(m.levels[l].geometric_error, m.levels[l + 1].geometric_error);
+  }
+  const Mesh plain = generate("foliage", ParamSet{{"size", 400.0}, {"count", 500.0}, {"margin", 0.0}, {"material", std::string("leaves")}});
+  ASSERT_EQ(plain.levels.size(), 1u);
+  EXPECT_EQ(plain.points.size(), 2000u);  // four corners per card, no stand-ins
+  EXPECT_NEAR(area_of(plain, plain.levels[0]), cards, 1e-6 * cards);
+}
+
 TEST(Flatten, RefusesAVolumeTooDenseForTheKernelsOpticalDepth) {
   // A 100 m fog bank at 50 per metre is an optical depth of 5000 across: beyond the kernel's
   // fixed-point sum (NU_MAX_VOLUME_OPTICAL_DEPTH); at 5 per metre (500) it is accepted.
