@@ -151,7 +151,9 @@ shared uint background_pixels;  // area mode: pixel centres that see no triangle
 shared uvec2 lod_list[2][NU_LOD_LIST_CAPACITY];  // entries as in Roots
 shared uint lod_prefix[NU_LOD_LIST_CAPACITY + 1u];  // triangles before each entry of the list walked now
 shared uint lod_filled[2];
-shared bool lod_can_refine;  // some entry of this round is of a level with a refinement distance
+// Per round parity: nonzero when some entry of the round is a node range or of a level with a
+// refinement distance (atomicOr from every invocation).
+shared uint lod_refines[2];
 shared uint emit_scan[NU_VIEW_THREADS];
 
 // Loads triangle `index` into view space and sets it up; false when it cannot cover a pixel.

@@ -28,6 +28,21 @@ bool refine(uint index, uint level) {
          levels[level].distance_threshold * u_lod_scale;
 }
 
+// The inclusive prefix sum of `value` over the workgroup's invocations (Hillis-Steele, in
+// emit_scan); every invocation must call it. emit_scan[NU_VIEW_THREADS - 1] is then the total.
+uint workgroup_inclusive_scan(uint value) {
+  uint thread = gl_LocalInvocationID.x;
+  emit_scan[thread] = value;
+  barrier();
+  for (uint offset = 1u; offset < NU_VIEW_THREADS; offset <<= 1u) {
+    uint add = thread >= offset ? emit_scan[thread - offset] : 0u;
+    barrier();
+    emit_scan[thread] += add;
+    barrier();
+  }
+  return emit_scan[thread];
+}
+
 uvec2 lod_entry(uint list, uint e) { return list == 2u ? roots[e] : lod_list[list][e]; }
 
 // The entry e of the list walked now that holds its k-th item: lod_prefix[e] <= k < lod_prefix[e + 1].
@@ -47,27 +62,40 @@ void walk(int pass, inout vec3 sum, inout float weight) {
   uint thread = gl_LocalInvocationID.x;
   uint source = 2u;  // 2: the roots
   uint entries = pass >= PASS_OPTICAL_DEPTH ? u_see_through_root_count : u_root_count;
+  if (thread == 0u) lod_refines[0] = 0u;
+  barrier();
   for (uint round = 0u; round <= NU_MAX_LOD_LEVELS + NU_MAX_CLUSTER_TREE_DEPTH && entries > 0u; ++round) {
     uint target = round & 1u;
-    if (thread == 0u) {
-      uint items_before = 0u;
-      bool can_refine = false;
-      for (uint e = 0u; e < entries; ++e) {
-        uvec2 entry = lod_entry(source, e);
-        uint level = entry.y & 0xffffu;
-        lod_prefix[e] = items_before;
-        items_before += entry.y >> 16;
-        bool node = level == NU_NODE_LEVEL;
-        can_refine = can_refine || node || levels[level].distance_threshold > 0.0;
-        if (pass == PASS_DEPTH && !node) visited += entry.y >> 16;
-      }
-      lod_can_refine = can_refine;
-      lod_prefix[entries] = items_before;
-      lod_filled[target] = 0u;
+    // The prefix of the entries' item counts, in parallel: each thread sums a contiguous chunk of
+    // entries and a scan over the chunk sums gives each chunk its start (integer sums, the same
+    // whatever the grouping).
+    uint per = (entries + NU_VIEW_THREADS - 1u) / NU_VIEW_THREADS;
+    uint lo = min(thread * per, entries), hi = min(lo + per, entries);
+    uint chunk_items = 0u, chunk_visited = 0u;
+    bool chunk_refines = false;
+    for (uint e = lo; e < hi; ++e) {
+      uvec2 entry = lod_entry(source, e);
+      uint level = entry.y & 0xffffu;
+      bool node = level == NU_NODE_LEVEL;
+      chunk_items += entry.y >> 16;
+      if (!node) chunk_visited += entry.y >> 16;
+      chunk_refines = chunk_refines || node || levels[level].distance_threshold > 0.0;
     }
+    if (thread == 0u) {
+      lod_filled[target] = 0u;
+      lod_refines[(round + 1u) & 1u] = 0u;  // for the next round; nobody reads it in this one
+    }
+    uint before = workgroup_inclusive_scan(chunk_items) - chunk_items;
+    for (uint e = lo; e < hi; ++e) {
+      lod_prefix[e] = before;
+      before += lod_entry(source, e).y >> 16;
+    }
+    if (thread == NU_VIEW_THREADS - 1u) lod_prefix[entries] = before;
+    if (chunk_refines) atomicOr(lod_refines[round & 1u], 1u);
+    if (pass == PASS_DEPTH && chunk_visited > 0u) atomicAdd(visited, chunk_visited);
     barrier();
     uint total = lod_prefix[entries];
-    if (!lod_can_refine) {
+    if (lod_refines[round & 1u] == 0u) {
       // Finest levels only (or LOD off): draw every triangle, no list to fill.
       for (uint k = thread; k < total; k += NU_VIEW_THREADS) {
         uint e = lod_entry_of(k, entries);
@@ -102,16 +130,9 @@ void walk(int pass, inout vec3 sum, inout float weight) {
           }
         }
       }
-      // Inclusive prefix sum of the emits (Hillis-Steele): slots in item order.
-      emit_scan[thread] = emit;
-      barrier();
-      for (uint offset = 1u; offset < NU_VIEW_THREADS; offset <<= 1u) {
-        uint add = thread >= offset ? emit_scan[thread - offset] : 0u;
-        barrier();
-        emit_scan[thread] += add;
-        barrier();
-      }
-      uint slot = lod_filled[target] + emit_scan[thread] - emit;
+      // Slots in item order.
+      uint emitted_through = workgroup_inclusive_scan(emit);
+      uint slot = lod_filled[target] + emitted_through - emit;
       bool queued = emit == 1u && slot < NU_LOD_LIST_CAPACITY;
       if (queued) lod_list[target][slot] = child;
       if (k < total && !queued && !node) draw(index, pass, sum, weight);
