@@ -13,6 +13,8 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
   const int r = config.resolution;
   if (r != 8 && r != 16 && r != 32 && r != 64)
     throw std::invalid_argument(fmt::format("view resolution {} is not one of 8, 16, 32, 64", r));
+  if (config.profile_stage < 0 || config.profile_stage > 4)
+    throw std::invalid_argument(fmt::format("profile stage {} is not one of 0 to 4", config.profile_stage));
   if (!(config.lod_pixels > 0) || !std::isfinite(config.lod_pixels))
     throw std::invalid_argument(fmt::format("LOD error of {} pixels: expected a positive number", config.lod_pixels));
   program_ = gl::ShaderProgram::compute(
@@ -20,7 +22,8 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
       {{"NU_VIEW_RES", std::to_string(r)},
        {"NU_COVERAGE", config.coverage == Coverage::Area ? "NU_COVERAGE_AREA" : "NU_COVERAGE_POINT"},
        {"NU_TRANSMITTANCE", config.transmittance ? "1" : "0"},
-       {"NU_CAPTURE", config.capture ? "1" : "0"}});
+       {"NU_CAPTURE", config.capture ? "1" : "0"},
+       {"NU_PROFILE_STAGE", std::to_string(config.profile_stage)}});
   view_base_ = glGetUniformLocation(program_.id(), "u_view_base");
   root_count_ = glGetUniformLocation(program_.id(), "u_root_count");
   see_through_root_count_ = glGetUniformLocation(program_.id(), "u_see_through_root_count");

@@ -33,6 +33,9 @@ struct KernelConfig {
   // error would span more than this many pixels of this view's resolution (levels store the
   // distance at which it spans one pixel of an R = 32 view). Larger: coarser cuts.
   float lod_pixels = kDefaultLodPixels;
+  // NU_PROFILE_STAGE, for timing each pass (0 walk only ... 4 the whole kernel, the default);
+  // below 4 the output is not the irradiance.
+  int profile_stage = 4;
 };
 
 // Whether a scene's materials need the NU_TRANSMITTANCE variant: any transparent sheet, cloud or

@@ -20,8 +20,31 @@ struct IrradianceArgs {
   int res = 32, bounces = 0;
   double tolerance = 0.0, time = 0.0, lod_pixels = gi::kDefaultLodPixels;
   std::uint32_t chunk = 1024, stride = 1;
-  bool float64 = false, no_lod = false;
+  bool float64 = false, no_lod = false, profile = false;
 };
+
+// What each pass of the kernel costs on these views: one emitters-only pass per stage of
+// NU_PROFILE_STAGE, each run twice (the first compiles the variant), the second's GPU time kept;
+// a pass's time is its stage's minus the one before.
+void print_pass_profile(const scene::FlatScene& flat, gi::SolveOptions options, std::size_t views) {
+  static const char* const kStages[] = {"walk the cut, draw nothing", "depth pass", "id pass",
+                                        "optical-depth pass (see-through scenes)", "shade pass and sums"};
+  options.bounces = 0;
+  options.tolerance = 0;
+  double times[5];
+  for (int stage = 0; stage < 5; ++stage) {
+    options.kernel.profile_stage = stage;
+    gi::solve_irradiance(flat, options);
+    times[stage] = gi::solve_irradiance(flat, options).passes[0].gpu_ms;
+  }
+  fmt::print("\nper-pass profile, emitters only ({} views):\n", views);
+  fmt::print("| stage | adds | GPU ms | ms per view | share |\n|---|---|---|---|---|\n");
+  for (int stage = 0; stage < 5; ++stage) {
+    const double own = stage == 0 ? times[0] : times[stage] - times[stage - 1];
+    fmt::print("| {} | {} | {:.1f} | {:.4f} | {:.0f} % |\n", stage, kStages[stage], own, own / double(views),
+               100.0 * own / times[4]);
+  }
+}
 
 void run(const IrradianceArgs& a) {
   const auto start = std::chrono::steady_clock::now();
@@ -57,6 +80,7 @@ void run(const IrradianceArgs& a) {
   if (a.tolerance > 0)
     fmt::print("{} (tolerance {:g})\n", solution.converged ? "converged" : "not converged", a.tolerance);
   fmt::print("wrote {} ({} rows: {}) in {:.2f} s\n", a.out, flat.points.size(), scene::kPointColumns, seconds);
+  if (a.profile) print_pass_profile(flat, options, views);
 }
 
 }  // namespace
@@ -77,6 +101,8 @@ void add_irradiance_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--backend", a->backend, "GL backend (egl, osmesa, glfw); default NUSSELT_GL_BACKEND or egl");
   cmd->add_flag("--float64", a->float64, "Write .npy as float64 (default float32)");
   cmd->add_flag("--no-lod", a->no_lod, "Every view draws the finest levels (no LOD selection)");
+  cmd->add_flag("--profile", a->profile,
+                "Also time each pass of the kernel on the same views (emitters only, every variant twice)");
   cmd->add_option("--lod-pixels", a->lod_pixels,
                   "Refine a triangle where its level's geometric error spans more than this many view pixels")
       ->check(CLI::Range(1e-3, 1e3));

@@ -53,7 +53,7 @@
 // shows its back face at its transmission times its vertex radiance.
 //
 // Defines: NU_VIEW_RES (8, 16, 32, 64; default 32), NU_COVERAGE (default NU_COVERAGE_AREA),
-// NU_TRANSMITTANCE (0 or 1; default 0), NU_CAPTURE (0 or 1; default 0: 1 also writes every pixel's
+// NU_PROFILE_STAGE (see below), NU_TRANSMITTANCE (0 or 1; default 0), NU_CAPTURE (0 or 1; default 0: 1 also writes every pixel's
 // radiance, what the view shows, to binding 12 for display; the sums are unchanged).
 #include "gpu_layout.h"
 
@@ -68,6 +68,13 @@
 #endif
 #ifndef NU_CAPTURE
 #define NU_CAPTURE 0
+#endif
+// For profiling only (`nusselt irradiance --profile`): how far the view gets, so that the time of
+// each pass is the difference between two stages. 0 walks the cut without drawing, 1 adds the
+// depth pass, 2 the id pass, 3 the optical-depth pass, 4 (the default) is the whole kernel. Below
+// 4 the output is not the irradiance.
+#ifndef NU_PROFILE_STAGE
+#define NU_PROFILE_STAGE 4
 #endif
 
 #include "gi/view_frame.glsl"
@@ -347,6 +354,9 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
 
 // What a pass does with a drawn triangle (see the PASS_ names).
 void draw(uint index, int pass, inout vec3 sum, inout float weight) {
+#if NU_PROFILE_STAGE == 0
+  return;
+#endif
 #if NU_TRANSMITTANCE
   if (pass != PASS_SHADE && see_through(index) != (pass >= PASS_OPTICAL_DEPTH)) return;
 #endif
@@ -393,9 +403,11 @@ void main() {
   float weight = 0.0;
   walk(PASS_DEPTH, sum, weight);
   barrier();
+#if NU_PROFILE_STAGE >= 2
   walk(PASS_ID, sum, weight);
   barrier();
-#if NU_TRANSMITTANCE
+#endif
+#if NU_TRANSMITTANCE && NU_PROFILE_STAGE >= 3
   // The depth buffer becomes the optical-depth buffer (depths are recomputed from the winners).
   for (uint k = thread; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS) pixel_optics[k] = 0u;
   barrier();
@@ -414,7 +426,9 @@ void main() {
   // changes. Point-sampled, thread `thread` owns pixels thread, thread + T, ... of the R x R
   // square; area-weighted, it owns the triangles the walk hands it (always the same ones).
 #if NU_COVERAGE == NU_COVERAGE_AREA
+#if NU_PROFILE_STAGE >= 4
   walk(PASS_SHADE, sum, weight);
+#endif
   uint open_sky = 0u;
   float sky_through = 0.0;  // transmittance summed over the background pixels
   for (uint k = thread; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS)
@@ -426,7 +440,7 @@ void main() {
 #if NU_TRANSMITTANCE
   partial_sky[thread] = sky_through;
 #endif
-#else
+#elif NU_PROFILE_STAGE >= 4
   for (uint p = thread; p < uint(NU_VIEW_RES * NU_VIEW_RES); p += NU_VIEW_THREADS) {
     uint i = p % uint(NU_VIEW_RES), j = p / uint(NU_VIEW_RES);
     if (disk_contains(i, j)) sum += shade(disk_index(i, j), disk_direction(i, j));

@@ -175,3 +175,15 @@ def test_scene_list_and_info(run_nusselt):
     info = run_nusselt("scene", "info", "valley").decode()
     assert "triangles per level 72 / 288 / 1152 / 4608 / 18432 / 73728 / 294912" in info
     assert "scene 'valley': 5 materials" in info
+
+
+def test_profile_times_each_pass_and_keeps_the_output(run_nusselt, tmp_path):
+    """--profile adds a table of the kernel's stages (their times add up to the whole kernel's) and
+    leaves the written irradiance that of the whole kernel."""
+    out = tmp_path / "disk.npy"
+    printed = run_nusselt("irradiance", "coaxial_disk", "--res", "16", "--profile", "--out", str(out)).decode()
+    rows = [line.split("|") for line in printed.splitlines() if line.startswith("| ") and "walk" in printed
+            and line.split("|")[1].strip() in "01234" and len(line.split("|")) == 7]
+    assert [int(r[1]) for r in rows] == [0, 1, 2, 3, 4], printed
+    assert sum(float(r[5].strip().rstrip("%")) for r in rows) == pytest.approx(100, abs=3)
+    assert centre_row(np.load(out))[6] == pytest.approx(np.pi / 2 * 0.9996, rel=2e-4)
