@@ -43,6 +43,9 @@ using glm::vec4;
 // Triangles per cluster that meshoptimizer's meshlet builder aims for; clusters of consecutive
 // meshlets are merged when a scene would exceed NU_MAX_CLUSTERS.
 #define NU_CLUSTER_TRIANGLES 64u
+// The same for meshes whose clusters carry normal cones (closed, opaque, one-sided): smaller
+// clusters bend less, so more of them face away whole (a far sun's back half).
+#define NU_CONE_CLUSTER_TRIANGLES 16u
 
 // ---- Hemisphere views -------------------------------------------------------------------------
 // Invocations per view workgroup (one workgroup renders one view).

@@ -56,7 +56,8 @@ bool back_faces_never_show(const FlatScene& flat, const FlatInstance& inst) {
 // into meshoptimizer meshlets; returns the meshlets' triangle counts in order. Meshlet triangles
 // are matched back to the level's by their corner indices (meshoptimizer keeps each triangle's
 // corner order); any it left out follow at the end.
-std::vector<std::uint32_t> reorder_into_meshlets(FlatScene& flat, const FlatInstance& inst, float cone_weight) {
+std::vector<std::uint32_t> reorder_into_meshlets(FlatScene& flat, const FlatInstance& inst, float cone_weight,
+                                                 std::size_t cluster_triangles) {
   const gpu::GpuLodLevel& level = flat.levels[inst.first_level];
   const std::uint32_t first = level.first_triangle, count = level.triangle_count;
   if (count == 0) return {};
@@ -66,14 +67,14 @@ std::vector<std::uint32_t> reorder_into_meshlets(FlatScene& flat, const FlatInst
     const gpu::GpuTriangle& tri = flat.triangles[t];
     for (const std::uint32_t v : {tri.a, tri.b, tri.c}) indices.push_back(v - inst.first_point);
   }
-  const std::size_t max_meshlets = meshopt_buildMeshletsBound(indices.size(), kMeshletVertices, NU_CLUSTER_TRIANGLES);
+  const std::size_t max_meshlets = meshopt_buildMeshletsBound(indices.size(), kMeshletVertices, cluster_triangles);
   std::vector<meshopt_Meshlet> meshlets(max_meshlets);
   std::vector<unsigned> meshlet_vertices(max_meshlets * kMeshletVertices);
-  std::vector<unsigned char> meshlet_triangles(max_meshlets * NU_CLUSTER_TRIANGLES * 3);
+  std::vector<unsigned char> meshlet_triangles(max_meshlets * cluster_triangles * 3);
   meshlets.resize(meshopt_buildMeshlets(meshlets.data(), meshlet_vertices.data(), meshlet_triangles.data(),
                                         indices.data(), indices.size(), &flat.points[inst.first_point].position.x,
                                         inst.point_count, sizeof(gpu::GpuPoint), kMeshletVertices,
-                                        NU_CLUSTER_TRIANGLES, cone_weight));
+                                        cluster_triangles, cone_weight));
 
   // The level's triangles sorted by corners, to find each meshlet triangle's original index.
   struct Keyed {
@@ -106,8 +107,8 @@ std::vector<std::uint32_t> reorder_into_meshlets(FlatScene& flat, const FlatInst
   const std::size_t matched = order.size();
   for (std::uint32_t t = 0; t < count; ++t)
     if (!taken[t]) order.push_back(t);
-  for (std::size_t done = matched; done < order.size(); done += NU_CLUSTER_TRIANGLES)
-    sizes.push_back(static_cast<std::uint32_t>(std::min<std::size_t>(NU_CLUSTER_TRIANGLES, order.size() - done)));
+  for (std::size_t done = matched; done < order.size(); done += cluster_triangles)
+    sizes.push_back(static_cast<std::uint32_t>(std::min<std::size_t>(cluster_triangles, order.size() - done)));
 
   std::vector<gpu::GpuTriangle> triangles(count);
   std::vector<gpu::GpuChildRange> children(count);
@@ -252,7 +253,8 @@ ClusterTree build_cluster_tree(FlatScene& flat) {
   for (const std::uint32_t i : meshed) {
     cone[i] = back_faces_never_show(flat, flat.instances[i]);
     see_through[i] = holds_see_through(flat, flat.instances[i]);
-    meshlets[i] = reorder_into_meshlets(flat, flat.instances[i], cone[i] ? kConeWeight : 0.0f);
+    meshlets[i] = cone[i] ? reorder_into_meshlets(flat, flat.instances[i], kConeWeight, NU_CONE_CLUSTER_TRIANGLES)
+                          : reorder_into_meshlets(flat, flat.instances[i], 0.0f, NU_CLUSTER_TRIANGLES);
     total += meshlets[i].size();
   }
   std::size_t merge = std::max<std::size_t>(1, (total + NU_MAX_CLUSTERS - 1) / NU_MAX_CLUSTERS);
