@@ -187,3 +187,22 @@ def test_profile_times_each_pass_and_keeps_the_output(run_nusselt, tmp_path):
     assert [int(r[1]) for r in rows] == [0, 1, 2, 3, 4], printed
     assert sum(float(r[5].strip().rstrip("%")) for r in rows) == pytest.approx(100, abs=3)
     assert centre_row(np.load(out))[6] == pytest.approx(np.pi / 2 * 0.9996, rel=2e-4)
+
+
+def test_lod_pixels_sets_how_coarse_the_cut_is(run_nusselt, nusselt_bin, tmp_path):
+    """A larger refinement tolerance (in view pixels) takes a coarser cut: fewer triangles per view;
+    a tolerance that is not positive is refused with the option's name."""
+    from nusselt_harness.paths import REPO_ROOT
+    hillside = str(REPO_ROOT / "tests" / "data" / "scenes" / "hillside.json")
+
+    def visited(pixels):
+        printed = run_nusselt("irradiance", hillside, "--res", "16", "--stride", "97", "--lod-pixels", str(pixels),
+                              "--out", str(tmp_path / "e.npy")).decode()
+        row = next(line for line in printed.splitlines() if line.startswith("| 0 |"))
+        return float(row.split("|")[5])
+    fine, default, coarse = visited(0.25), visited(1), visited(4)
+    assert fine > default > coarse, (fine, default, coarse)
+    done = subprocess.run([str(nusselt_bin), "irradiance", hillside, "--lod-pixels", "0", "--out", str(tmp_path / "x.npy")],
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode != 0 and "--lod-pixels" in done.stderr + done.stdout
+    assert not (tmp_path / "x.npy").exists()
