@@ -50,12 +50,12 @@ void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background,
   glUniform1f(lod_scale_, lod_scale(config_));
 }
 
-// Views finer than R = 16 keep R = 16's cut: an R = 64 view's shared-memory lists hold only 192
+// Views finer than NU_LOD_FINEST_CUT_RES (16) keep its cut: an R = 64 view's shared-memory lists hold only 192
 // entries, too few for a deeper cut of the valley (they overflow and draw coarse parents near the
 // view point: 18 % mean error on bench_accuracy), and at R = 32 the deeper cut was no more
 // accurate there, only slower (BENCHMARKS.md).
 float lod_scale(const KernelConfig& config) {
-  return float(std::min(config.resolution, 16)) / 32.0f / config.lod_pixels;
+  return float(std::min<int>(config.resolution, NU_LOD_FINEST_CUT_RES)) / 32.0f / config.lod_pixels;
 }
 
 void HemisphereKernel::run_indirect(const KernelBuffers& buffers, const gl::Buffer& dispatch, GLintptr offset,
@@ -90,16 +90,8 @@ gl::Buffer cluster_node_table(const scene::FlatScene& scene) { return gl::Buffer
 LodRoots lod_roots(const scene::FlatScene& scene, bool lod) {
   if (lod && !scene.cluster_tree.empty())
     return LodRoots{scene.cluster_tree.roots, scene.cluster_tree.see_through_roots};
-  auto see_through = [&](const scene::FlatInstance& inst) {
-    for (std::uint32_t l = inst.first_level; l < inst.first_level + inst.level_count; ++l) {
-      const gpu::GpuLodLevel& level = scene.levels[l];
-      for (std::uint32_t t = level.first_triangle; t < level.first_triangle + level.triangle_count; ++t)
-        if (scene.materials[scene.triangles[t].material].kind >= NU_MATERIAL_TRANSPARENT) return true;
-    }
-    return false;
-  };
   std::vector<bool> holds(scene.instances.size());
-  for (std::size_t i = 0; i < scene.instances.size(); ++i) holds[i] = see_through(scene.instances[i]);
+  for (std::size_t i = 0; i < scene.instances.size(); ++i) holds[i] = scene::holds_see_through(scene, scene.instances[i]);
   LodRoots out;
   for (const bool pick : {true, false})
     for (std::size_t i = 0; i < scene.instances.size(); ++i) {

@@ -33,6 +33,9 @@ using glm::vec4;
 // the coarsest level of every instance. A walk entry whose level field is NU_NODE_LEVEL is a range
 // of nodes, not of triangles.
 #define NU_NODE_LEVEL 0xffffu
+// Refinement distances scale with a view's resolution R as min(R, this) / 32 (gi::lod_scale, and
+// the harness): finer views keep this resolution's cut (BENCHMARKS.md says why).
+#define NU_LOD_FINEST_CUT_RES 16u
 // Children per inner node of the tree.
 #define NU_CLUSTER_TREE_FANOUT 8u
 // Most clusters a tree holds: one walk round queues one entry per visible cluster, and at R = 64

@@ -22,13 +22,6 @@ constexpr std::size_t kMeshletVertices = 128;
 constexpr float kConeWeight = 0.5f;
 constexpr std::uint32_t kNone = ClusterTree::kNoInstance;
 
-bool holds_see_through(const FlatScene& flat, const FlatInstance& inst) {
-  for (std::uint32_t l = inst.first_level; l < inst.first_level + inst.level_count; ++l)
-    for (std::uint32_t t = flat.levels[l].first_triangle; t < flat.levels[l].first_triangle + flat.levels[l].triangle_count; ++t)
-      if (flat.materials[flat.triangles[t].material].kind >= NU_MATERIAL_TRANSPARENT) return true;
-  return false;
-}
-
 // Whether every level of the instance is opaque, one-sided and closed with a consistent
 // orientation (each directed edge met once, and its reverse once): a view from outside then never
 // sees a back face first, so back-facing nodes can be skipped. Open meshes keep their back faces:
@@ -236,6 +229,13 @@ void bound_inner(gpu::GpuClusterNode& node, const std::vector<gpu::GpuClusterNod
 }
 
 }  // namespace
+
+bool holds_see_through(const FlatScene& flat, const FlatInstance& inst) {
+  for (std::uint32_t l = inst.first_level; l < inst.first_level + inst.level_count; ++l)
+    for (std::uint32_t t = flat.levels[l].first_triangle; t < flat.levels[l].first_triangle + flat.levels[l].triangle_count; ++t)
+      if (flat.materials[flat.triangles[t].material].kind >= NU_MATERIAL_TRANSPARENT) return true;
+  return false;
+}
 
 ClusterTree build_cluster_tree(FlatScene& flat) {
   ClusterTree tree;

@@ -16,6 +16,7 @@
 namespace nusselt::scene {
 
 struct FlatScene;
+struct FlatInstance;
 
 struct ClusterTree {
   // Breadth first: the children of a node are contiguous and come after it. Every cluster sits at
@@ -35,6 +36,10 @@ struct ClusterTree {
   static constexpr std::uint32_t kNoInstance = 0xffffffffu;
   bool empty() const { return nodes.empty(); }
 };
+
+// Whether any level of the instance holds a transparent, cloud or atmosphere material: such
+// instances form the walk's first group, the only one the kernel's see-through passes walk.
+bool holds_see_through(const FlatScene& flat, const FlatInstance& inst);
 
 // Reorders the coarsest level of every instance of `flat` into clusters (of about
 // NU_CLUSTER_TRIANGLES triangles; consecutive meshlets merged so that the scene has at most

@@ -122,7 +122,7 @@ class HemisphereKernel:
                 if len(triangles) else 0
         shader["u_background"] = tuple(float(x) for x in np.broadcast_to(background, 3))
         shader["u_origin_offset"] = origin_offset
-        shader["u_lod_scale"] = min(self.res, 16) / 32 / self.lod_pixels  # gi::lod_scale
+        shader["u_lod_scale"] = min(self.res, CONSTANTS["NU_LOD_FINEST_CUT_RES"]) / 32 / self.lod_pixels  # gi::lod_scale
         for base in range(0, len(views), chunk):
             shader["u_view_base"] = base
             shader.run(min(chunk, len(views) - base))

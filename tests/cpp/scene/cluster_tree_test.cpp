@@ -61,8 +61,9 @@ void expect_bounds_hold(const FlatScene& flat, const ClusterTree& tree) {
       const glm::vec3 p[3] = {flat.points[tri.a].position, flat.points[tri.b].position, flat.points[tri.c].position};
       for (const glm::vec3& q : p) EXPECT_LE(glm::length(q - node.centre), node.radius) << "node " << n;
       const glm::vec3 normal = glm::cross(p[1] - p[0], p[2] - p[0]);
-      if (node.cone_cos > 0 && glm::length(normal) > 0)
+      if (node.cone_cos > 0 && glm::length(normal) > 0) {
         EXPECT_GE(glm::dot(glm::normalize(normal), node.cone_axis), node.cone_cos - 1e-5f) << "node " << n;
+      }
     }
   }
 }
