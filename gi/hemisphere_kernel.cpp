@@ -24,7 +24,11 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
        {"NU_TRANSMITTANCE", config.transmittance ? "1" : "0"},
        {"NU_CAPTURE", config.capture ? "1" : "0"},
        {"NU_PROFILE_STAGE", std::to_string(config.profile_stage)}});
+  cut_slots_ = config.record_cut ? NU_CUT_SLOTS_PER_THREAD : 0;
   view_base_ = glGetUniformLocation(program_.id(), "u_view_base");
+  view_count_ = glGetUniformLocation(program_.id(), "u_view_count");
+  view_count_slot_ = glGetUniformLocation(program_.id(), "u_view_count_slot");
+  cut_slots_uniform_ = glGetUniformLocation(program_.id(), "u_cut_slots");
   root_count_ = glGetUniformLocation(program_.id(), "u_root_count");
   see_through_root_count_ = glGetUniformLocation(program_.id(), "u_see_through_root_count");
   background_ = glGetUniformLocation(program_.id(), "u_background");
@@ -48,6 +52,17 @@ void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background,
   glUniform3f(background_, background.x, background.y, background.z);
   glUniform1f(origin_offset_, origin_offset);
   glUniform1f(lod_scale_, lod_scale(config_));
+  glUniform1ui(cut_slots_uniform_, cut_slots_);
+}
+
+void HemisphereKernel::bind_cut_table(std::uint32_t groups) const {
+  if (groups > cut_table_groups_ || cut_table_.id() == 0) {
+    // Per workgroup: the record, then as many entries for the shade pass's list.
+    const std::size_t entries = std::size_t(std::max<std::uint32_t>(groups, 1)) * 2 * NU_VIEW_THREADS * std::max<std::uint32_t>(cut_slots_, 1);
+    cut_table_ = gl::Buffer(entries * sizeof(gpu::GpuCutEntry));
+    cut_table_groups_ = std::max<std::uint32_t>(groups, 1);
+  }
+  cut_table_.bind_storage(14);
 }
 
 // Views finer than NU_LOD_FINEST_CUT_RES (16) keep its cut: an R = 64 view's shared-memory lists hold only 192
@@ -58,12 +73,16 @@ float lod_scale(const KernelConfig& config) {
   return float(std::min<int>(config.resolution, NU_LOD_FINEST_CUT_RES)) / 32.0f / config.lod_pixels;
 }
 
-void HemisphereKernel::run_indirect(const KernelBuffers& buffers, const gl::Buffer& dispatch, GLintptr offset,
-                                    const glm::vec3& background, float origin_offset) const {
+void HemisphereKernel::run_indirect(const KernelBuffers& buffers, const gl::Buffer& dispatch, GLintptr groups_offset,
+                                    GLintptr count_offset, const glm::vec3& background, float origin_offset) const {
+  if (count_offset % 4 != 0) throw std::invalid_argument("the view count must be a uint of the dispatch buffer");
   bind(buffers, background, origin_offset);
+  bind_cut_table(NU_KERNEL_GROUPS);
+  dispatch.bind_storage(15);
   glUniform1ui(view_base_, 0);
+  glUniform1i(view_count_slot_, GLint(count_offset / 4));
   glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, dispatch.id());
-  glDispatchComputeIndirect(offset);
+  glDispatchComputeIndirect(groups_offset);
   glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
 }
@@ -72,9 +91,15 @@ void HemisphereKernel::run(const KernelBuffers& b, std::uint32_t first, std::uin
                            const glm::vec3& background, float origin_offset) const {
   if (chunk == 0) throw std::invalid_argument("chunk must be at least one view");
   bind(b, background, origin_offset);
+  const std::uint32_t groups = std::min({chunk, count, NU_KERNEL_GROUPS});
+  bind_cut_table(groups);
+  cut_table_.bind_storage(15);  // unread (u_view_count_slot < 0), but bound
+  glUniform1i(view_count_slot_, -1);
   for (std::uint32_t done = 0; done < count; done += chunk) {
+    const std::uint32_t views = std::min(chunk, count - done);
     glUniform1ui(view_base_, first + done);
-    glDispatchCompute(std::min(chunk, count - done), 1, 1);
+    glUniform1ui(view_count_, views);
+    glDispatchCompute(std::min(views, groups), 1, 1);
     glFlush();
   }
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);

@@ -33,6 +33,10 @@ struct KernelConfig {
   // error would span more than this many pixels of this view's resolution (levels store the
   // distance at which it spans one pixel of an R = 32 view). Larger: coarser cuts.
   float lod_pixels = kDefaultLodPixels;
+  // One walk per view: the depth pass records the cut (NU_CUT_SLOTS_PER_THREAD triangles per
+  // invocation) and the later passes read the record. false: every pass walks the cut again (the
+  // kernel's path for a cut too large to record), for tests that compare the two.
+  bool record_cut = true;
   // NU_PROFILE_STAGE, for timing each pass (0 walk only ... 4 the whole kernel, the default);
   // below 4 the output is not the irradiance.
   int profile_stage = 4;
@@ -42,7 +46,8 @@ struct KernelConfig {
 // atmosphere. Other scenes get the kernel without it and never pay for it (DESIGN-NOTES section 5).
 bool uses_transmittance(const scene::FlatScene& scene);
 
-// The buffers a pass reads and writes, bound to the kernel's bindings 0-11 and 13.
+// The buffers a pass reads and writes, bound to the kernel's bindings 0-11 and 13 (the kernel owns
+// the scratch table of binding 14, the recorded cuts).
 struct KernelBuffers {
   const gl::Buffer* points;        // GpuPoint per point
   const gl::Buffer* triangles;     // GpuTriangle, every level of every instance
@@ -86,24 +91,32 @@ class HemisphereKernel {
   // Compiles the kernel; throws ShaderError, or std::invalid_argument for a bad resolution.
   explicit HemisphereKernel(const KernelConfig& config);
 
-  // Renders views [first, first + count) of `buffers.views`, `chunk` views per dispatch. Each
-  // chunk is flushed to the GPU before the next is recorded.
+  // Renders views [first, first + count) of `buffers.views`, `chunk` views per dispatch (at most
+  // NU_KERNEL_GROUPS workgroups, each looping over its share). Each chunk is flushed to the GPU
+  // before the next is recorded.
   void run(const KernelBuffers& buffers, std::uint32_t first, std::uint32_t count, std::uint32_t chunk,
            const glm::vec3& background, float origin_offset) const;
 
-  // Renders the views of `buffers.views` the GPU counted: the dispatch's group count (views) is
-  // the uvec3 at `offset` in `dispatch` (glDispatchComputeIndirect), one dispatch.
-  void run_indirect(const KernelBuffers& buffers, const gl::Buffer& dispatch, GLintptr offset,
-                    const glm::vec3& background, float origin_offset) const;
+  // Renders the views of `buffers.views` the GPU counted, in one dispatch: the uint at
+  // `count_offset` in `dispatch` is the number of views, the uvec3 at `groups_offset` the group
+  // count (glDispatchComputeIndirect), at most NU_KERNEL_GROUPS.
+  void run_indirect(const KernelBuffers& buffers, const gl::Buffer& dispatch, GLintptr groups_offset,
+                    GLintptr count_offset, const glm::vec3& background, float origin_offset) const;
 
   const KernelConfig& config() const { return config_; }
 
  private:
   void bind(const KernelBuffers& buffers, const glm::vec3& background, float origin_offset) const;
+  // Grows the scratch table of recorded cuts to `groups` workgroups' records and binds it.
+  void bind_cut_table(std::uint32_t groups) const;
 
   KernelConfig config_;
   gl::ShaderProgram program_;
-  GLint view_base_, root_count_, see_through_root_count_, background_, origin_offset_, lod_scale_;
+  std::uint32_t cut_slots_;  // record entries per invocation (u_cut_slots)
+  mutable gl::Buffer cut_table_;
+  mutable std::uint32_t cut_table_groups_ = 0;
+  GLint view_base_, view_count_, view_count_slot_, cut_slots_uniform_, root_count_, see_through_root_count_,
+      background_, origin_offset_, lod_scale_;
 };
 
 // Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).

@@ -113,16 +113,19 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
     require_finite(now, "radiance", pass);
     require_finite(e, "irradiance", pass);
     const auto view_stats = stats.read_all<gpu::GpuViewStats>();
-    double visited = 0, rasterized = 0, culled = 0;
+    double visited = 0, rasterized = 0, culled = 0, recorded = 0;
     for (const auto& s : view_stats) {
       visited += s.triangles_visited;
       rasterized += s.triangles_rasterized;
       culled += s.triangles_culled;
+      recorded += s.triangles_recorded;
+      if (s.triangles_recorded == 0 && s.triangles_rasterized > 0) ++ps.views_walked_again;
       ps.queue_overflows += s.queue_overflows;
     }
     ps.triangles_visited_per_view = visited / view_count;
     ps.triangles_rasterized_per_view = rasterized / view_count;
     ps.triangles_culled_per_view = culled / view_count;
+    ps.triangles_recorded_per_view = recorded / view_count;
     ps.relative_change = pass == 0 ? 1.0 : relative_change(now, previous);
     solution.passes.push_back(ps);
     previous = now;

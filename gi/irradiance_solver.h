@@ -41,6 +41,8 @@ struct PassStats {
   double triangles_visited_per_view = 0.0;     // tested against LOD thresholds
   double triangles_rasterized_per_view = 0.0;  // drawn and above the horizon
   double triangles_culled_per_view = 0.0;      // coarsest-level triangles under culled tree nodes
+  double triangles_recorded_per_view = 0.0;    // triangles of the recorded cut (one walk per view)
+  std::uint32_t views_walked_again = 0;        // views whose cut overflowed the record: every pass walked
   std::uint64_t queue_overflows = 0;
 };
 

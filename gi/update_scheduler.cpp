@@ -182,7 +182,8 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
                               &fresh_,      &scratch_radiance_, &view_stats_, &nudges_, &children_,
                               &levels_,     &root_buffer_, static_cast<std::uint32_t>(roots_.ranges.size()),
                               roots_.see_through, nullptr, &nodes_};
-  kernel_->run_indirect(buffers, counters_, offsetof(gpu::GpuScheduleCounters, kernel_groups_x), scene_.background,
+  kernel_->run_indirect(buffers, counters_, offsetof(gpu::GpuScheduleCounters, kernel_groups_x),
+                        offsetof(gpu::GpuScheduleCounters, queued), scene_.background,
                         config_.origin_offset);
   kernel_timer.end();
 

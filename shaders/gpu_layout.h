@@ -51,8 +51,18 @@ using glm::vec4;
 #define NU_CONE_CLUSTER_TRIANGLES 16u
 
 // ---- Hemisphere views -------------------------------------------------------------------------
-// Invocations per view workgroup (one workgroup renders one view).
+// Invocations per view workgroup (one workgroup renders one view at a time).
 #define NU_VIEW_THREADS 64u
+// One walk per view: the depth pass records the triangles it draws, per invocation, in a scratch
+// table (binding 14, GpuCutEntry), and the later passes read that record instead of walking again.
+// Each invocation has this many entries; a view whose cut has more (some invocation's share
+// overflows) walks again in every pass, as it would without a record.
+#define NU_CUT_SLOTS_PER_THREAD 64u
+// Workgroups one kernel dispatch runs at most: each renders views g, g + groups, ... so that the
+// scratch table holds NU_KERNEL_GROUPS views' records whatever the number of views.
+#define NU_KERNEL_GROUPS 1024u
+// GpuCutEntry.triangle: the triangle index, with this bit set for a see-through triangle.
+#define NU_CUT_SEE_THROUGH 0x80000000u
 // Pixel centres inside the unit disk of an R x R view: #{(i, j) : (2i+1-R)^2 + (2j+1-R)^2 < R^2}.
 // Only these pixels are stored, so a 64 x 64 view's depth and id buffers fit in 32 KiB.
 #define NU_DISK_PIXELS_8 52u
@@ -151,6 +161,16 @@ struct GpuViewStats {
   uint triangles_rasterized;  // triangles that reached the rasterizer
   uint queue_overflows;       // refinements refused because the queue was full
   uint triangles_culled;      // coarsest-level triangles under the tree nodes the view culled whole
+  uint triangles_recorded;    // triangles of the recorded cut (0: it overflowed, every pass walked)
+};
+
+// One triangle of a view's recorded cut (binding 14): written by the depth pass, its weight by the
+// id pass. weight: area-weighted, the triangle's projected solid angle in pixels per pixel centre
+// it covers (> 0), minus that solid angle when it covers none (< 0: shaded at its centroid), 0
+// when it adds nothing.
+struct GpuCutEntry {
+  uint triangle;  // index, | NU_CUT_SEE_THROUGH for see-through materials
+  float weight;
 };
 
 // One node of the view hierarchy (engine/scene/cluster_tree.h): a cluster (a range of triangles of
@@ -195,7 +215,7 @@ struct GpuPointState {
 };
 // The scheduler's counters for one frame; the first six words are two indirect dispatches.
 struct GpuScheduleCounters {
-  uint kernel_groups_x, kernel_groups_y, kernel_groups_z;  // one hemisphere view per group
+  uint kernel_groups_x, kernel_groups_y, kernel_groups_z;  // hemisphere view groups: min(queued, NU_KERNEL_GROUPS)
   uint apply_groups_x, apply_groups_y, apply_groups_z;     // NU_SCHEDULE_GROUP views per group
   uint queued;            // views in this frame's queue
   uint threshold_bucket;  // priority class where the budget ran out
@@ -215,8 +235,9 @@ static_assert(sizeof(GpuMaterial) == 32, "GpuMaterial must match its std430 layo
 static_assert(sizeof(GpuTriangle) == 16, "GpuTriangle must match its std430 layout");
 static_assert(sizeof(GpuLodLevel) == 16, "GpuLodLevel must match its std430 layout");
 static_assert(sizeof(GpuChildRange) == 8, "GpuChildRange must match its std430 layout");
-static_assert(sizeof(GpuViewStats) == 16, "GpuViewStats must match its std430 layout");
+static_assert(sizeof(GpuViewStats) == 20, "GpuViewStats must match its std430 layout");
 static_assert(sizeof(GpuClusterNode) == 48, "GpuClusterNode must match its std430 layout");
+static_assert(sizeof(GpuCutEntry) == 8, "GpuCutEntry must match its std430 layout");
 static_assert(sizeof(GpuPointSource) == 32, "GpuPointSource must match its std430 layout");
 static_assert(sizeof(GpuPointLod) == 16, "GpuPointLod must match its std430 layout");
 static_assert(sizeof(GpuPointState) == 16, "GpuPointState must match its std430 layout");

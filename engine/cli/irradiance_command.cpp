@@ -71,12 +71,13 @@ void run(const IrradianceArgs& a) {
              a.scene, flat.points.size(), views, solution.finest_triangles, a.res, a.coverage, a.no_lod ? "off" : "on",
              a.bounces, a.mode);
   fmt::print("| pass | relative change | GPU ms | views/s | visited per view | rasterized per view | culled per view | "
-             "queue overflows |\n");
-  fmt::print("|---|---|---|---|---|---|---|---|\n");
+             "recorded per view | walked again | queue overflows |\n");
+  fmt::print("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const gi::PassStats& p : solution.passes)
-    fmt::print("| {} | {:.3e} | {:.1f} | {:.0f} | {:.1f} | {:.1f} | {:.1f} | {} |\n", p.pass, p.relative_change, p.gpu_ms,
-               p.gpu_ms > 0 ? views / (p.gpu_ms / 1000) : 0.0, p.triangles_visited_per_view,
-               p.triangles_rasterized_per_view, p.triangles_culled_per_view, p.queue_overflows);
+    fmt::print("| {} | {:.3e} | {:.1f} | {:.0f} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {} | {} |\n", p.pass,
+               p.relative_change, p.gpu_ms, p.gpu_ms > 0 ? views / (p.gpu_ms / 1000) : 0.0,
+               p.triangles_visited_per_view, p.triangles_rasterized_per_view, p.triangles_culled_per_view,
+               p.triangles_recorded_per_view, p.views_walked_again, p.queue_overflows);
   if (a.tolerance > 0)
     fmt::print("{} (tolerance {:g})\n", solution.converged ? "converged" : "not converged", a.tolerance);
   fmt::print("wrote {} ({} rows: {}) in {:.2f} s\n", a.out, flat.points.size(), scene::kPointColumns, seconds);

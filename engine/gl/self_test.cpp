@@ -111,7 +111,8 @@ void check_layouts(SelfTestReport& report) {
                {{"triangles_visited", offsetof(GpuViewStats, triangles_visited)},
                 {"triangles_rasterized", offsetof(GpuViewStats, triangles_rasterized)},
                 {"queue_overflows", offsetof(GpuViewStats, queue_overflows)},
-                {"triangles_culled", offsetof(GpuViewStats, triangles_culled)}});
+                {"triangles_culled", offsetof(GpuViewStats, triangles_culled)},
+                {"triangles_recorded", offsetof(GpuViewStats, triangles_recorded)}});
   using gpu::GpuPointLod;
   using gpu::GpuPointSource;
   using gpu::GpuPointState;
@@ -150,6 +151,9 @@ void check_layouts(SelfTestReport& report) {
                 {"count_level", offsetof(GpuClusterNode, count_level)},
                 {"triangles", offsetof(GpuClusterNode, triangles)},
                 {"reserved", offsetof(GpuClusterNode, reserved)}});
+  using gpu::GpuCutEntry;
+  check_struct(report, probe.id(), "cut", sizeof(GpuCutEntry),
+               {{"triangle", offsetof(GpuCutEntry, triangle)}, {"weight", offsetof(GpuCutEntry, weight)}});
 }
 
 }  // namespace

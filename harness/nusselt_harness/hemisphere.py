@@ -9,7 +9,7 @@ import numpy as np
 
 from .buffers import read_array, storage_buffer
 from .gl import compile_compute
-from .layout import CONSTANTS, GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_LOD_LEVEL, GPU_VIEW_STATS
+from .layout import CONSTANTS, GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_CUT_ENTRY, GPU_LOD_LEVEL, GPU_VIEW_STATS
 from .scene import Scene
 
 # Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).
@@ -39,11 +39,14 @@ class HemisphereKernel:
     variant its materials need, as the engine does: NU_TRANSMITTANCE only for see-through kinds."""
 
     def __init__(self, ctx: moderngl.Context, res: int = 32, coverage: str = "area",
-                 lod_pixels: float = DEFAULT_LOD_PIXELS):
+                 lod_pixels: float = DEFAULT_LOD_PIXELS, record_cut: bool = True):
+        """`record_cut`: one walk per view, the later passes reading the record (gi::KernelConfig);
+        False: every pass walks again, the kernel's path for a cut too large to record."""
         self.ctx = ctx
         self.res = res
         self.coverage = coverage
         self.lod_pixels = lod_pixels
+        self.cut_slots = CONSTANTS["NU_CUT_SLOTS_PER_THREAD"] if record_cut else 0
         self._variants: dict[bool, moderngl.ComputeShader] = {}
         self.shader = self.variant(False)
 
@@ -108,13 +111,18 @@ class HemisphereKernel:
             storage_buffer(self.ctx, views, binding=4),
             storage_buffer(self.ctx, nbytes=16 * count, binding=5),
             storage_buffer(self.ctx, nbytes=16 * count, binding=6),
-            storage_buffer(self.ctx, nbytes=16 * max(1, len(views)), binding=7),
+            storage_buffer(self.ctx, nbytes=GPU_VIEW_STATS.itemsize * max(1, len(views)), binding=7),
             storage_buffer(self.ctx, nudge4, binding=8),
             storage_buffer(self.ctx, table(children), binding=9),
             storage_buffer(self.ctx, table(levels), binding=10),
             storage_buffer(self.ctx, table(np.ascontiguousarray(roots, dtype=np.uint32)), binding=11),
             storage_buffer(self.ctx, table(np.zeros(0, GPU_CLUSTER_NODE) if nodes is None else nodes), binding=13),
         ]
+        # The recorded cuts: one per workgroup, each looping over its share of a dispatch's views.
+        groups = max(1, min(chunk, len(views), CONSTANTS["NU_KERNEL_GROUPS"]))
+        cut_bytes = groups * 2 * CONSTANTS["NU_VIEW_THREADS"] * max(1, self.cut_slots) * GPU_CUT_ENTRY.itemsize
+        buffers.append(storage_buffer(self.ctx, nbytes=cut_bytes, binding=14))
+        buffers[-1].bind_to_storage_buffer(15)  # unread: the view count is a uniform here
         shader = self.variant(uses_transmittance(materials))
         shader["u_root_count"] = len(roots) if len(triangles) else 0
         if "u_see_through_root_count" in shader:  # the plain variant has no see-through passes
@@ -123,9 +131,12 @@ class HemisphereKernel:
         shader["u_background"] = tuple(float(x) for x in np.broadcast_to(background, 3))
         shader["u_origin_offset"] = origin_offset
         shader["u_lod_scale"] = min(self.res, CONSTANTS["NU_LOD_FINEST_CUT_RES"]) / 32 / self.lod_pixels  # gi::lod_scale
+        shader["u_cut_slots"] = self.cut_slots
+        shader["u_view_count_slot"] = -1
         for base in range(0, len(views), chunk):
             shader["u_view_base"] = base
-            shader.run(min(chunk, len(views) - base))
+            shader["u_view_count"] = min(chunk, len(views) - base)
+            shader.run(min(groups, len(views) - base))
         irradiance = read_array(buffers[5], np.float32, (count, 4))[:, :3]
         radiance = read_array(buffers[6], np.float32, (count, 4))[:, :3]
         stats = read_array(buffers[7], GPU_VIEW_STATS)[: len(views)]

@@ -40,7 +40,7 @@ STRUCTS = {_snake(name): dtype for name, dtype in _STRUCTS.items()}  # every str
 
 GPU_POINT, GPU_MATERIAL, GPU_TRIANGLE = _STRUCTS["GpuPoint"], _STRUCTS["GpuMaterial"], _STRUCTS["GpuTriangle"]
 GPU_LOD_LEVEL, GPU_CHILD_RANGE, GPU_VIEW_STATS = _STRUCTS["GpuLodLevel"], _STRUCTS["GpuChildRange"], _STRUCTS["GpuViewStats"]
-GPU_CLUSTER_NODE = _STRUCTS["GpuClusterNode"]
+GPU_CLUSTER_NODE, GPU_CUT_ENTRY = _STRUCTS["GpuClusterNode"], _STRUCTS["GpuCutEntry"]
 
 VIEW_RESOLUTIONS = (8, 16, 32, 64)
 

@@ -20,7 +20,7 @@
 //   error of the areas. Unoccluded emitters are exact at any resolution, a uniform environment
 //   stays exactly pi * L, and a moving sun changes smoothly instead of popping at pixel centres.
 //
-// Triangle selection (gi/lod_walk.glsl, DESIGN-NOTES section 3): every pass walks the same cut.
+// Triangle selection (gi/lod_walk.glsl, DESIGN-NOTES section 3): the depth pass walks the cut.
 // The walk starts from the roots the host gives: the top of the scene's view hierarchy (a tree of
 // clusters of every instance's coarsest level, engine/scene/cluster_tree.h), or plain triangle
 // ranges. A node whose bounds lie wholly below the view's horizon, or whose every triangle faces
@@ -34,6 +34,17 @@
 // full, the parent is drawn instead and the overflow counted. Roots at the finest levels turn LOD
 // off.
 //
+// One walk per view: the depth pass records every triangle it draws in its invocation's share of a
+// scratch table (binding 14: entry n of invocation i at slot n * NU_VIEW_THREADS + i). The id pass
+// then claims pixels with record slots (atomicMin: the smallest slot at the final depth, as
+// deterministic as the smallest index) and stores each opaque triangle's weight a_T / c_T, or
+// -a_T when it covers no pixel centre. The shade pass sums per pixel, the winner's radiance times
+// its weight, which is the per-triangle sum below gathered in another order; the see-through and
+// sub-pixel triangles are shaded per triangle from one list. When some invocation's share of the
+// record is full, every later pass of that view walks the cut again (the path of a kernel without
+// a record, u_cut_slots = 0), bit for bit what it would give. Workgroup g renders views g,
+// g + groups, ... of the dispatch, reusing its share of the scratch table.
+//
 // See-through materials (NU_TRANSMITTANCE = 1; the host compiles this variant only for scenes
 // that have transparent sheets, clouds or atmospheres, so that others never pay for it). They take
 // no part in the depth and id passes: they hide nothing. After the id pass the depth buffer is
@@ -45,8 +56,8 @@
 // - a volume of extinction s bounded by a closed mesh with outward normals adds s * t where the
 //   ray leaves it and -s * t where it enters, with t clamped to t_o: the sum is s times the length
 //   of ray inside the volume before t_o, also when the view point or the opaque surface is inside.
-// Integer atomics make the sum independent of the order. These passes walk only the roots of the
-// instances that hold see-through materials (the host puts them first). The opaque surface (or the background)
+// Integer atomics make the sum independent of the order. Without a record these passes walk only
+// the roots of the instances that hold see-through materials (the host puts them first). The opaque surface (or the background)
 // is then seen with transmittance exp(-tau), and each see-through crossing in front of it glows
 // with its interpolated vertex radiance times (1 - exp(-tau)) / (crossings in front): exact for
 // one layer, an order-independent share of the absorbed light for several. A card is opaque and
@@ -116,12 +127,21 @@ layout(std430, binding = 10) readonly buffer Levels { GpuLodLevel levels[]; };
 // NU_NODE_LEVEL: a range of nodes of the view hierarchy (binding 13), else of triangles.
 layout(std430, binding = 11) readonly buffer Roots { uvec2 roots[]; };
 layout(std430, binding = 13) readonly buffer Nodes { GpuClusterNode nodes[]; };
+// Scratch: per workgroup, NU_VIEW_THREADS * u_cut_slots entries, the record of its view's cut
+// (see "One walk per view" in the header); entry n of invocation i at n * NU_VIEW_THREADS + i.
+layout(std430, binding = 14) coherent buffer Cuts { GpuCutEntry cut[]; };
+// With u_view_count_slot >= 0, the number of views is view_count_table[u_view_count_slot] (the
+// update scheduler's counters, written on the GPU), else u_view_count.
+layout(std430, binding = 15) readonly buffer ViewCount { uint view_count_table[]; };
 #if NU_CAPTURE
 // R x R pixels, row by row: the radiance each pixel shows (w = 1 inside the disk, 0 outside).
 layout(std430, binding = 12) writeonly buffer Capture { vec4 capture[]; };
 #endif
 
 uniform uint u_view_base;        // index into view_points of this dispatch's first view
+uniform uint u_view_count;       // views from there (workgroup g renders g, g + groups, ...)
+uniform int u_view_count_slot;
+uniform uint u_cut_slots;        // record entries per invocation (0: never record, every pass walks)
 uniform uint u_root_count;
 // The first roots belong to the instances that hold see-through materials (the host orders them
 // so): the optical-depth and glow passes walk only those, not the whole cut again.
@@ -137,6 +157,11 @@ uniform float u_lod_scale;
 mat3 view_rotation;
 vec3 view_point;
 vec3 view_offset;
+// This invocation's share of the recorded cut: where the workgroup's record starts, and how many
+// entries this invocation wrote; `recorded`: the whole cut is in the record (no share overflowed).
+uint cut_base;
+uint cut_count;
+bool recorded;
 
 // Corner `v` of a triangle in view space.
 vec3 view_corner(uint v) { return to_view_space(view_rotation, points[v].position, view_point, view_offset); }
@@ -155,6 +180,8 @@ shared uint visited;
 shared uint overflows;
 shared uint culled;
 shared uint background_pixels;  // area mode: pixel centres that see no triangle
+shared uint cut_full;           // nonzero: some invocation's share of the record overflowed
+shared uint cut_entries;        // entries recorded, all invocations together
 shared uvec2 lod_list[2][NU_LOD_LIST_CAPACITY];  // entries as in Roots
 shared uint lod_prefix[NU_LOD_LIST_CAPACITY + 1u];  // triangles before each entry of the list walked now
 shared uint lod_filled[2];
@@ -172,6 +199,14 @@ bool load_triangle(uint index, bool want_bounds, out SphericalTriangle t, out ve
   if (!spherical_triangle_setup(a, b, c, t)) return false;
   if (want_bounds) bounds = spherical_triangle_bounds(a, b, c, t);
   return true;
+}
+
+// The triangle pixel k shows (NU_NO_TRIANGLE: the background). With a recorded cut the id pass
+// claims pixels with record slots (an order as deterministic as triangle indices), else with
+// triangle indices.
+uint shown_triangle(uint k) {
+  uint claim = pixel_triangle[k];
+  return recorded && claim != NU_NO_TRIANGLE ? cut[cut_base + claim].triangle : claim;
 }
 
 // Pixel index range [lo, hi] of the centres inside the bound [xmin, xmax].
@@ -196,7 +231,9 @@ vec3 interpolate_radiance(uint index, SphericalTriangle t, vec3 d) {
 // `back`), times what lets it through. With NU_TRANSMITTANCE, PASS_OPTICAL_DEPTH adds a
 // see-through triangle's optical depth to the pixels, and in PASS_SHADE (and PASS_GLOW,
 // point-sampled) `seen` sums its glow over the pixels it covers in front of their opaque surface.
-void rasterize(uint index, SphericalTriangle t, vec4 bounds, int pass, float back, inout uint covered,
+// PASS_ID claims with `claim` (the triangle index, or its slot in the recorded cut) and counts the
+// covered pixels.
+void rasterize(uint index, uint claim, SphericalTriangle t, vec4 bounds, int pass, float back, inout uint covered,
                inout uint won, inout vec3 seen) {
 #if NU_TRANSMITTANCE
   bool glows = (pass == PASS_SHADE || pass == PASS_GLOW) && see_through(index);
@@ -230,17 +267,19 @@ void rasterize(uint index, SphericalTriangle t, vec4 bounds, int pass, float bac
 #endif
       if (pass == PASS_SHADE) {
         ++covered;
-        if (pixel_triangle[k] != index) continue;
+        if (pixel_triangle[k] != claim) continue;
         ++won;
         float side = dot(t.normal, d) < 0.0 ? 1.0 : back;
         if (side > 0.0) seen += interpolate_radiance(index, t, d) * (side * pixel_transmittance(k));
         continue;
       }
       uint depth = floatBitsToUint(spherical_triangle_depth(t, d));
-      if (pass == PASS_DEPTH)
+      if (pass == PASS_DEPTH) {
         atomicMin(pixel_depth[k], depth);
-      else if (depth == pixel_depth[k])
-        atomicMin(pixel_triangle[k], index);
+        continue;
+      }
+      ++covered;
+      if (depth == pixel_depth[k]) atomicMin(pixel_triangle[k], claim);
     }
   }
 }
@@ -256,7 +295,7 @@ float back_weight(uint index) {
 // the triangle's vertex radiance interpolated at the hit, from the back times back_weight, or
 // the background where nothing is hit; times the transmittance in front.
 vec3 shade(uint k, vec3 d) {
-  uint index = pixel_triangle[k];
+  uint index = shown_triangle(k);
   if (index == NU_NO_TRIANGLE) return u_background * pixel_transmittance(k);
   SphericalTriangle t;
   vec4 unused;
@@ -293,24 +332,42 @@ bool hides(uint shown, GpuTriangle tri, SphericalTriangle t, vec3 d, bool plane_
   return plane_rule && own > 1.5 * occluder;
 }
 
+// Projected solid angle of the triangle with view-space corners a, b, c, in pixels of the disk.
+float area_in_pixels(vec3 a, vec3 b, vec3 c) {
+  return projected_solid_angle(a, b, c) * (float(NU_DISK_PIXELS) / 3.14159265358979);
+}
+
+void shade_sub_pixel(uint index, float area, inout vec3 sum, inout float weight);
+
 // Area-weighted shading of triangle `index` (see the header): adds its radiance contribution to
-// `sum` and the disk share it takes, in pixels, to `weight`.
+// `sum` and the disk share it takes, in pixels, to `weight`. With a recorded cut only see-through
+// triangles come here (the opaque ones are shaded per pixel, shade_recorded).
 void shade_triangle(uint index, inout vec3 sum, inout float weight) {
   GpuTriangle tri = triangles[index];
   vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
   SphericalTriangle t;
   if (!spherical_triangle_setup(a, b, c, t)) return;
-  float area = projected_solid_angle(a, b, c) * (float(NU_DISK_PIXELS) / 3.14159265358979);
+  float area = area_in_pixels(a, b, c);
   if (!(area > 0.0)) return;
   uint covered = 0u, won = 0u;
   vec3 seen = vec3(0.0);
-  float back = back_weight(index);
-  rasterize(index, t, spherical_triangle_bounds(a, b, c, t), PASS_SHADE, back, covered, won, seen);
+  rasterize(index, index, t, spherical_triangle_bounds(a, b, c, t), PASS_SHADE, back_weight(index), covered, won,
+            seen);
   if (covered > 0u) {
     sum += seen * (area / float(covered));
     weight += area * (float(won) / float(covered));
     return;
   }
+  shade_sub_pixel(index, area, sum, weight);
+}
+
+// Shading of triangle `index` that covers no pixel centre, of projected solid angle `area` in
+// pixels (> 0).
+void shade_sub_pixel(uint index, float area, inout vec3 sum, inout float weight) {
+  GpuTriangle tri = triangles[index];
+  vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
+  SphericalTriangle t;
+  if (!spherical_triangle_setup(a, b, c, t)) return;
 #if NU_TRANSMITTANCE
   if (see_through(index)) {
     // A sub-pixel sheet or volume facet glows like the crossings of the pixel its centroid falls
@@ -336,15 +393,15 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
   // front of them. What lets it through is the transmittance of the pixel it falls in.
   vec3 d = normalize(normalize(a) + normalize(b) + normalize(c));
   d.z = max(d.z, 1e-6);
-  float side = dot(t.normal, d) < 0.0 ? 1.0 : back;
+  float side = dot(t.normal, d) < 0.0 ? 1.0 : back_weight(index);
   if (!(side > 0.0)) return;
   vec2 at = (d.xy + 1.0) * (0.5 * float(NU_VIEW_RES));  // in pixels; centres at k + 0.5
   int i0 = int(floor(at.x - 0.5)), j0 = int(floor(at.y - 0.5));
   int ni = int(floor(at.x)), nj = int(floor(at.y));  // the pixel d falls in
-  if (hides(pixel_triangle[disk_pixel_at(ni, nj)], tri, t, d, true)) return;
+  if (hides(shown_triangle(disk_pixel_at(ni, nj)), tri, t, d, true)) return;
   for (int k = 0; k < 4; ++k) {
     int i = i0 + (k & 1), j = j0 + (k >> 1);
-    if ((i != ni || j != nj) && hides(pixel_triangle[disk_pixel_at(i, j)], tri, t, d, false)) return;
+    if ((i != ni || j != nj) && hides(shown_triangle(disk_pixel_at(i, j)), tri, t, d, false)) return;
   }
   // Its radiance: the mean of its vertices' (it is smaller than a pixel).
   float through = side * pixel_transmittance(disk_pixel_at(ni, nj));
@@ -352,13 +409,26 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
   weight += area;
 }
 
-// What a pass does with a drawn triangle (see the PASS_ names).
+// Appends `entry` (a triangle index, | NU_CUT_SEE_THROUGH) to this invocation's share of the
+// recorded cut, or marks the record as overflowed.
+void record(uint entry) {
+  if (cut_count < u_cut_slots) {
+    cut[cut_base + cut_count * NU_VIEW_THREADS + gl_LocalInvocationID.x] = GpuCutEntry(entry, 0.0);
+    ++cut_count;
+  } else {
+    atomicOr(cut_full, 1u);
+  }
+}
+
+// What a pass does with a drawn triangle (see the PASS_ names). The depth pass also records it.
 void draw(uint index, int pass, inout vec3 sum, inout float weight) {
 #if NU_PROFILE_STAGE == 0
   return;
 #endif
 #if NU_TRANSMITTANCE
-  if (pass != PASS_SHADE && see_through(index) != (pass >= PASS_OPTICAL_DEPTH)) return;
+  bool clear = see_through(index);
+  if (pass == PASS_DEPTH && clear) record(index | NU_CUT_SEE_THROUGH);
+  if (pass != PASS_SHADE && clear != (pass >= PASS_OPTICAL_DEPTH)) return;
 #endif
   if (pass == PASS_SHADE) {
     shade_triangle(index, sum, weight);
@@ -367,25 +437,116 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
   SphericalTriangle t;
   vec4 bounds;
   if (!load_triangle(index, true, t, bounds)) return;
+  if (pass == PASS_DEPTH) record(index);
   if (pass == PASS_DEPTH || pass == PASS_OPTICAL_DEPTH) atomicAdd(rasterized, 1u);
   uint unused_covered = 0u, unused_won = 0u;
   vec3 seen = vec3(0.0);
-  rasterize(index, t, bounds, pass, 0.0, unused_covered, unused_won, seen);
+  rasterize(index, index, t, bounds, pass, 0.0, unused_covered, unused_won, seen);
   sum += seen;  // point-sampled glow (PASS_GLOW); zero otherwise
 }
 
 #include "gi/lod_walk.glsl"
 
-void main() {
+// The record slot of this invocation's entry n.
+uint cut_slot(uint n) { return n * NU_VIEW_THREADS + gl_LocalInvocationID.x; }
+
+// The id pass over recorded entry n: an opaque triangle claims the pixels it wins at their final
+// depth with its slot, and, area-weighted, stores its weight (GpuCutEntry): its projected solid
+// angle over the pixel centres it covers, counted as it rasterizes.
+void claim_recorded(uint n) {
+  uint slot = cut_slot(n);
+  uint index = cut[cut_base + slot].triangle;
+  if ((index & NU_CUT_SEE_THROUGH) != 0u) return;
+  GpuTriangle tri = triangles[index];
+  vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
+  SphericalTriangle t;
+  spherical_triangle_setup(a, b, c, t);  // it succeeded in the depth pass, which recorded it
+  uint covered = 0u, unused_won = 0u;
+  vec3 unused_seen = vec3(0.0);
+  rasterize(index, slot, t, spherical_triangle_bounds(a, b, c, t), PASS_ID, 0.0, covered, unused_won, unused_seen);
+#if NU_COVERAGE == NU_COVERAGE_AREA
+  float area = area_in_pixels(a, b, c);
+  cut[cut_base + slot].weight = !(area > 0.0) ? 0.0 : covered > 0u ? area / float(covered) : -area;
+#endif
+}
+
+// The area-weighted shade pass over a recorded cut: the same sums as shade_triangle over every
+// triangle, gathered per pixel. A triangle T of weight a_T / c_T adds a_T / c_T times the radiance
+// of each pixel it wins, which is a_T times the share of its covered pixels it wins; see-through
+// triangles, and those that cover no pixel centre, are shaded per triangle. Those two kinds are
+// first gathered into one list of the view (positions from a workgroup prefix sum: the same on
+// every run) and dealt out round robin, so that neighbouring invocations run the same code (SIMD
+// lanes, llvmpipe's as a GPU's, serialise the branches they split over).
+void shade_recorded(inout vec3 sum, inout float weight) {
   uint thread = gl_LocalInvocationID.x;
-  uint view = u_view_base + gl_WorkGroupID.x;
+  uint sub_pixel = 0u, clear = 0u;
+  for (uint n = 0u; n < cut_count; ++n) {
+    GpuCutEntry e = cut[cut_base + cut_slot(n)];
+    if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u) ++clear;
+    else if (e.weight < 0.0) ++sub_pixel;
+  }
+  uint mine = sub_pixel | (clear << 16);  // at most NU_VIEW_THREADS * u_cut_slots each
+  uint before = workgroup_inclusive_scan(mine) - mine;
+  uint sub_pixel_total = emit_scan[NU_VIEW_THREADS - 1u] & 0xffffu;
+  uint clear_total = emit_scan[NU_VIEW_THREADS - 1u] >> 16;
+  uint list = cut_base + NU_VIEW_THREADS * u_cut_slots;  // the second half of the view's scratch
+  uint next_sub_pixel = before & 0xffffu, next_clear = sub_pixel_total + (before >> 16);
+  for (uint n = 0u; n < cut_count; ++n) {
+    GpuCutEntry e = cut[cut_base + cut_slot(n)];
+    if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u) cut[list + next_clear++].triangle = cut_slot(n);
+    else if (e.weight < 0.0) cut[list + next_sub_pixel++].triangle = cut_slot(n);
+  }
+  groupMemoryBarrier();
+  barrier();
+  for (uint i = thread; i < sub_pixel_total; i += NU_VIEW_THREADS) {
+    GpuCutEntry e = cut[cut_base + cut[list + i].triangle];
+    shade_sub_pixel(e.triangle, -e.weight, sum, weight);
+  }
+  for (uint i = thread; i < clear_total; i += NU_VIEW_THREADS)
+    shade_triangle(cut[cut_base + cut[list + sub_pixel_total + i].triangle].triangle & ~NU_CUT_SEE_THROUGH, sum, weight);
+  for (uint p = gl_LocalInvocationID.x; p < uint(NU_VIEW_RES * NU_VIEW_RES); p += NU_VIEW_THREADS) {
+    uint i = p % uint(NU_VIEW_RES), j = p / uint(NU_VIEW_RES);
+    if (!disk_contains(i, j)) continue;
+    uint k = disk_index(i, j);
+    uint claim = pixel_triangle[k];
+    if (claim == NU_NO_TRIANGLE) continue;
+    float w = cut[cut_base + claim].weight;
+    if (!(w > 0.0)) continue;
+    weight += w;
+    sum += shade(k, disk_direction(i, j)) * w;
+  }
+}
+
+// Draws the cut with `pass` after the depth pass: from the record when it holds the whole cut,
+// else by walking it again. Every invocation must call it.
+void draw_cut(int pass, inout vec3 sum, inout float weight) {
+  if (!recorded) {
+    walk(pass, sum, weight);
+    return;
+  }
+  if (pass == PASS_ID) {
+    for (uint n = 0u; n < cut_count; ++n) claim_recorded(n);
+  } else if (pass == PASS_SHADE) {
+    shade_recorded(sum, weight);
+  } else {
+    for (uint n = 0u; n < cut_count; ++n) {
+      uint entry = cut[cut_base + cut_slot(n)].triangle;
+      if ((entry & NU_CUT_SEE_THROUGH) != 0u) draw(entry & ~NU_CUT_SEE_THROUGH, pass, sum, weight);
+    }
+  }
+}
+
+// Renders view `view` of view_points. Every invocation must call it.
+void render_view(uint view) {
+  uint thread = gl_LocalInvocationID.x;
   uint point_index = view_points[view];
   GpuPoint point = points[point_index];
   view_rotation = view_basis(point.normal);
   view_point = point.position;
   view_offset = view_rotation * point_nudge[point_index].xyz + vec3(0.0, 0.0, u_origin_offset);
+  cut_count = 0u;
 
-  disk_build_rows(thread, NU_VIEW_THREADS);
+  barrier();  // the previous view is done with the shared tables
   for (uint k = thread; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS) {
     pixel_depth[k] = 0xffffffffu;
     pixel_triangle[k] = NU_NO_TRIANGLE;
@@ -396,22 +557,28 @@ void main() {
     overflows = 0u;
     culled = 0u;
     background_pixels = 0u;
+    cut_full = 0u;
+    cut_entries = 0u;
   }
   barrier();
 
   vec3 sum = vec3(0.0);
   float weight = 0.0;
-  walk(PASS_DEPTH, sum, weight);
+  walk(PASS_DEPTH, sum, weight);  // and records the cut
+  if (cut_count > 0u) atomicAdd(cut_entries, cut_count);
+  groupMemoryBarrier();  // the record (read across invocations: pixels claimed by slot)
   barrier();
+  recorded = cut_full == 0u;
 #if NU_PROFILE_STAGE >= 2
-  walk(PASS_ID, sum, weight);
+  draw_cut(PASS_ID, sum, weight);
+  groupMemoryBarrier();  // the weights
   barrier();
 #endif
 #if NU_TRANSMITTANCE && NU_PROFILE_STAGE >= 3
   // The depth buffer becomes the optical-depth buffer (depths are recomputed from the winners).
   for (uint k = thread; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS) pixel_optics[k] = 0u;
   barrier();
-  walk(PASS_OPTICAL_DEPTH, sum, weight);
+  draw_cut(PASS_OPTICAL_DEPTH, sum, weight);
   barrier();
 #endif
 
@@ -427,7 +594,7 @@ void main() {
   // square; area-weighted, it owns the triangles the walk hands it (always the same ones).
 #if NU_COVERAGE == NU_COVERAGE_AREA
 #if NU_PROFILE_STAGE >= 4
-  walk(PASS_SHADE, sum, weight);
+  draw_cut(PASS_SHADE, sum, weight);
 #endif
   uint open_sky = 0u;
   float sky_through = 0.0;  // transmittance summed over the background pixels
@@ -446,7 +613,7 @@ void main() {
     if (disk_contains(i, j)) sum += shade(disk_index(i, j), disk_direction(i, j));
   }
 #if NU_TRANSMITTANCE
-  walk(PASS_GLOW, sum, weight);  // the glow of see-through crossings, per pixel
+  draw_cut(PASS_GLOW, sum, weight);  // the glow of see-through crossings, per pixel
 #endif
 #endif
   partial_sum[thread] = sum;
@@ -485,6 +652,13 @@ void main() {
     vec3 e = 3.14159265358979 * mean;
     irradiance_out[point_index] = vec4(e, 0.0);
     radiance_out[point_index] = vec4(material.emission + material.albedo * e * 0.318309886183791, 0.0);
-    stats[view] = GpuViewStats(visited, rasterized, overflows, culled);
+    stats[view] = GpuViewStats(visited, rasterized, overflows, culled, recorded ? cut_entries : 0u);
   }
+}
+
+void main() {
+  uint view_count = u_view_count_slot >= 0 ? view_count_table[u_view_count_slot] : u_view_count;
+  cut_base = gl_WorkGroupID.x * 2u * NU_VIEW_THREADS * u_cut_slots;  // the record, then a list (shade_recorded)
+  disk_build_rows(gl_LocalInvocationID.x, NU_VIEW_THREADS);
+  for (uint v = gl_WorkGroupID.x; v < view_count; v += gl_NumWorkGroups.x) render_view(u_view_base + v);
 }

@@ -8,7 +8,7 @@ bool see_through(uint index) { return materials[triangles[index].material].kind 
 // Distance to the opaque surface pixel k shows along d (+inf for the background): recomputed
 // from the winning triangle exactly as the depth pass computed it.
 float opaque_depth(uint k, vec3 d) {
-  uint shown = pixel_triangle[k];
+  uint shown = shown_triangle(k);
   if (shown == NU_NO_TRIANGLE) return uintBitsToFloat(0x7f800000u);
   SphericalTriangle s;
   vec4 unused;

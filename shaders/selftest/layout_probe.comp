@@ -17,6 +17,7 @@ layout(std430, binding = 7) buffer PointLods { GpuPointLod point_lods[]; };
 layout(std430, binding = 8) buffer States { GpuPointState states[]; };
 layout(std430, binding = 9) buffer Counters { GpuScheduleCounters counters[]; };
 layout(std430, binding = 10) buffer Nodes { GpuClusterNode nodes[]; };
+layout(std430, binding = 11) buffer Cuts { GpuCutEntry cut[]; };
 
 void main() {
   points[0].position += points[1].normal;
@@ -26,7 +27,8 @@ void main() {
   triangles[0].a += triangles[1].b + triangles[1].c + triangles[1].material;
   levels[0].first_triangle += levels[1].triangle_count + uint(levels[1].distance_threshold + levels[1].geometric_error);
   children[0].first += children[1].count;
-  stats[0].triangles_visited += stats[1].triangles_rasterized + stats[1].queue_overflows + stats[1].triangles_culled;
+  stats[0].triangles_visited += stats[1].triangles_rasterized + stats[1].queue_overflows + stats[1].triangles_culled +
+                              stats[1].triangles_recorded;
   sources[0].weight += vec3(sources[1].a + sources[1].b + sources[1].c + sources[1].direct + sources[1].level);
   point_lods[0].first_source += point_lods[1].first_level + point_lods[1].level_count + point_lods[1].flags;
   states[0].flags += states[1].wait + states[1].lit_frame + states[1].level;
@@ -38,4 +40,5 @@ void main() {
                                  counters[1].peak_irradiance;
   nodes[0].centre += nodes[1].cone_axis * (nodes[1].radius + nodes[1].cone_cos);
   nodes[0].first += nodes[1].count_level + nodes[1].triangles + nodes[1].reserved;
+  cut[0].triangle += uint(cut[1].weight);
 }

@@ -24,6 +24,6 @@ void main() {
   counters.queued = taken;
   counters.threshold_bucket = threshold;
   counters.threshold_take = take;
-  counters.kernel_groups_x = taken;
+  counters.kernel_groups_x = min(taken, NU_KERNEL_GROUPS);  // each loops over views (the kernel reads queued)
   counters.apply_groups_x = (taken + NU_SCHEDULE_GROUP - 1u) / NU_SCHEDULE_GROUP;
 }

@@ -1,0 +1,79 @@
+"""One walk per view (shaders/gi/hemisphere_view.comp): the depth pass records the cut it draws and
+the later passes read the record. Against the kernel that walks again in every pass (its path for
+a cut too large to record) it draws the same triangles and gives the same irradiance (the area
+sums gathered per pixel instead of per triangle: equal to float rounding); a view whose cut
+overflows the record takes that path, bit for bit; and the views a workgroup loops over give the
+same bits whatever the dispatch's size."""
+import numpy as np
+import pytest
+
+from nusselt_harness import HemisphereKernel
+from nusselt_harness.flat_scene import flatten_with_engine
+from nusselt_harness.layout import CONSTANTS
+from nusselt_harness.scene import Scene
+import nusselt_harness.scene as sc
+
+UP = (0.0, 1.0, 0.0)
+DOWN = (0.0, -1.0, 0.0)
+RECORD_CAPACITY = CONSTANTS["NU_VIEW_THREADS"] * CONSTANTS["NU_CUT_SLOTS_PER_THREAD"]
+
+
+@pytest.fixture(scope="module")
+def valley(gl_session, nusselt_bin, tmp_path_factory):
+    """Terrain levels, cards, clouds and the atmosphere (see-through), the sun: every path."""
+    return flatten_with_engine(nusselt_bin, "valley", tmp_path_factory.mktemp("valley"))
+
+
+def relative_gap(a, b, views):
+    ea, eb = a.irradiance[views], b.irradiance[views]
+    return np.abs(ea - eb).max() / max(float(np.abs(eb).max()), 1e-30)
+
+
+@pytest.mark.parametrize("res, coverage", [(16, "area"), (32, "area"), (16, "point")])
+def test_the_recorded_cut_gives_what_walking_every_pass_gives(gl_session, valley, res, coverage):
+    """Every point sends out radiance between 1 and 2 (a bounce pass: every pixel path, the
+    see-through glow and the cards' backs show). Not the sun's 1.6e7: its limb triangles' projected solid angles are a
+    few float ulps of the view's disk (1e-9 sr), and the code each path compiles to rounds them
+    differently, by up to 2 % of the sun's irradiance at R = 16 (see BENCHMARKS.md)."""
+    views = np.arange(0, len(valley.points), 3000, dtype=np.uint32)
+    radiance = np.repeat(1.0 + (np.arange(len(valley.points)) % 7)[:, None] / 7.0, 3, axis=1).astype(np.float32)
+    recorded = HemisphereKernel(gl_session, res, coverage).run_flat(valley, radiance, views)
+    walked = HemisphereKernel(gl_session, res, coverage, record_cut=False).run_flat(valley, radiance, views)
+    assert walked.irradiance[views].max() > 0
+    assert relative_gap(recorded, walked, views) <= 1e-5
+    for counter in ("triangles_visited", "triangles_rasterized", "triangles_culled", "queue_overflows"):
+        assert (recorded.stats[counter] == walked.stats[counter]).all(), counter
+    assert (walked.stats["triangles_recorded"] == 0).all()
+    # Every view's cut fits: what the depth and optical-depth passes rasterized, and the
+    # see-through triangles that turned out not to show.
+    assert (recorded.stats["triangles_recorded"] >= recorded.stats["triangles_rasterized"]).all()
+    assert (recorded.stats["triangles_rasterized"] > 0).all()
+    assert (recorded.stats["triangles_recorded"] <= RECORD_CAPACITY).all()
+
+
+def test_a_cut_too_large_to_record_walks_every_pass_bit_for_bit(gl_session):
+    """A receiver under a disk lamp, over a floor of more triangles than the record holds."""
+    s = Scene()
+    s.add_mesh(*sc.grid((0, 0, 0), UP, 0.1, 2), s.material(albedo=0.5))
+    s.add_mesh(*sc.disk((0, 1, 0), DOWN, 1.0, 128), s.material(emission=1.0))
+    s.add_mesh(*sc.grid((0, 2, 0), DOWN, 6.0, 48), s.material(albedo=0.5, emission=0.25))  # 4,608 triangles
+    views = [4]
+    recorded = HemisphereKernel(gl_session, 16, "area").run(s, s.emission(), views=views)
+    walked = HemisphereKernel(gl_session, 16, "area", record_cut=False).run(s, s.emission(), views=views)
+    assert recorded.stats["triangles_rasterized"][0] > RECORD_CAPACITY
+    assert recorded.stats["triangles_recorded"][0] == 0
+    assert recorded.irradiance[4].tobytes() == walked.irradiance[4].tobytes()
+    assert recorded.irradiance[4, 0] > 0
+
+
+def test_views_per_workgroup_do_not_change_a_bit(gl_session, valley):
+    """chunk 7: seven views per dispatch, one workgroup each; 4096: at most NU_KERNEL_GROUPS
+    workgroups, each looping over several views of the dispatch, one scratch record each."""
+    views = np.arange(0, len(valley.points), 150, dtype=np.uint32)
+    assert len(views) > CONSTANTS["NU_KERNEL_GROUPS"]
+    kernel = HemisphereKernel(gl_session, 8, "area")
+    emission = valley.emission()
+    small = kernel.run_flat(valley, emission, views, chunk=7)
+    large = kernel.run_flat(valley, emission, views, chunk=4096)
+    assert small.irradiance.tobytes() == large.irradiance.tobytes()
+    assert (small.stats == large.stats).all()
