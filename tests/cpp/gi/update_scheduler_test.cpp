@@ -86,7 +86,8 @@ class Scheduler : public ::testing::Test {
 };
 
 // Every point of the Cornell box (one level) relit every frame, nothing blended: frame f is the
-// Jacobi iteration's pass f - 1, to the bit (the same kernel reading the same radiance).
+// Jacobi iteration's pass f - 1, to the bit (the same kernel reading the same radiance), however
+// the views are dealt to workgroups.
 TEST_F(Scheduler, WithABudgetForEveryPointItIsTheJacobiIteration) {
   const scene::Scene s = scene::make_builtin_scene("cornell");
   const scene::FlatScene flat = scene::flatten(s);
@@ -102,6 +103,9 @@ TEST_F(Scheduler, WithABudgetForEveryPointItIsTheJacobiIteration) {
     for (const auto& p : flat.points) receivers += glm::length(flat.materials[p.material].albedo) > 0 ? 1 : 0;
     EXPECT_EQ(stats.queued, receivers) << "frame " << frame;
     EXPECT_EQ(stats.overdue, 0u);
+    // More views than a dispatch has workgroups: the scheduler's workgroups loop over views
+    // (the count read from its counters on the GPU), the solver's over its chunks' views.
+    EXPECT_GT(stats.queued, NU_KERNEL_GROUPS);
     SolveOptions options;
     options.kernel.resolution = 16;
     options.bounces = frame - 1;
