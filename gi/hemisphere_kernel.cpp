@@ -58,7 +58,8 @@ void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background,
 void HemisphereKernel::bind_cut_table(std::uint32_t groups) const {
   if (groups > cut_table_groups_ || cut_table_.id() == 0) {
     // Per workgroup: the record, then as many entries for the shade pass's list.
-    const std::size_t entries = std::size_t(std::max<std::uint32_t>(groups, 1)) * 2 * NU_VIEW_THREADS * std::max<std::uint32_t>(cut_slots_, 1);
+    const std::size_t entries =
+        std::size_t(std::max<std::uint32_t>(groups, 1)) * 2 * NU_VIEW_THREADS * std::max<std::uint32_t>(cut_slots_, 1);
     cut_table_ = gl::Buffer(entries * sizeof(gpu::GpuCutEntry));
     cut_table_groups_ = std::max<std::uint32_t>(groups, 1);
   }
