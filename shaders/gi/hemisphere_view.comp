@@ -127,8 +127,9 @@ layout(std430, binding = 10) readonly buffer Levels { GpuLodLevel levels[]; };
 // NU_NODE_LEVEL: a range of nodes of the view hierarchy (binding 13), else of triangles.
 layout(std430, binding = 11) readonly buffer Roots { uvec2 roots[]; };
 layout(std430, binding = 13) readonly buffer Nodes { GpuClusterNode nodes[]; };
-// Scratch: per workgroup, NU_VIEW_THREADS * u_cut_slots entries, the record of its view's cut
-// (see "One walk per view" in the header); entry n of invocation i at n * NU_VIEW_THREADS + i.
+// Scratch: per workgroup, 2 * NU_VIEW_THREADS * u_cut_slots entries: the record of its view's cut
+// (see "One walk per view" in the header; entry n of invocation i at n * NU_VIEW_THREADS + i), then
+// the shade pass's list of record slots (shade_recorded).
 layout(std430, binding = 14) coherent buffer Cuts { GpuCutEntry cut[]; };
 // With u_view_count_slot >= 0, the number of views is view_count_table[u_view_count_slot] (the
 // update scheduler's counters, written on the GPU), else u_view_count.
@@ -502,8 +503,10 @@ void shade_recorded(inout vec3 sum, inout float weight) {
     GpuCutEntry e = cut[cut_base + cut[list + i].triangle];
     shade_sub_pixel(e.triangle, -e.weight, sum, weight);
   }
-  for (uint i = thread; i < clear_total; i += NU_VIEW_THREADS)
-    shade_triangle(cut[cut_base + cut[list + sub_pixel_total + i].triangle].triangle & ~NU_CUT_SEE_THROUGH, sum, weight);
+  for (uint i = thread; i < clear_total; i += NU_VIEW_THREADS) {
+    uint entry = cut[cut_base + cut[list + sub_pixel_total + i].triangle].triangle;
+    shade_triangle(entry & ~NU_CUT_SEE_THROUGH, sum, weight);
+  }
   for (uint p = gl_LocalInvocationID.x; p < uint(NU_VIEW_RES * NU_VIEW_RES); p += NU_VIEW_THREADS) {
     uint i = p % uint(NU_VIEW_RES), j = p / uint(NU_VIEW_RES);
     if (!disk_contains(i, j)) continue;
