@@ -292,11 +292,10 @@ float back_weight(uint index) {
   return m.kind == NU_MATERIAL_CARD ? m.param : 0.0;
 }
 
-// Radiance the pixel sees of what it shows (the see-through glow in front comes from pass 4):
-// the triangle's vertex radiance interpolated at the hit, from the back times back_weight, or
-// the background where nothing is hit; times the transmittance in front.
-vec3 shade(uint k, vec3 d) {
-  uint index = shown_triangle(k);
+// Radiance pixel k (direction d) sees of triangle `index`, which it shows (the see-through glow in
+// front comes from pass 4): the vertex radiance interpolated at the hit, from the back times
+// back_weight, or the background for NU_NO_TRIANGLE; times the transmittance in front.
+vec3 shade_as(uint index, uint k, vec3 d) {
   if (index == NU_NO_TRIANGLE) return u_background * pixel_transmittance(k);
   SphericalTriangle t;
   vec4 unused;
@@ -304,6 +303,9 @@ vec3 shade(uint k, vec3 d) {
   float side = dot(t.normal, d) < 0.0 ? 1.0 : back_weight(index);
   return side > 0.0 ? interpolate_radiance(index, t, d) * (side * pixel_transmittance(k)) : vec3(0.0);
 }
+
+// The same for whatever pixel k shows.
+vec3 shade(uint k, vec3 d) { return shade_as(shown_triangle(k), k, d); }
 
 // The disk pixel in column i, row j of the R x R square, the column clamped into the row's disk.
 uint disk_pixel_at(int i, int j) {
@@ -513,10 +515,10 @@ void shade_recorded(inout vec3 sum, inout float weight) {
     uint k = disk_index(i, j);
     uint claim = pixel_triangle[k];
     if (claim == NU_NO_TRIANGLE) continue;
-    float w = cut[cut_base + claim].weight;
-    if (!(w > 0.0)) continue;
-    weight += w;
-    sum += shade(k, disk_direction(i, j)) * w;
+    GpuCutEntry e = cut[cut_base + claim];
+    if (!(e.weight > 0.0)) continue;
+    weight += e.weight;
+    sum += shade_as(e.triangle, k, disk_direction(i, j)) * e.weight;
   }
 }
 
