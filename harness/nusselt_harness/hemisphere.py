@@ -48,6 +48,7 @@ class HemisphereKernel:
         self.lod_pixels = lod_pixels
         self.cut_slots = CONSTANTS["NU_CUT_SLOTS_PER_THREAD"] if record_cut else 0
         self._variants: dict[bool, moderngl.ComputeShader] = {}
+        self._cut_table: moderngl.Buffer | None = None
         self.shader = self.variant(False)
 
     def variant(self, transmittance: bool) -> moderngl.ComputeShader:
@@ -58,9 +59,22 @@ class HemisphereKernel:
                  "NU_TRANSMITTANCE": str(int(transmittance))})
         return self._variants[transmittance]
 
+    def cut_table(self, groups: int) -> moderngl.Buffer:
+        """The scratch table of recorded cuts for `groups` workgroups (the record, then as many
+        entries for the shade pass's list, each): kept and grown like gi::HemisphereKernel's, never
+        cleared (the kernel writes every entry before it reads it)."""
+        size = groups * 2 * CONSTANTS["NU_VIEW_THREADS"] * max(1, self.cut_slots) * GPU_CUT_ENTRY.itemsize
+        if self._cut_table is None or self._cut_table.size < size:
+            if self._cut_table is not None:
+                self._cut_table.release()
+            self._cut_table = self.ctx.buffer(reserve=size)
+        return self._cut_table
+
     def release(self):
         for shader in self._variants.values():
             shader.release()
+        if self._cut_table is not None:
+            self._cut_table.release()
 
     def run(self, scene: Scene, radiance_in: np.ndarray, views: np.ndarray | None = None,
             background=(0.0, 0.0, 0.0), origin_offset: float = DEFAULT_ORIGIN_OFFSET,
@@ -120,9 +134,9 @@ class HemisphereKernel:
         ]
         # The recorded cuts: one per workgroup, each looping over its share of a dispatch's views.
         groups = max(1, min(chunk, len(views), CONSTANTS["NU_KERNEL_GROUPS"]))
-        cut_bytes = groups * 2 * CONSTANTS["NU_VIEW_THREADS"] * max(1, self.cut_slots) * GPU_CUT_ENTRY.itemsize
-        buffers.append(storage_buffer(self.ctx, nbytes=cut_bytes, binding=14))
-        buffers[-1].bind_to_storage_buffer(15)  # unread: the view count is a uniform here
+        cut_table = self.cut_table(groups)
+        cut_table.bind_to_storage_buffer(14)
+        cut_table.bind_to_storage_buffer(15)  # unread: the view count is a uniform here
         shader = self.variant(uses_transmittance(materials))
         shader["u_root_count"] = len(roots) if len(triangles) else 0
         if "u_see_through_root_count" in shader:  # the plain variant has no see-through passes
