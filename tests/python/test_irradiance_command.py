@@ -206,3 +206,21 @@ def test_lod_pixels_sets_how_coarse_the_cut_is(run_nusselt, nusselt_bin, tmp_pat
                           capture_output=True, text=True, timeout=60)
     assert done.returncode != 0 and "--lod-pixels" in done.stderr + done.stdout
     assert not (tmp_path / "x.npy").exists()
+
+
+def test_the_pass_table_counts_recorded_cuts_and_views_that_walked_again(run_nusselt, tmp_path):
+    """Per pass: triangles of the recorded cut per view, and the views whose cut was too large to
+    record (they walk again in every pass): none on the Cornell box, some on the valley without
+    LOD (300,000 triangles a view)."""
+    def row(*args):
+        printed = run_nusselt("irradiance", *args, "--res", "8", "--out", str(tmp_path / "e.npy")).decode()
+        header = next(line for line in printed.splitlines() if line.startswith("| pass |"))
+        names = [c.strip() for c in header.split("|")[1:-1]]
+        values = next(line for line in printed.splitlines() if line.startswith("| 0 |")).split("|")[1:-1]
+        return dict(zip(names, (float(v) for v in values)))
+    cornell = row("cornell", "--stride", "200")
+    assert cornell["recorded per view"] >= cornell["rasterized per view"] > 0
+    assert cornell["walked again"] == 0
+    valley = row("valley", "--no-lod", "--stride", "40000")
+    assert valley["walked again"] >= 1
+    assert valley["recorded per view"] < valley["rasterized per view"]
