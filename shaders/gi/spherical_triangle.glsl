@@ -73,9 +73,24 @@ bool spherical_triangle_setup(vec3 a, vec3 b, vec3 c, out SphericalTriangle t) {
 
 // A conservative (xmin, ymin, xmax, ymax) of the projection of set-up triangle t = (a, b, c),
 // in [-1, 1]. Only the rasterizer needs it; shading a pixel needs just the setup.
+//
+// A small triangle above the horizon (the most of a cut: those smaller than a pixel) takes a
+// cheaper bound: each edge's arc lies within its sagitta 1 - cos(theta / 2) of its chord, and so
+// does the arc's projection (dropping z shortens distances), so the corners' box widened by the
+// largest sagitta holds the triangle; it cannot hold an axis direction, its every direction has
+// z > 0. Below `small_sagitta` (half a pixel of a 64 x 64 view) the box is at most that much wider
+// than the exact bound's, and the coverage tests inside it decide the same pixels either way.
 vec4 spherical_triangle_bounds(vec3 a, vec3 b, vec3 c, SphericalTriangle t) {
   vec3 na = normalize(a), nb = normalize(b), nc = normalize(c);
   vec4 bounds = vec4(min(na.xy, min(nb.xy, nc.xy)), max(na.xy, max(nb.xy, nc.xy)));
+  const float small_sagitta = 1.0 / 64.0;
+  float cos_edge = min(min(dot(na, nb), dot(nb, nc)), dot(nc, na));
+  // 1 - cos(theta / 2) < s  <=>  cos(theta) > 2 (1 - s)^2 - 1; the sagitta from the half-angle
+  // identity, rounded up by the margin below.
+  if (min(min(na.z, nb.z), nc.z) > 0.0 && cos_edge > 2.0 * (1.0 - small_sagitta) * (1.0 - small_sagitta) - 1.0) {
+    float sagitta = 1.0 - sqrt(0.5 + 0.5 * cos_edge);
+    return clamp(bounds + vec4(-sagitta - 1e-5, -sagitta - 1e-5, sagitta + 1e-5, sagitta + 1e-5), -1.0, 1.0);
+  }
   widen_by_arc(bounds, na, nb);
   widen_by_arc(bounds, nb, nc);
   widen_by_arc(bounds, nc, na);
