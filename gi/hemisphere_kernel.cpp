@@ -55,15 +55,27 @@ void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background,
   glUniform1ui(cut_slots_uniform_, cut_slots_);
 }
 
-void HemisphereKernel::bind_cut_table(std::uint32_t groups) const {
-  if (groups > cut_table_groups_ || cut_table_.id() == 0) {
+void HemisphereKernel::bind_scratch(std::uint32_t groups) const {
+  if (groups > scratch_groups_ || cut_table_.id() == 0) {
+    const std::size_t shares = std::max<std::uint32_t>(groups, 1);
     // Per workgroup: the record, then as many entries for the shade pass's list.
-    const std::size_t entries =
-        std::size_t(std::max<std::uint32_t>(groups, 1)) * 2 * NU_VIEW_THREADS * std::max<std::uint32_t>(cut_slots_, 1);
-    cut_table_ = gl::Buffer(entries * sizeof(gpu::GpuCutEntry));
-    cut_table_groups_ = std::max<std::uint32_t>(groups, 1);
+    cut_table_ = gl::Buffer(shares * 2 * NU_VIEW_THREADS * std::max<std::uint32_t>(cut_slots_, 1) *
+                            sizeof(gpu::GpuCutEntry));
+    winner_table_ = gl::Buffer(shares * disk_pixels(config_.resolution) * NU_WINNER_VEC4S * sizeof(glm::vec4));
+    scratch_groups_ = std::uint32_t(shares);
   }
   cut_table_.bind_storage(14);
+  winner_table_.bind_storage(16);
+}
+
+std::uint32_t disk_pixels(int resolution) {
+  switch (resolution) {
+    case 8: return NU_DISK_PIXELS_8;
+    case 16: return NU_DISK_PIXELS_16;
+    case 32: return NU_DISK_PIXELS_32;
+    case 64: return NU_DISK_PIXELS_64;
+  }
+  throw std::invalid_argument(fmt::format("view resolution {} is not one of 8, 16, 32, 64", resolution));
 }
 
 // Views finer than NU_LOD_FINEST_CUT_RES (16) keep its cut: an R = 64 view's shared-memory lists hold only 192
@@ -78,7 +90,7 @@ void HemisphereKernel::run_indirect(const KernelBuffers& buffers, const gl::Buff
                                     GLintptr count_offset, const glm::vec3& background, float origin_offset) const {
   if (count_offset % 4 != 0) throw std::invalid_argument("the view count must be a uint of the dispatch buffer");
   bind(buffers, background, origin_offset);
-  bind_cut_table(NU_KERNEL_GROUPS);
+  bind_scratch(NU_KERNEL_GROUPS);
   dispatch.bind_storage(15);
   glUniform1ui(view_base_, 0);
   glUniform1i(view_count_slot_, GLint(count_offset / 4));
@@ -93,7 +105,7 @@ void HemisphereKernel::run(const KernelBuffers& b, std::uint32_t first, std::uin
   if (chunk == 0) throw std::invalid_argument("chunk must be at least one view");
   bind(b, background, origin_offset);
   const std::uint32_t groups = std::min({chunk, count, NU_KERNEL_GROUPS});
-  bind_cut_table(groups);
+  bind_scratch(groups);
   cut_table_.bind_storage(15);  // unread (u_view_count_slot < 0), but bound
   glUniform1i(view_count_slot_, -1);
   for (std::uint32_t done = 0; done < count; done += chunk) {

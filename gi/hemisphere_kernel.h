@@ -47,7 +47,7 @@ struct KernelConfig {
 bool uses_transmittance(const scene::FlatScene& scene);
 
 // The buffers a pass reads and writes, bound to the kernel's bindings 0-11 and 13 (the kernel owns
-// the scratch table of binding 14, the recorded cuts).
+// the scratch tables of bindings 14 and 16: the recorded cuts and the pixels' winners).
 struct KernelBuffers {
   const gl::Buffer* points;        // GpuPoint per point
   const gl::Buffer* triangles;     // GpuTriangle, every level of every instance
@@ -107,17 +107,22 @@ class HemisphereKernel {
 
  private:
   void bind(const KernelBuffers& buffers, const glm::vec3& background, float origin_offset) const;
-  // Grows the scratch table of recorded cuts to `groups` workgroups' records and binds it.
-  void bind_cut_table(std::uint32_t groups) const;
+  // Grows the scratch tables to `groups` workgroups' shares and binds them: the recorded cuts and
+  // the shade pass's lists (binding 14), the pixels' winners (binding 16).
+  void bind_scratch(std::uint32_t groups) const;
 
   KernelConfig config_;
   gl::ShaderProgram program_;
   std::uint32_t cut_slots_;  // record entries per invocation (u_cut_slots)
-  mutable gl::Buffer cut_table_;
-  mutable std::uint32_t cut_table_groups_ = 0;
+  mutable gl::Buffer cut_table_, winner_table_;
+  mutable std::uint32_t scratch_groups_ = 0;
   GLint view_base_, view_count_, view_count_slot_, cut_slots_uniform_, root_count_, see_through_root_count_,
       background_, origin_offset_, lod_scale_;
 };
+
+// Pixel centres inside the disk of an R x R view (NU_DISK_PIXELS_R).
+std::uint32_t disk_pixels(int resolution);
+
 
 // Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).
 inline constexpr float kDefaultOriginOffset = scene::kViewOriginOffset;

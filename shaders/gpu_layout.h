@@ -63,6 +63,9 @@ using glm::vec4;
 #define NU_KERNEL_GROUPS 1024u
 // GpuCutEntry.triangle: the triangle index, with this bit set for a see-through triangle.
 #define NU_CUT_SEE_THROUGH 0x80000000u
+// vec4 per disk pixel in the kernel's winner table (binding 16): the set-up of the triangle the
+// pixel shows.
+#define NU_WINNER_VEC4S 4u
 // Pixel centres inside the unit disk of an R x R view: #{(i, j) : (2i+1-R)^2 + (2j+1-R)^2 < R^2}.
 // Only these pixels are stored, so a 64 x 64 view's depth and id buffers fit in 32 KiB.
 #define NU_DISK_PIXELS_8 52u
@@ -170,6 +173,8 @@ struct GpuViewStats {
 // when it adds nothing.
 struct GpuCutEntry {
   uint triangle;  // index, | NU_CUT_SEE_THROUGH for see-through materials
+  // Opaque triangles, area-weighted: projected solid angle over the pixel centres covered, or its
+  // negative when none is covered (the sign bit says so, also for 0: the id pass skips those).
   float weight;
 };
 

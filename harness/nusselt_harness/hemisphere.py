@@ -29,6 +29,15 @@ class ViewResult:
 COVERAGE_MODES = {"point": "NU_COVERAGE_POINT", "area": "NU_COVERAGE_AREA"}
 
 
+def _grown(ctx: moderngl.Context, table: moderngl.Buffer | None, size: int) -> moderngl.Buffer:
+    """`table` if it holds `size` bytes, else a new buffer of that size (the old one released)."""
+    if table is not None and table.size >= size:
+        return table
+    if table is not None:
+        table.release()
+    return ctx.buffer(reserve=size)
+
+
 def uses_transmittance(materials: np.ndarray) -> bool:
     """Whether a material table has see-through kinds (the kernel's NU_TRANSMITTANCE variant)."""
     return bool(len(materials)) and bool((materials["kind"] >= CONSTANTS["NU_MATERIAL_TRANSPARENT"]).any())
@@ -49,6 +58,7 @@ class HemisphereKernel:
         self.cut_slots = CONSTANTS["NU_CUT_SLOTS_PER_THREAD"] if record_cut else 0
         self._variants: dict[bool, moderngl.ComputeShader] = {}
         self._cut_table: moderngl.Buffer | None = None
+        self._winner_table: moderngl.Buffer | None = None
         self.shader = self.variant(False)
 
     def variant(self, transmittance: bool) -> moderngl.ComputeShader:
@@ -64,17 +74,22 @@ class HemisphereKernel:
         entries for the shade pass's list, each): kept and grown like gi::HemisphereKernel's, never
         cleared (the kernel writes every entry before it reads it)."""
         size = groups * 2 * CONSTANTS["NU_VIEW_THREADS"] * max(1, self.cut_slots) * GPU_CUT_ENTRY.itemsize
-        if self._cut_table is None or self._cut_table.size < size:
-            if self._cut_table is not None:
-                self._cut_table.release()
-            self._cut_table = self.ctx.buffer(reserve=size)
+        self._cut_table = _grown(self.ctx, self._cut_table, size)
         return self._cut_table
+
+    def winner_table(self, groups: int) -> moderngl.Buffer:
+        """The scratch table of the pixels' winners (binding 16: NU_WINNER_VEC4S vec4 per workgroup
+        and disk pixel), kept and grown the same way."""
+        size = groups * CONSTANTS[f"NU_DISK_PIXELS_{self.res}"] * CONSTANTS["NU_WINNER_VEC4S"] * 16
+        self._winner_table = _grown(self.ctx, self._winner_table, size)
+        return self._winner_table
 
     def release(self):
         for shader in self._variants.values():
             shader.release()
-        if self._cut_table is not None:
-            self._cut_table.release()
+        for table in (self._cut_table, self._winner_table):
+            if table is not None:
+                table.release()
 
     def run(self, scene: Scene, radiance_in: np.ndarray, views: np.ndarray | None = None,
             background=(0.0, 0.0, 0.0), origin_offset: float = DEFAULT_ORIGIN_OFFSET,
@@ -137,6 +152,7 @@ class HemisphereKernel:
         cut_table = self.cut_table(groups)
         cut_table.bind_to_storage_buffer(14)
         cut_table.bind_to_storage_buffer(15)  # unread: the view count is a uniform here
+        self.winner_table(groups).bind_to_storage_buffer(16)
         shader = self.variant(uses_transmittance(materials))
         shader["u_root_count"] = len(roots) if len(triangles) else 0
         if "u_see_through_root_count" in shader:  # the plain variant has no see-through passes

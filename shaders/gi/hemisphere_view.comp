@@ -43,15 +43,20 @@
 // sub-pixel triangles are shaded per triangle from one list. When some invocation's share of the
 // record is full, every later pass of that view walks the cut again (the path of a kernel without
 // a record, u_cut_slots = 0), bit for bit what it would give. Workgroup g renders views g,
-// g + groups, ... of the dispatch, reusing its share of the scratch table.
+// g + groups, ... of the dispatch, reusing its share of the scratch tables.
+//
+// Each pixel's winner is set up once: after the id pass the set-up of the triangle each pixel
+// shows goes to a scratch table (binding 16), which the optical-depth, glow and shade passes and
+// the sub-pixel depth tests read instead of loading and setting up the winner again for every
+// see-through layer and every sub-pixel neighbour (fill_winners).
 //
 // See-through materials (NU_TRANSMITTANCE = 1; the host compiles this variant only for scenes
 // that have transparent sheets, clouds or atmospheres, so that others never pay for it). They take
 // no part in the depth and id passes: they hide nothing. After the id pass the depth buffer is
 // reused for optical depth (see NU_OPTICAL_DEPTH_STEPS in gpu_layout.h): every see-through
 // triangle adds, at each pixel centre it covers, what it does to the optical depth tau in front of
-// the opaque surface t_o the pixel shows (recomputed from the winning triangle, bit-identical to the
-// depth pass):
+// the opaque surface t_o the pixel shows (from the winner's set-up, bit-identical to the depth
+// pass):
 // - a sheet of opacity a in front of t_o adds -ln(1 - a);
 // - a volume of extinction s bounded by a closed mesh with outward normals adds s * t where the
 //   ray leaves it and -s * t where it enters, with t clamped to t_o: the sum is s times the length
@@ -131,9 +136,13 @@ layout(std430, binding = 13) readonly buffer Nodes { GpuClusterNode nodes[]; };
 // (see "One walk per view" in the header; entry n of invocation i at n * NU_VIEW_THREADS + i), then
 // the shade pass's list of record slots (shade_recorded).
 layout(std430, binding = 14) coherent buffer Cuts { GpuCutEntry cut[]; };
+// Scratch: per workgroup, NU_WINNER_VEC4S per disk pixel, the winner table (fill_winners).
+layout(std430, binding = 16) coherent buffer Winners { vec4 winner_table[]; };
+#if !NU_CAPTURE
 // With u_view_count_slot >= 0, the number of views is view_count_table[u_view_count_slot] (the
 // update scheduler's counters, written on the GPU), else u_view_count.
 layout(std430, binding = 15) readonly buffer ViewCount { uint view_count_table[]; };
+#endif  // the capture variant renders one view of a direct dispatch (and stays within 16 storage blocks)
 #if NU_CAPTURE
 // R x R pixels, row by row: the radiance each pixel shows (w = 1 inside the disk, 0 outside).
 layout(std430, binding = 12) writeonly buffer Capture { vec4 capture[]; };
@@ -210,6 +219,57 @@ uint shown_triangle(uint k) {
   return recorded && claim != NU_NO_TRIANGLE ? cut[cut_base + claim].triangle : claim;
 }
 
+// The winner table (binding 16): for each disk pixel, the set-up of the triangle it shows, filled
+// once after the id pass (fill_winners) for every later use of it (opaque depths, shading, the
+// sub-pixel depth tests), and the distance to its nearest corner.
+struct PixelWinner {
+  SphericalTriangle t;
+  float nearest;
+};
+
+// Where this workgroup's entry for disk pixel k starts: NU_WINNER_VEC4S vec4, normal and plane first.
+uint winner_slot(uint k) { return (gl_WorkGroupID.x * NU_DISK_PIXELS + k) * NU_WINNER_VEC4S; }
+
+// Fills the winner table for the pixels that show a triangle; every invocation must call it.
+void fill_winners() {
+  for (uint k = gl_LocalInvocationID.x; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS) {
+    uint shown = shown_triangle(k);
+    if (shown == NU_NO_TRIANGLE) continue;
+    GpuTriangle tri = triangles[shown];
+    vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
+    SphericalTriangle t;
+    spherical_triangle_setup(a, b, c, t);  // it won a pixel, so it set up as in the depth pass
+    uint at = winner_slot(k);
+    winner_table[at] = vec4(t.normal, t.plane);
+    winner_table[at + 1u] = vec4(t.edge[0], min(min(length(a), length(b)), length(c)));
+    winner_table[at + 2u] = vec4(t.edge[1], 0.0);
+    winner_table[at + 3u] = vec4(t.edge[2], 0.0);
+  }
+  groupMemoryBarrier();
+  barrier();
+}
+
+// The set-up of what pixel k shows (it must show a triangle).
+PixelWinner pixel_winner(uint k) {
+  uint at = winner_slot(k);
+  vec4 plane = winner_table[at], e0 = winner_table[at + 1u];
+  PixelWinner w;
+  w.t.normal = plane.xyz;
+  w.t.plane = plane.w;
+  w.t.edge[0] = e0.xyz;
+  w.t.edge[1] = winner_table[at + 2u].xyz;
+  w.t.edge[2] = winner_table[at + 3u].xyz;
+  w.nearest = e0.w;
+  return w;
+}
+
+// The distance along d to the plane of what pixel k shows (it must show a triangle): at the
+// pixel's centre, bit for bit the depth the depth pass kept.
+float winner_depth(uint k, vec3 d) {
+  vec4 plane = winner_table[winner_slot(k)];
+  return plane.w / dot(plane.xyz, d);
+}
+
 // Pixel index range [lo, hi] of the centres inside the bound [xmin, xmax].
 uvec2 pixel_range(float lo, float hi) {
   float scale = 0.5 * float(NU_VIEW_RES);
@@ -275,11 +335,11 @@ void rasterize(uint index, uint claim, SphericalTriangle t, vec4 bounds, int pas
         continue;
       }
       uint depth = floatBitsToUint(spherical_triangle_depth(t, d));
+      ++covered;
       if (pass == PASS_DEPTH) {
         atomicMin(pixel_depth[k], depth);
         continue;
       }
-      ++covered;
       if (depth == pixel_depth[k]) atomicMin(pixel_triangle[k], claim);
     }
   }
@@ -292,20 +352,20 @@ float back_weight(uint index) {
   return m.kind == NU_MATERIAL_CARD ? m.param : 0.0;
 }
 
-// Radiance pixel k (direction d) sees of triangle `index`, which it shows (the see-through glow in
-// front comes from pass 4): the vertex radiance interpolated at the hit, from the back times
-// back_weight, or the background for NU_NO_TRIANGLE; times the transmittance in front.
-vec3 shade_as(uint index, uint k, vec3 d) {
-  if (index == NU_NO_TRIANGLE) return u_background * pixel_transmittance(k);
-  SphericalTriangle t;
-  vec4 unused;
-  load_triangle(index, false, t, unused);
+// The radiance pixel k (direction d) sees of triangle `index` set up as t, which it shows.
+vec3 shade_set_up(uint index, SphericalTriangle t, uint k, vec3 d) {
   float side = dot(t.normal, d) < 0.0 ? 1.0 : back_weight(index);
   return side > 0.0 ? interpolate_radiance(index, t, d) * (side * pixel_transmittance(k)) : vec3(0.0);
 }
 
-// The same for whatever pixel k shows.
-vec3 shade(uint k, vec3 d) { return shade_as(shown_triangle(k), k, d); }
+// Radiance pixel k (direction d) sees of what it shows (the see-through glow in front comes from
+// pass 4): the vertex radiance interpolated at the hit, from the back times back_weight, or the
+// background; times the transmittance in front.
+vec3 shade(uint k, vec3 d) {
+  uint shown = shown_triangle(k);
+  if (shown == NU_NO_TRIANGLE) return u_background * pixel_transmittance(k);
+  return shade_set_up(shown, pixel_winner(k).t, k, d);
+}
 
 // The disk pixel in column i, row j of the R x R square, the column clamped into the row's disk.
 uint disk_pixel_at(int i, int j) {
@@ -314,25 +374,22 @@ uint disk_pixel_at(int i, int j) {
   return disk_index(clamp(uint(clamp(i, 0, NU_VIEW_RES - 1)), first, uint(NU_VIEW_RES) - 1u - first), row);
 }
 
-// Whether the triangle `shown` (what some pixel shows) hides sub-pixel triangle `tri` (set up
-// as t) along its centroid direction d: exactly, if `shown` covers d and is in front there;
-// with `plane_rule`, also if by its plane, taken no nearer than its nearest vertex, it stands
-// more than 1.5 times nearer. A neighbour sharing a vertex never hides it.
-bool hides(uint shown, GpuTriangle tri, SphericalTriangle t, vec3 d, bool plane_rule) {
+// Whether what disk pixel k shows hides sub-pixel triangle `tri` at distance `own` along its
+// centroid direction d: exactly, if it covers d and is in front there; with `plane_rule`, also if
+// by its plane, taken no nearer than its nearest vertex, it stands more than 1.5 times nearer. A
+// neighbour sharing a vertex never hides it.
+bool hides(uint k, GpuTriangle tri, float own, vec3 d, bool plane_rule) {
+  uint shown = shown_triangle(k);
   if (shown == NU_NO_TRIANGLE) return false;
   GpuTriangle other = triangles[shown];
   uvec3 corners = uvec3(other.a, other.b, other.c);
   if (any(equal(corners, uvec3(tri.a))) || any(equal(corners, uvec3(tri.b))) || any(equal(corners, uvec3(tri.c))))
     return false;
-  vec3 oa = view_corner(other.a), ob = view_corner(other.b), oc = view_corner(other.c);
-  SphericalTriangle s;
-  if (!spherical_triangle_setup(oa, ob, oc, s)) return false;
-  float own = spherical_triangle_depth(t, d);
-  float in_front = spherical_triangle_depth(s, d);
+  PixelWinner w = pixel_winner(k);
+  float in_front = spherical_triangle_depth(w.t, d);
   if (!(in_front > 0.0)) return false;
-  if (spherical_triangle_covers(s, d) && in_front < own) return true;
-  float occluder = max(in_front, min(min(length(oa), length(ob)), length(oc)));
-  return plane_rule && own > 1.5 * occluder;
+  if (spherical_triangle_covers(w.t, d) && in_front < own) return true;
+  return plane_rule && own > 1.5 * max(in_front, w.nearest);
 }
 
 // Projected solid angle of the triangle with view-space corners a, b, c, in pixels of the disk.
@@ -401,10 +458,11 @@ void shade_sub_pixel(uint index, float area, inout vec3 sum, inout float weight)
   vec2 at = (d.xy + 1.0) * (0.5 * float(NU_VIEW_RES));  // in pixels; centres at k + 0.5
   int i0 = int(floor(at.x - 0.5)), j0 = int(floor(at.y - 0.5));
   int ni = int(floor(at.x)), nj = int(floor(at.y));  // the pixel d falls in
-  if (hides(shown_triangle(disk_pixel_at(ni, nj)), tri, t, d, true)) return;
+  float own = spherical_triangle_depth(t, d);
+  if (hides(disk_pixel_at(ni, nj), tri, own, d, true)) return;
   for (int k = 0; k < 4; ++k) {
     int i = i0 + (k & 1), j = j0 + (k >> 1);
-    if ((i != ni || j != nj) && hides(shown_triangle(disk_pixel_at(i, j)), tri, t, d, false)) return;
+    if ((i != ni || j != nj) && hides(disk_pixel_at(i, j), tri, own, d, false)) return;
   }
   // Its radiance: the mean of its vertices' (it is smaller than a pixel).
   float through = side * pixel_transmittance(disk_pixel_at(ni, nj));
@@ -412,16 +470,33 @@ void shade_sub_pixel(uint index, float area, inout vec3 sum, inout float weight)
   weight += area;
 }
 
-// Appends `entry` (a triangle index, | NU_CUT_SEE_THROUGH) to this invocation's share of the
-// recorded cut, or marks the record as overflowed.
-void record(uint entry) {
+// Appends `entry` (a triangle index, | NU_CUT_SEE_THROUGH) of weight `weight` to this invocation's
+// share of the recorded cut, or marks the record as overflowed.
+void record(uint entry, float weight) {
   if (cut_count < u_cut_slots) {
-    cut[cut_base + cut_count * NU_VIEW_THREADS + gl_LocalInvocationID.x] = GpuCutEntry(entry, 0.0);
+    cut[cut_base + cut_count * NU_VIEW_THREADS + gl_LocalInvocationID.x] = GpuCutEntry(entry, weight);
     ++cut_count;
   } else {
     atomicOr(cut_full, 1u);
   }
 }
+
+// The weight an opaque triangle's record entry holds, from the `covered` pixel centres the depth
+// pass counted: area-weighted, a_T / c_T, or -a_T when it covers none (0 or -0 when its area is
+// not positive); point-sampled, 1 or -0. Its sign bit says that it covers no pixel centre: the id
+// pass skips it and the shade pass shades it per triangle.
+float recorded_weight(uint index, uint covered) {
+#if NU_COVERAGE == NU_COVERAGE_AREA
+  GpuTriangle tri = triangles[index];
+  float area = area_in_pixels(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c));
+  if (!(area > 0.0)) area = 0.0;
+  return covered > 0u ? area / float(covered) : -area;
+#else
+  return covered > 0u ? 1.0 : uintBitsToFloat(0x80000000u);  // -0
+#endif
+}
+
+bool covers_no_pixel(float weight) { return (floatBitsToUint(weight) & 0x80000000u) != 0u; }
 
 // What a pass does with a drawn triangle (see the PASS_ names). The depth pass also records it.
 void draw(uint index, int pass, inout vec3 sum, inout float weight) {
@@ -430,7 +505,7 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
 #endif
 #if NU_TRANSMITTANCE
   bool clear = see_through(index);
-  if (pass == PASS_DEPTH && clear) record(index | NU_CUT_SEE_THROUGH);
+  if (pass == PASS_DEPTH && clear) record(index | NU_CUT_SEE_THROUGH, 0.0);
   if (pass != PASS_SHADE && clear != (pass >= PASS_OPTICAL_DEPTH)) return;
 #endif
   if (pass == PASS_SHADE) {
@@ -440,12 +515,12 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
   SphericalTriangle t;
   vec4 bounds;
   if (!load_triangle(index, true, t, bounds)) return;
-  if (pass == PASS_DEPTH) record(index);
   if (pass == PASS_DEPTH || pass == PASS_OPTICAL_DEPTH) atomicAdd(rasterized, 1u);
-  uint unused_covered = 0u, unused_won = 0u;
+  uint covered = 0u, unused_won = 0u;
   vec3 seen = vec3(0.0);
-  rasterize(index, index, t, bounds, pass, 0.0, unused_covered, unused_won, seen);
+  rasterize(index, index, t, bounds, pass, 0.0, covered, unused_won, seen);
   sum += seen;  // point-sampled glow (PASS_GLOW); zero otherwise
+  if (pass == PASS_DEPTH && u_cut_slots > 0u) record(index, recorded_weight(index, covered));
 }
 
 #include "gi/lod_walk.glsl"
@@ -453,24 +528,18 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
 // The record slot of this invocation's entry n.
 uint cut_slot(uint n) { return n * NU_VIEW_THREADS + gl_LocalInvocationID.x; }
 
-// The id pass over recorded entry n: an opaque triangle claims the pixels it wins at their final
-// depth with its slot, and, area-weighted, stores its weight (GpuCutEntry): its projected solid
-// angle over the pixel centres it covers, counted as it rasterizes.
+// The id pass over recorded entry n: an opaque triangle that covers a pixel centre claims the
+// pixels it wins at their final depth with its slot.
 void claim_recorded(uint n) {
   uint slot = cut_slot(n);
-  uint index = cut[cut_base + slot].triangle;
-  if ((index & NU_CUT_SEE_THROUGH) != 0u) return;
-  GpuTriangle tri = triangles[index];
-  vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
+  GpuCutEntry e = cut[cut_base + slot];
+  if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u || covers_no_pixel(e.weight)) return;
   SphericalTriangle t;
-  spherical_triangle_setup(a, b, c, t);  // it succeeded in the depth pass, which recorded it
-  uint covered = 0u, unused_won = 0u;
+  vec4 bounds;
+  load_triangle(e.triangle, true, t, bounds);  // it succeeded in the depth pass, which recorded it
+  uint unused_covered = 0u, unused_won = 0u;
   vec3 unused_seen = vec3(0.0);
-  rasterize(index, slot, t, spherical_triangle_bounds(a, b, c, t), PASS_ID, 0.0, covered, unused_won, unused_seen);
-#if NU_COVERAGE == NU_COVERAGE_AREA
-  float area = area_in_pixels(a, b, c);
-  cut[cut_base + slot].weight = !(area > 0.0) ? 0.0 : covered > 0u ? area / float(covered) : -area;
-#endif
+  rasterize(e.triangle, slot, t, bounds, PASS_ID, 0.0, unused_covered, unused_won, unused_seen);
 }
 
 // The area-weighted shade pass over a recorded cut: the same sums as shade_triangle over every
@@ -499,7 +568,7 @@ void shade_recorded(inout vec3 sum, inout float weight) {
     if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u) cut[list + next_clear++].triangle = cut_slot(n);
     else if (e.weight < 0.0) cut[list + next_sub_pixel++].triangle = cut_slot(n);
   }
-  groupMemoryBarrier();
+  groupMemoryBarrier();  // the list
   barrier();
   for (uint i = thread; i < sub_pixel_total; i += NU_VIEW_THREADS) {
     GpuCutEntry e = cut[cut_base + cut[list + i].triangle];
@@ -518,7 +587,7 @@ void shade_recorded(inout vec3 sum, inout float weight) {
     GpuCutEntry e = cut[cut_base + claim];
     if (!(e.weight > 0.0)) continue;
     weight += e.weight;
-    sum += shade_as(e.triangle, k, disk_direction(i, j)) * e.weight;
+    sum += shade_set_up(e.triangle, pixel_winner(k).t, k, disk_direction(i, j)) * e.weight;
   }
 }
 
@@ -573,11 +642,11 @@ void render_view(uint view) {
   if (cut_count > 0u) atomicAdd(cut_entries, cut_count);
   groupMemoryBarrier();  // the record (read across invocations: pixels claimed by slot)
   barrier();
-  recorded = cut_full == 0u;
+  recorded = u_cut_slots > 0u && cut_full == 0u;
 #if NU_PROFILE_STAGE >= 2
   draw_cut(PASS_ID, sum, weight);
-  groupMemoryBarrier();  // the weights
-  barrier();
+  barrier();  // the claims
+  fill_winners();
 #endif
 #if NU_TRANSMITTANCE && NU_PROFILE_STAGE >= 3
   // The depth buffer becomes the optical-depth buffer (depths are recomputed from the winners).
@@ -662,7 +731,11 @@ void render_view(uint view) {
 }
 
 void main() {
+#if NU_CAPTURE
+  uint view_count = u_view_count;
+#else
   uint view_count = u_view_count_slot >= 0 ? view_count_table[u_view_count_slot] : u_view_count;
+#endif
   cut_base = gl_WorkGroupID.x * 2u * NU_VIEW_THREADS * u_cut_slots;  // the record, then a list (shade_recorded)
   disk_build_rows(gl_LocalInvocationID.x, NU_VIEW_THREADS);
   for (uint v = gl_WorkGroupID.x; v < view_count; v += gl_NumWorkGroups.x) render_view(u_view_base + v);

@@ -5,15 +5,10 @@
 #if NU_TRANSMITTANCE
 bool see_through(uint index) { return materials[triangles[index].material].kind >= NU_MATERIAL_TRANSPARENT; }
 
-// Distance to the opaque surface pixel k shows along d (+inf for the background): recomputed
-// from the winning triangle exactly as the depth pass computed it.
+// Distance to the opaque surface pixel k shows along d (+inf for the background), from the winner
+// table: at the pixel's centre exactly what the depth pass computed.
 float opaque_depth(uint k, vec3 d) {
-  uint shown = shown_triangle(k);
-  if (shown == NU_NO_TRIANGLE) return uintBitsToFloat(0x7f800000u);
-  SphericalTriangle s;
-  vec4 unused;
-  load_triangle(shown, false, s, unused);
-  return spherical_triangle_depth(s, d);
+  return pixel_triangle[k] == NU_NO_TRIANGLE ? uintBitsToFloat(0x7f800000u) : winner_depth(k, d);
 }
 
 // Optical depth in front of what pixel k shows, and the see-through crossings there.
