@@ -199,6 +199,7 @@ shared uint lod_filled[2];
 // refinement distance (atomicOr from every invocation).
 shared uint lod_refines[2];
 shared uint emit_scan[NU_VIEW_THREADS];
+shared uint list_counts;  // the recorded cut's list: sub-pixel entries | see-through entries << 16
 
 // Loads triangle `index` into view space and sets it up; false when it cannot cover a pixel.
 // With `want_bounds` it also computes the pixel bound the rasterizer walks (shading skips it).
@@ -549,8 +550,7 @@ void claim_recorded(uint n) {
 // first gathered into one list of the view (positions from a workgroup prefix sum: the same on
 // every run) and dealt out round robin, so that neighbouring invocations run the same code (SIMD
 // lanes, llvmpipe's as a GPU's, serialise the branches they split over).
-void shade_recorded(inout vec3 sum, inout float weight) {
-  uint thread = gl_LocalInvocationID.x;
+void build_triangle_list() {
   uint sub_pixel = 0u, clear = 0u;
   for (uint n = 0u; n < cut_count; ++n) {
     GpuCutEntry e = cut[cut_base + cut_slot(n)];
@@ -559,17 +559,24 @@ void shade_recorded(inout vec3 sum, inout float weight) {
   }
   uint mine = sub_pixel | (clear << 16);  // at most NU_VIEW_THREADS * u_cut_slots each
   uint before = workgroup_inclusive_scan(mine) - mine;
-  uint sub_pixel_total = emit_scan[NU_VIEW_THREADS - 1u] & 0xffffu;
-  uint clear_total = emit_scan[NU_VIEW_THREADS - 1u] >> 16;
+  uint all = emit_scan[NU_VIEW_THREADS - 1u];
   uint list = cut_base + NU_VIEW_THREADS * u_cut_slots;  // the second half of the view's scratch
-  uint next_sub_pixel = before & 0xffffu, next_clear = sub_pixel_total + (before >> 16);
+  uint next_sub_pixel = before & 0xffffu, next_clear = (all & 0xffffu) + (before >> 16);
   for (uint n = 0u; n < cut_count; ++n) {
     GpuCutEntry e = cut[cut_base + cut_slot(n)];
     if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u) cut[list + next_clear++].triangle = cut_slot(n);
     else if (e.weight < 0.0) cut[list + next_sub_pixel++].triangle = cut_slot(n);
   }
+  if (gl_LocalInvocationID.x == 0u) list_counts = all;
   groupMemoryBarrier();  // the list
   barrier();
+}
+
+void shade_recorded(inout vec3 sum, inout float weight) {
+  uint thread = gl_LocalInvocationID.x;
+  uint sub_pixel_total = list_counts & 0xffffu;
+  uint clear_total = list_counts >> 16;
+  uint list = cut_base + NU_VIEW_THREADS * u_cut_slots;
   for (uint i = thread; i < sub_pixel_total; i += NU_VIEW_THREADS) {
     GpuCutEntry e = cut[cut_base + cut[list + i].triangle];
     shade_sub_pixel(e.triangle, -e.weight, sum, weight);
@@ -603,9 +610,10 @@ void draw_cut(int pass, inout vec3 sum, inout float weight) {
   } else if (pass == PASS_SHADE) {
     shade_recorded(sum, weight);
   } else {
-    for (uint n = 0u; n < cut_count; ++n) {
-      uint entry = cut[cut_base + cut_slot(n)].triangle;
-      if ((entry & NU_CUT_SEE_THROUGH) != 0u) draw(entry & ~NU_CUT_SEE_THROUGH, pass, sum, weight);
+    uint list = cut_base + NU_VIEW_THREADS * u_cut_slots + (list_counts & 0xffffu);
+    for (uint i = gl_LocalInvocationID.x; i < (list_counts >> 16); i += NU_VIEW_THREADS) {
+      uint entry = cut[cut_base + cut[list + i].triangle].triangle;
+      draw(entry & ~NU_CUT_SEE_THROUGH, pass, sum, weight);
     }
   }
 }
@@ -647,6 +655,7 @@ void render_view(uint view) {
   draw_cut(PASS_ID, sum, weight);
   barrier();  // the claims
   fill_winners();
+  if (recorded) build_triangle_list();
 #endif
 #if NU_TRANSMITTANCE && NU_PROFILE_STAGE >= 3
   // The depth buffer becomes the optical-depth buffer (depths are recomputed from the winners).
