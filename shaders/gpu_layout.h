@@ -156,6 +156,11 @@ struct GpuLodLevel {
 struct GpuChildRange {
   uint first;
   uint count;
+  // A view refines the triangle where its nearest point is closer than this times the view's
+  // scale (gi::lod_scale): 16 x the triangle's own geometric error (the largest distance of a
+  // finest-level point below it from it: a pixel of an R = 32 view), at most its level's
+  // distance_threshold; metres, world space; 0 on finest levels.
+  float distance_threshold;
 };
 
 // Counters one view writes for the host's statistics.
@@ -239,7 +244,7 @@ static_assert(sizeof(GpuPoint) == 32, "GpuPoint must match its std430 layout");
 static_assert(sizeof(GpuMaterial) == 32, "GpuMaterial must match its std430 layout");
 static_assert(sizeof(GpuTriangle) == 16, "GpuTriangle must match its std430 layout");
 static_assert(sizeof(GpuLodLevel) == 16, "GpuLodLevel must match its std430 layout");
-static_assert(sizeof(GpuChildRange) == 8, "GpuChildRange must match its std430 layout");
+static_assert(sizeof(GpuChildRange) == 12, "GpuChildRange must match its std430 layout");
 static_assert(sizeof(GpuViewStats) == 20, "GpuViewStats must match its std430 layout");
 static_assert(sizeof(GpuClusterNode) == 48, "GpuClusterNode must match its std430 layout");
 static_assert(sizeof(GpuCutEntry) == 8, "GpuCutEntry must match its std430 layout");

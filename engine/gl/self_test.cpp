@@ -106,7 +106,9 @@ void check_layouts(SelfTestReport& report) {
                 {"distance_threshold", offsetof(GpuLodLevel, distance_threshold)},
                 {"geometric_error", offsetof(GpuLodLevel, geometric_error)}});
   check_struct(report, probe.id(), "children", sizeof(GpuChildRange),
-               {{"first", offsetof(GpuChildRange, first)}, {"count", offsetof(GpuChildRange, count)}});
+               {{"first", offsetof(GpuChildRange, first)},
+                {"count", offsetof(GpuChildRange, count)},
+                {"distance_threshold", offsetof(GpuChildRange, distance_threshold)}});
   check_struct(report, probe.id(), "stats", sizeof(GpuViewStats),
                {{"triangles_visited", offsetof(GpuViewStats, triangles_visited)},
                 {"triangles_rasterized", offsetof(GpuViewStats, triangles_rasterized)},

@@ -14,7 +14,7 @@ namespace {
 // numpy descr of each table, member by member as in gpu_layout.h (offsets are checked there).
 constexpr const char* kPointDescr = "[('position', '<f4', (3,)), ('material', '<u4'), ('normal', '<f4', (3,)), ('flags', '<u4')]";
 constexpr const char* kTriangleDescr = "[('a', '<u4'), ('b', '<u4'), ('c', '<u4'), ('material', '<u4')]";
-constexpr const char* kChildDescr = "[('first', '<u4'), ('count', '<u4')]";
+constexpr const char* kChildDescr = "[('first', '<u4'), ('count', '<u4'), ('distance_threshold', '<f4')]";
 constexpr const char* kLevelDescr =
     "[('first_triangle', '<u4'), ('triangle_count', '<u4'), ('distance_threshold', '<f4'), ('geometric_error', '<f4')]";
 constexpr const char* kMaterialDescr = "[('albedo', '<f4', (3,)), ('kind', '<u4'), ('emission', '<f4', (3,)), ('param', '<f4')]";

@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <unordered_map>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -78,17 +79,69 @@ class Flattener {
         out_.triangles.push_back(mirrored ? gpu::GpuTriangle{a, c, b, material_map[tri.material]}
                                           : gpu::GpuTriangle{a, b, c, material_map[tri.material]});
         out_.children.push_back(level.children.empty()
-                                    ? gpu::GpuChildRange{0, 0}
-                                    : gpu::GpuChildRange{next_first + level.children[t].first, level.children[t].count});
+                                    ? gpu::GpuChildRange{0, 0, 0.0f}
+                                    : gpu::GpuChildRange{next_first + level.children[t].first, level.children[t].count,
+                                                         level.distance_threshold * scale});
       }
       level_first = next_first;
     }
+    set_refinement_distances(inst);
     out_.instances.push_back(std::move(inst));
   }
 
   FlatScene take() { return std::move(out_); }
 
  private:
+  // Each non-finest triangle's own refinement distance (GpuChildRange::distance_threshold): 16 x
+  // its error, at most its level's (whose error is the largest over the level, or what an
+  // imported mesh's builder measured). A triangle's error is the largest world-space distance of
+  // a finest-level point below it from it, or of those below a triangle of its level that shares
+  // a corner with it: a view point on the fine surface next to a coarse triangle may lie under it
+  // by its neighbour's error, and must then see it refined (else the coarse triangle closes the
+  // sky over it). A view then refines only where the surface around the triangle is that far
+  // off: on the valley's terrain the median triangle of a level is 2 to 6 times closer to its
+  // children than the level's worst.
+  void set_refinement_distances(const FlatInstance& inst) {
+    const std::uint32_t finest = inst.first_level + inst.level_count - 1;
+    std::vector<std::uint32_t> stack;
+    std::vector<float> own;
+    std::unordered_map<std::uint32_t, float> at_corner;  // the largest error of the level's triangles at a point
+    for (std::uint32_t l = inst.first_level; l < finest; ++l) {
+      const gpu::GpuLodLevel& level = out_.levels[l];
+      own.assign(level.triangle_count, 0.0f);
+      at_corner.clear();
+      for (std::uint32_t t = level.first_triangle; t < level.first_triangle + level.triangle_count; ++t) {
+        const gpu::GpuChildRange& range = out_.children[t];
+        if (range.count == 0) continue;
+        const gpu::GpuTriangle& tri = out_.triangles[t];
+        const glm::dvec3 a = position(tri.a), b = position(tri.b), c = position(tri.c);
+        double error = 0;
+        stack.assign({t});
+        while (!stack.empty()) {
+          const std::uint32_t u = stack.back();
+          stack.pop_back();
+          const gpu::GpuChildRange& below = out_.children[u];
+          if (below.count == 0) {
+            const gpu::GpuTriangle& f = out_.triangles[u];
+            for (const std::uint32_t v : {f.a, f.b, f.c}) error = std::max(error, point_triangle_distance(position(v), a, b, c));
+            continue;
+          }
+          for (std::uint32_t k = 0; k < below.count; ++k) stack.push_back(below.first + k);
+        }
+        own[t - level.first_triangle] = float(error);
+        for (const std::uint32_t v : {tri.a, tri.b, tri.c}) at_corner[v] = std::max(at_corner[v], float(error));
+      }
+      for (std::uint32_t t = level.first_triangle; t < level.first_triangle + level.triangle_count; ++t) {
+        gpu::GpuChildRange& range = out_.children[t];
+        if (range.count == 0) continue;
+        const gpu::GpuTriangle& tri = out_.triangles[t];
+        const float error = std::max({own[t - level.first_triangle], at_corner[tri.a], at_corner[tri.b], at_corner[tri.c]});
+        range.distance_threshold = std::min(range.distance_threshold, distance_threshold_for(error));
+      }
+    }
+  }
+  glm::dvec3 position(std::uint32_t point) const { return glm::dvec3(out_.points[point].position); }
+
   // Per point: the sum of the unit directions to the centroids of its triangles, made tangent
   // (a slightly non-planar fan must not push the origin through the surface), 1/1000 of its
   // shortest incident edge long (world space, after the transform). Around an interior point

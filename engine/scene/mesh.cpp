@@ -53,8 +53,6 @@ Bounds Mesh::bounds() const {
 
 float distance_threshold_for(float geometric_error) { return 16.0f * geometric_error; }
 
-namespace {
-
 // Distance from p to triangle (a, b, c), by the closest point's Voronoi region (Ericson,
 // Real-Time Collision Detection, 5.1.5).
 double point_triangle_distance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
@@ -77,7 +75,6 @@ double point_triangle_distance(const glm::dvec3& p, const glm::dvec3& a, const g
   return glm::length(p - (a + ab * (vb * denom) + ac * (vc * denom)));
 }
 
-}  // namespace
 
 void measure_level_errors(Mesh& mesh) {
   const std::size_t finest = mesh.levels.size() - 1;

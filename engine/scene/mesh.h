@@ -70,6 +70,10 @@ struct Mesh {
 // spans 2/32 of the unit disk, about 1/16 rad, so the threshold is 16 times the error.
 float distance_threshold_for(float geometric_error);
 
+// Distance from p to triangle (a, b, c), by the closest point's Voronoi region (Ericson,
+// Real-Time Collision Detection, 5.1.5).
+double point_triangle_distance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
+
 // Sets the geometric error of every level above the finest, the largest distance of a finest-level
 // point below one of its triangles (through the child ranges) from that triangle, an upper bound on
 // the finest surface's distance from the level, and its distance threshold from it; the finest

@@ -187,10 +187,11 @@ def benchmark(args, progress) -> tuple[list[Row], dict]:
                 if scene == "valley":
                     for scale in (0.25, 4.0):
                         progress.set_description(f"{scene}: LOD x{scale}")
-                        original = flat.levels["distance_threshold"].copy()
-                        flat.levels["distance_threshold"] = original * scale
+                        # The walk refines by each triangle's own distance (GpuChildRange).
+                        original = flat.children["distance_threshold"].copy()
+                        flat.children["distance_threshold"] = original * scale
                         seconds, (e, tris) = timed(lambda: kernel_solve(kernel(32, "area"), flat, views, bounces))
-                        flat.levels["distance_threshold"] = original
+                        flat.children["distance_threshold"] = original
                         add("kernel, area-weighted", f"R = 32, LOD thresholds x {scale:g}", seconds, tris, e)
                         progress.update()
                 # Monte Carlo at a few ray counts: its error against the references, its time.

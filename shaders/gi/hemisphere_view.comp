@@ -26,9 +26,9 @@
 // ranges. A node whose bounds lie wholly below the view's horizon, or whose every triangle faces
 // away from the view origin, is skipped with everything below it; other nodes hand on their
 // children. A triangle with children whose nearest point is closer to the view origin than its
-// level's refinement distance (scaled by the view's resolution and the host's tolerance in pixels:
-// the stored distance is the one at which the level's geometric error is a pixel of an R = 32 view) hands its child range on to the next
-// round's list in shared memory; every other triangle is drawn. Positions in the next list come
+// own refinement distance (GpuChildRange; scaled by the view's resolution and the host's
+// tolerance in pixels: the stored distance is the one at which the triangle's geometric error is
+// a pixel of an R = 32 view) hands its child range on to the next round's list in shared memory; every other triangle is drawn. Positions in the next list come
 // from a workgroup prefix sum over the items in order, never from atomics, so the cut, the thread
 // that draws each triangle and therefore every sum are the same on every run. When the list is
 // full, the parent is drawn instead and the overflow counted. Roots at the finest levels turn LOD

@@ -22,10 +22,12 @@ bool node_visible(GpuClusterNode node) {
   return true;
 }
 
-bool refine(uint index, uint level) {
+// Whether the view refines triangle `index` (whose children are `range`): where its nearest point
+// is closer than its own refinement distance (GpuChildRange), scaled to the view's resolution.
+bool refine(uint index, GpuChildRange range) {
   GpuTriangle tri = triangles[index];
   return distance_to_triangle(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c)) <
-         levels[level].distance_threshold * u_lod_scale;
+         range.distance_threshold * u_lod_scale;
 }
 
 // The inclusive prefix sum of `value` over the workgroup's invocations (Hillis-Steele, in
@@ -124,7 +126,7 @@ void walk(int pass, inout vec3 sum, inout float weight) {
           }
         } else {
           GpuChildRange range = children[index];
-          if (range.count > 0u && refine(index, level)) {
+          if (range.count > 0u && refine(index, range)) {
             emit = 1u;
             child = uvec2(range.first, (range.count << 16) | (level + 1u));
           }

@@ -12,7 +12,7 @@ layout(std430, binding = 1) readonly buffer Triangles { GpuTriangle triangles[];
 layout(std430, binding = 2) readonly buffer Children { GpuChildRange children[]; };
 layout(std430, binding = 3) readonly buffer Levels { GpuLodLevel levels[]; };
 layout(std430, binding = 4) readonly buffer Materials { GpuMaterial materials[]; };
-// Per element, the members in declaration order: 8 words a point, 4 a triangle, 2 a child
+// Per element, the members in declaration order: 8 words a point, 4 a triangle, 3 a child
 // range, 4 a level, 8 a material.
 layout(std430, binding = 5) writeonly buffer PointWords { uint point_words[]; };
 layout(std430, binding = 6) writeonly buffer TriangleWords { uint triangle_words[]; };
@@ -37,8 +37,9 @@ void main() {
     triangle_words[4u * i + 1u] = t.b;
     triangle_words[4u * i + 2u] = t.c;
     triangle_words[4u * i + 3u] = t.material;
-    child_words[2u * i + 0u] = children[i].first;
-    child_words[2u * i + 1u] = children[i].count;
+    child_words[3u * i + 0u] = children[i].first;
+    child_words[3u * i + 1u] = children[i].count;
+    child_words[3u * i + 2u] = floatBitsToUint(children[i].distance_threshold);
   }
   if (i < u_counts.z) {
     GpuLodLevel l = levels[i];

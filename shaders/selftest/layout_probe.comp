@@ -26,7 +26,7 @@ void main() {
   materials[0].kind += uint(materials[1].param);
   triangles[0].a += triangles[1].b + triangles[1].c + triangles[1].material;
   levels[0].first_triangle += levels[1].triangle_count + uint(levels[1].distance_threshold + levels[1].geometric_error);
-  children[0].first += children[1].count;
+  children[0].first += children[1].count + uint(children[1].distance_threshold);
   stats[0].triangles_visited += stats[1].triangles_rasterized + stats[1].queue_overflows + stats[1].triangles_culled +
                               stats[1].triangles_recorded;
   sources[0].weight += vec3(sources[1].a + sources[1].b + sources[1].c + sources[1].direct + sources[1].level);

@@ -69,12 +69,24 @@ TEST_F(Lod, AgreesWithTheFullMeshToWithinItsGeometricError) {
   for (double r : rel) mean += r / rel.size();
   EXPECT_LT(mean, 0.01);
   EXPECT_LT(rel[rel.size() * 99 / 100], 0.03);
-  // The single worst point (of 845) sits in a fold where a coarse neighbour, drawn beyond its
-  // refinement distance, passes above it: LOD's known worst case, bounded here so that a
-  // regression shows.
-  EXPECT_LT(rel.back(), 0.25);
-  std::printf("LOD on vs off, terrain points: mean %.4f, p99 %.4f, max %.4f relative\n", mean,
-              rel[rel.size() * 99 / 100], rel.back());
+  // The worst points sit in folds, or on the terrain's rim, where a coarse neighbour drawn beyond
+  // its refinement distance passes a little above them: LOD's known worst case, bounded here so
+  // that a regression shows. Relative to E it is largest where a point sees almost no sky (one
+  // rim point of the 845 keeps 0.35 % of the open sky: 0.011 becomes 0.018 with per-triangle
+  // refinement distances), so the relative bound holds over the points that see at least 5 % of
+  // it (measured 2.7 %; about 1.9 % with the levels' distances) and the absolute one, in units
+  // of the open sky's pi, over every point (measured 2.3 %; about 1.6 %).
+  double worst_lit = 0, worst_absolute = 0;
+  for (std::uint32_t i : options.views) {
+    const double off = without.irradiance[i].x, change = std::abs(with.irradiance[i].x - off);
+    if (off >= 0.05 * 3.14159265) worst_lit = std::max(worst_lit, change / off);
+    worst_absolute = std::max(worst_absolute, change / 3.14159265);
+  }
+  EXPECT_LT(worst_lit, 0.05);
+  EXPECT_LT(worst_absolute, 0.03);
+  std::printf("LOD on vs off, terrain points: mean %.4f, p99 %.4f, max %.4f relative (%.4f where 5 %% of the sky shows), "
+              "max %.4f of pi\n",
+              mean, rel[rel.size() * 99 / 100], rel.back(), worst_lit, worst_absolute);
 }
 
 TEST_F(Lod, TheWalkIsDeterministic) {
@@ -91,11 +103,9 @@ TEST_F(Lod, TheWalkIsDeterministic) {
 
 TEST_F(Lod, AFullListDrawsTheParentAndCountsTheOverflow) {
   // 48 x 48 x 2 coarsest triangles that all want refining: far more child ranges than a list holds.
-  scene::Scene s = hills(48);
-  auto terrain = std::make_shared<scene::Mesh>(*s.meshes[0].mesh);
-  for (std::size_t l = 0; l + 1 < terrain->levels.size(); ++l) terrain->levels[l].distance_threshold = 1e9f;
-  s.meshes[0].mesh = terrain;
-  const scene::FlatScene flat = scene::flatten(s);
+  scene::FlatScene flat = scene::flatten(hills(48));
+  for (gpu::GpuChildRange& range : flat.children)
+    if (range.count > 0) range.distance_threshold = 1e9f;
   SolveOptions options;
   options.kernel.resolution = 8;
   options.views = {0, 1000, 20000, 70000};  // a few probes of the 148,225 points

@@ -103,6 +103,54 @@ TEST(Flatten, LodTablesLinkEachInstancesLevels) {
   EXPECT_EQ(flat.triangles[flat.levels[4].first_triangle].a, flat.instances[1].first_point + mesh.levels[1].triangles[0].v[0]);
 }
 
+// Each triangle with children carries its own refinement distance: 16 x the distance of every
+// finest point below it from it, or below a triangle of its level sharing a corner with it, at
+// most its level's distance (in world space: the scaled instance's are twice as long); on the
+// terrain most are shorter than the level's, which is the largest over the level.
+TEST(Flatten, EachTriangleRefinesAtItsOwnErrorAndNeighboursErrors) {
+  Scene s;
+  s.materials = {diffuse("ground", 0.3f)};
+  const std::size_t terrain = s.add_generated_mesh(
+      "terrain", "heightfield", ParamSet{{"size", 200.0}, {"base_cells", 4.0}, {"levels", 4.0}, {"material", std::string("ground")}});
+  s.add_instance(terrain);
+  s.add_instance(terrain).transform.scale = glm::vec3(2);
+  const FlatScene flat = flatten(s);
+  auto position = [&](std::uint32_t p) { return glm::dvec3(flat.points[p].position); };
+  std::size_t shorter = 0, with_children = 0;
+  for (std::size_t i = 0; i < flat.instances.size(); ++i) {
+    const FlatInstance& inst = flat.instances[i];
+    for (std::uint32_t l = inst.first_level; l + 1 < inst.first_level + inst.level_count; ++l) {
+      const gpu::GpuLodLevel& level = flat.levels[l];
+      for (std::uint32_t t = level.first_triangle; t < level.first_triangle + level.triangle_count; ++t) {
+        const gpu::GpuChildRange& range = flat.children[t];
+        ASSERT_GT(range.count, 0u);
+        ++with_children;
+        EXPECT_LE(range.distance_threshold, level.distance_threshold);
+        if (range.distance_threshold < 0.9f * level.distance_threshold) ++shorter;
+        const gpu::GpuTriangle& tri = flat.triangles[t];
+        std::vector<std::uint32_t> stack{t};
+        while (!stack.empty()) {
+          const std::uint32_t u = stack.back();
+          stack.pop_back();
+          const gpu::GpuChildRange& below = flat.children[u];
+          for (std::uint32_t k = 0; k < below.count; ++k) stack.push_back(below.first + k);
+          if (below.count > 0) continue;
+          const gpu::GpuTriangle& f = flat.triangles[u];
+          for (const std::uint32_t v : {f.a, f.b, f.c})
+            EXPECT_LE(16 * point_triangle_distance(position(v), position(tri.a), position(tri.b), position(tri.c)),
+                      range.distance_threshold * (1 + 1e-5));
+        }
+      }
+    }
+  }
+  EXPECT_GT(shorter, with_children / 2);
+  // The scaled instance's distances are twice the first's, triangle by triangle.
+  const std::uint32_t second = flat.levels[flat.instances[1].first_level].first_triangle;
+  for (std::uint32_t t = 0; t < second; ++t)
+    EXPECT_NEAR(flat.children[second + t].distance_threshold, 2 * flat.children[t].distance_threshold,
+                1e-4f * flat.children[t].distance_threshold + 1e-6f);
+}
+
 // Moving a sun without flattening again gives its points exactly what flattening at that time
 // gives them; the framing camera looks at the middle of the bounds from outside them.
 TEST(Flatten, SunPointsAtATimeMatchFlatteningAtThatTime) {
