@@ -506,7 +506,13 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
 #endif
 #if NU_TRANSMITTANCE
   bool clear = see_through(index);
-  if (pass == PASS_DEPTH && clear) record(index | NU_CUT_SEE_THROUGH, 0.0);
+  if (pass == PASS_DEPTH && clear) {
+    // Recorded when some corner is above the horizon; else no pixel can see it (its set-up would
+    // fail in every later pass), as for most of an atmosphere shell's lower half.
+    GpuTriangle tri = triangles[index];
+    if (view_corner(tri.a).z > 0.0 || view_corner(tri.b).z > 0.0 || view_corner(tri.c).z > 0.0)
+      record(index | NU_CUT_SEE_THROUGH, 0.0);
+  }
   if (pass != PASS_SHADE && clear != (pass >= PASS_OPTICAL_DEPTH)) return;
 #endif
   if (pass == PASS_SHADE) {
