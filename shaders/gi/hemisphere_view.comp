@@ -28,8 +28,8 @@
 // children. A triangle with children whose nearest point is closer to the view origin than its
 // own refinement distance (GpuChildRange; scaled by the view's resolution and the host's
 // tolerance in pixels: the stored distance is the one at which the triangle's geometric error is
-// a pixel of an R = 32 view) hands its child range on to the next round's list in shared memory; every other triangle is drawn. Positions in the next list come
-// from a workgroup prefix sum over the items in order, never from atomics, so the cut, the thread
+// a pixel of an R = 32 view) hands its child range on to the next round's list in shared memory;
+// every other triangle is drawn. Positions in the next list come from a workgroup prefix sum over the items in order, never from atomics, so the cut, the thread
 // that draws each triangle and therefore every sum are the same on every run. When the list is
 // full, the parent is drawn instead and the overflow counted. Roots at the finest levels turn LOD
 // off.
@@ -549,13 +549,11 @@ void claim_recorded(uint n) {
   rasterize(e.triangle, slot, t, bounds, PASS_ID, 0.0, unused_covered, unused_won, unused_seen);
 }
 
-// The area-weighted shade pass over a recorded cut: the same sums as shade_triangle over every
-// triangle, gathered per pixel. A triangle T of weight a_T / c_T adds a_T / c_T times the radiance
-// of each pixel it wins, which is a_T times the share of its covered pixels it wins; see-through
-// triangles, and those that cover no pixel centre, are shaded per triangle. Those two kinds are
-// first gathered into one list of the view (positions from a workgroup prefix sum: the same on
-// every run) and dealt out round robin, so that neighbouring invocations run the same code (SIMD
-// lanes, llvmpipe's as a GPU's, serialise the branches they split over).
+// Gathers the recorded cut's see-through triangles and the opaque ones that cover no pixel centre
+// into one list of the view (record slots, sub-pixel ones first; positions from a workgroup
+// prefix sum: the same on every run), for the passes that deal them out round robin, so that
+// neighbouring invocations run the same code (SIMD lanes, llvmpipe's as a GPU's, serialise the
+// branches they split over). Every invocation must call it.
 void build_triangle_list() {
   uint sub_pixel = 0u, clear = 0u;
   for (uint n = 0u; n < cut_count; ++n) {
@@ -578,6 +576,10 @@ void build_triangle_list() {
   barrier();
 }
 
+// The area-weighted shade pass over a recorded cut: the same sums as shade_triangle over every
+// triangle, gathered per pixel. A triangle T of weight a_T / c_T adds a_T / c_T times the radiance
+// of each pixel it wins, which is a_T times the share of its covered pixels it wins; see-through
+// triangles, and those that cover no pixel centre, are shaded per triangle from the list.
 void shade_recorded(inout vec3 sum, inout float weight) {
   uint thread = gl_LocalInvocationID.x;
   uint sub_pixel_total = list_counts & 0xffffu;
