@@ -6,7 +6,6 @@
 #include <functional>
 #include <limits>
 #include <map>
-#include <unordered_map>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -105,11 +104,13 @@ class Flattener {
     const std::uint32_t finest = inst.first_level + inst.level_count - 1;
     std::vector<std::uint32_t> stack;
     std::vector<float> own;
-    std::unordered_map<std::uint32_t, float> at_corner;  // the largest error of the level's triangles at a point
+    // Per point of the instance (every level's corners are its points): the largest error of the
+    // level's triangles at it.
+    std::vector<float> at_corner;
     for (std::uint32_t l = inst.first_level; l < finest; ++l) {
       const gpu::GpuLodLevel& level = out_.levels[l];
       own.assign(level.triangle_count, 0.0f);
-      at_corner.clear();
+      at_corner.assign(inst.point_count, 0.0f);
       for (std::uint32_t t = level.first_triangle; t < level.first_triangle + level.triangle_count; ++t) {
         const gpu::GpuChildRange& range = out_.children[t];
         if (range.count == 0) continue;
@@ -129,13 +130,15 @@ class Flattener {
           for (std::uint32_t k = 0; k < below.count; ++k) stack.push_back(below.first + k);
         }
         own[t - level.first_triangle] = float(error);
-        for (const std::uint32_t v : {tri.a, tri.b, tri.c}) at_corner[v] = std::max(at_corner[v], float(error));
+        for (const std::uint32_t v : {tri.a, tri.b, tri.c})
+          at_corner[v - inst.first_point] = std::max(at_corner[v - inst.first_point], float(error));
       }
       for (std::uint32_t t = level.first_triangle; t < level.first_triangle + level.triangle_count; ++t) {
         gpu::GpuChildRange& range = out_.children[t];
         if (range.count == 0) continue;
         const gpu::GpuTriangle& tri = out_.triangles[t];
-        const float error = std::max({own[t - level.first_triangle], at_corner[tri.a], at_corner[tri.b], at_corner[tri.c]});
+        const float error = std::max({own[t - level.first_triangle], at_corner[tri.a - inst.first_point],
+                                      at_corner[tri.b - inst.first_point], at_corner[tri.c - inst.first_point]});
         range.distance_threshold = std::min(range.distance_threshold, distance_threshold_for(error));
       }
     }
