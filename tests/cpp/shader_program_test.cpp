@@ -2,6 +2,9 @@
 // broken shader's error names the file and line where the mistake is.
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -65,7 +68,9 @@ TEST_P(ShaderTree, CompileErrorInAnIncludeNamesTheIncludedFile) {
 
 TEST_P(ShaderTree, LinkErrorIsReported) {
   // A compute shader without main() compiles but cannot link.
-  fs::path dir = fs::temp_directory_path() / "nusselt_link_error";
+  // One folder per process: ctest runs the EGL and OSMesa instances side by side, and one's
+  // remove_all must not take the other's file away.
+  fs::path dir = fs::temp_directory_path() / ("nusselt_link_error_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "no_main.comp") << "#version 430\nlayout(local_size_x = 1) in;\nvoid helper() {}\n";
   try {
