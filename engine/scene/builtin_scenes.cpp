@@ -169,6 +169,11 @@ Scene make_valley() {
   sun.direction = glm::normalize(glm::vec3(1, 0.25f, 0));  // morning, low in the east
   sun.axis = glm::normalize(glm::vec3(0, 0.5f, -1));      // rises in +x, culminates, sets in -x
   sun.period_s = 600;
+  // A seventh of a pixel at R = 32, so its light is its (area-preserving) polytope's projected
+  // area: 12 segments keep that within -2.3 % .. +1.3 % of the sphere's in every direction (24
+  // gave -2.0 % .. -1.1 % before suns kept their area), and a view draws about 78 of its 120
+  // triangles where it drew 289 of 528.
+  sun.segments = 12;
   s.suns.push_back(sun);
   s.cameras.push_back(Camera{"walker", {-600, 60, 0}, {0, 0, 0}, {0, 1, 0}, 60});
   return s;

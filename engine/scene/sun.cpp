@@ -34,6 +34,18 @@ Mesh Sun::mesh(double t) const {
                                        {"segments", double(segments)},
                                        {"rings", double(segments / 2)},
                                        {"material", material_id()}});
+  // Scaled about its centre so that its surface area is the sphere's: by Cauchy's formula the
+  // projected area of a convex body, averaged over directions, is a quarter of its surface area,
+  // so the sunlight of this polytope is the sphere's on average (an inscribed 24 x 12 one gives
+  // 1.4 % less, a 12 x 6 one 5.6 %), and what is left depends on direction only (within
+  // -0.6 % .. +0.3 % at 24 segments, -2.3 % .. +1.3 % at 12).
+  double area = 0.0;
+  for (const MeshTriangle& t : m.finest().triangles) {
+    const glm::dvec3 a(m.points.positions[t.v[0]]), b(m.points.positions[t.v[1]]), d(m.points.positions[t.v[2]]);
+    area += 0.5 * glm::length(glm::cross(b - a, d - a));
+  }
+  const double r = radius(), scale = std::sqrt(4 * kPi * r * r / area);
+  for (glm::vec3& p : m.points.positions) p = c + float(scale) * (p - c);
   m.name = name;
   m.source = "sun:" + name;
   m.materials[0].albedo = glm::vec3(0.0f);

@@ -27,7 +27,9 @@ struct Sun {
   double radius() const;  // of the sphere, metres
   // Id of the emissive material the sun's mesh uses: "sun:" + name.
   std::string material_id() const;
-  // The sun's sphere at time t, with its one emissive material.
+  // The sun's sphere at time t, with its one emissive material: a latitude-longitude polytope of
+  // `segments`, scaled to the sphere's surface area so that its light, averaged over directions,
+  // is the sphere's.
   Mesh mesh(double t) const;
 };
 

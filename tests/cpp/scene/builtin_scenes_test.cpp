@@ -1,9 +1,11 @@
 // Every built-in scene builds, validates, flattens, and round-trips exactly through JSON and
 // through binary mesh sets; the analytic scenes have the geometry their closed forms assume.
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 
 #include <gmock/gmock.h>
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "scene/builtin_scenes.h"
@@ -158,9 +160,19 @@ TEST(BuiltinScenes, SunMovesAlongItsOrbitAndKeepsItsAngularSize) {
   EXPECT_NEAR(glm::dot(d0, d2), 1.0f, 1e-5f);
   EXPECT_NEAR(glm::dot(d0 - glm::dot(d0, sun.axis) * sun.axis, d1 - glm::dot(d1, sun.axis) * sun.axis), 0.0f, 1e-4f);
   const Mesh m = sun.mesh(123.0);
+  EXPECT_NEAR(sun.radius() / sun.distance, std::tan(sun.angular_diameter_deg * 3.14159265358979 / 360), 1e-12);
+  // The polytope has the sphere's surface area (so its mean projected area is the sphere's), and
+  // so lies a little outside the sphere: its poles by the scale, at most 1/cos(pi / segments).
+  double area = 0.0;
+  for (const MeshTriangle& t : m.finest().triangles) {
+    const glm::dvec3 a(m.points.positions[t.v[0]]), b(m.points.positions[t.v[1]]), c(m.points.positions[t.v[2]]);
+    area += 0.5 * glm::length(glm::cross(b - a, c - a));
+  }
+  EXPECT_NEAR(area / (4 * 3.14159265358979 * sun.radius() * sun.radius()), 1.0, 1e-5);
   const Bounds b = m.bounds();
-  const float radius = 0.5f * (b.max.y - b.min.y);
-  EXPECT_NEAR(radius / sun.distance, std::tan(sun.angular_diameter_deg * 3.14159265358979 / 360), 1e-6);
+  const double pole = 0.5 * (b.max.y - b.min.y) / sun.radius();
+  EXPECT_GT(pole, 1.0);
+  EXPECT_LT(pole, 1.0 / std::cos(3.14159265358979 / sun.segments));
   EXPECT_EQ(m.materials[0].emission, sun.radiance);
 }
 
