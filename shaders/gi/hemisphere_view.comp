@@ -29,10 +29,11 @@
 // own refinement distance (GpuChildRange; scaled by the view's resolution and the host's
 // tolerance in pixels: the stored distance is the one at which the triangle's geometric error is
 // a pixel of an R = 32 view) hands its child range on to the next round's list in shared memory;
-// every other triangle is drawn. Positions in the next list come from a workgroup prefix sum over the items in order, never from atomics, so the cut, the thread
-// that draws each triangle and therefore every sum are the same on every run. When the list is
-// full, the parent is drawn instead and the overflow counted. Roots at the finest levels turn LOD
-// off.
+// every other triangle is drawn. Positions in the next list follow the items' order (a ballot of
+// the invocations that emit, each counting the bits below its own; never an atomic counter), so
+// the cut, the thread that draws each triangle and therefore every sum are the same on every run.
+// When the list is full, the parent is drawn instead and the overflow counted. Roots at the finest
+// levels turn LOD off.
 //
 // One walk per view: the depth pass records every triangle it draws in its invocation's share of a
 // scratch table (binding 14: entry n of invocation i at slot n * NU_VIEW_THREADS + i). The id pass
@@ -199,6 +200,7 @@ shared uint lod_filled[2];
 // refinement distance (atomicOr from every invocation).
 shared uint lod_refines[2];
 shared uint emit_scan[NU_VIEW_THREADS];
+shared uint emit_ballot[2][NU_VIEW_THREADS / 32u];  // a bit per invocation that emits, per step parity
 shared uint list_counts;  // the recorded cut's list: sub-pixel entries | see-through entries << 16
 
 // Loads triangle `index` into view space and sets it up; false when it cannot cover a pixel.

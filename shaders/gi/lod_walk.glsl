@@ -64,7 +64,11 @@ void walk(int pass, inout vec3 sum, inout float weight) {
   uint thread = gl_LocalInvocationID.x;
   uint source = 2u;  // 2: the roots
   uint entries = pass >= PASS_OPTICAL_DEPTH ? u_see_through_root_count : u_root_count;
-  if (thread == 0u) lod_refines[0] = 0u;
+  uint step = 0u;  // the walk's steps of NU_VIEW_THREADS items, over all rounds (ballot parity)
+  if (thread == 0u) {
+    lod_refines[0] = 0u;
+    for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) emit_ballot[0][w] = 0u;
+  }
   barrier();
   for (uint round = 0u; round <= NU_MAX_LOD_LEVELS + NU_MAX_CLUSTER_TREE_DEPTH && entries > 0u; ++round) {
     uint target = round & 1u;
@@ -132,16 +136,30 @@ void walk(int pass, inout vec3 sum, inout float weight) {
           }
         }
       }
-      // Slots in item order.
-      uint emitted_through = workgroup_inclusive_scan(emit);
-      uint slot = lod_filled[target] + emitted_through - emit;
+      // Slots in item order: the invocations that emit set their bit in this step's ballot, and each
+      // counts the bits below its own (one barrier where a prefix sum takes twelve).
+      uint ballot = step & 1u;
+      if (emit == 1u) atomicOr(emit_ballot[ballot][thread / 32u], 1u << (thread % 32u));
+      barrier();
+      uint before = 0u, emitted = 0u;
+      for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) {
+        uint word = emit_ballot[ballot][w];
+        emitted += bitCount(word);
+        if (w < thread / 32u) before += bitCount(word);
+        else if (w == thread / 32u) before += bitCount(word & ((1u << (thread % 32u)) - 1u));
+      }
+      uint slot = lod_filled[target] + before;
       bool queued = emit == 1u && slot < NU_LOD_LIST_CAPACITY;
       if (queued) lod_list[target][slot] = child;
       if (k < total && !queued && !node) draw(index, pass, sum, weight);
       if (pass == PASS_DEPTH && emit == 1u && !queued) atomicAdd(overflows, 1u);
       barrier();
-      if (thread == 0u) lod_filled[target] = min(lod_filled[target] + emit_scan[NU_VIEW_THREADS - 1u], NU_LOD_LIST_CAPACITY);
+      if (thread == 0u) {
+        lod_filled[target] = min(lod_filled[target] + emitted, NU_LOD_LIST_CAPACITY);
+        for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) emit_ballot[ballot ^ 1u][w] = 0u;  // the next step's
+      }
       barrier();
+      ++step;
     }
     entries = lod_filled[target];
     source = target;
