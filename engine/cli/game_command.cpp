@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/exposure_option.h"
+#include "cli/number_checks.h"
 #include "game/game_session.h"
 #include "game/headless_game.h"
 #include "game/window_game.h"
@@ -100,20 +101,20 @@ void add_game_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("SCENE", a->scene, "Built-in scene name, scene .json, .numeta mesh set or mesh file (default: valley)");
   cmd->add_flag("--headless", a->headless, "No window: render --frames N to PNGs and stats.csv in --out DIR (EGL)");
   cmd->add_option("--out", a->out, "Headless: the output folder");
-  cmd->add_option("--frames", a->frames, "Frames to run (window: 0 runs until closed)")->check(CLI::Range(0, 1 << 24));
-  cmd->add_option("--width", a->width, "Frame width")->check(CLI::Range(16, 8192));
-  cmd->add_option("--height", a->height, "Frame height")->check(CLI::Range(16, 8192));
+  cmd->add_option("--frames", a->frames, "Frames to run (window: 0 runs until closed)")->check(whole_in(0, 1 << 24));
+  cmd->add_option("--width", a->width, "Frame width")->check(whole_in(16, 8192));
+  cmd->add_option("--height", a->height, "Frame height")->check(whole_in(16, 8192));
   cmd->add_option("--res", a->resolution, "Hemisphere view resolution")->check(CLI::IsMember({8, 16, 32, 64}));
   cmd->add_option("--coverage", a->coverage, "Kernel coverage mode")->check(CLI::IsMember({"area", "point"}));
   cmd->add_option("--budget", a->budget, "Views per frame (points past the staleness bound are added)");
-  cmd->add_option("--max-wait", a->max_wait, "Staleness bound: frames a needed point may wait")->check(CLI::Range(1, 65535));
+  cmd->add_option("--max-wait", a->max_wait, "Staleness bound: frames a needed point may wait")->check(whole_in(1, 65535));
   cmd->add_option("--blend", a->blend, "Seconds for new lighting to blend in (1 - 1/e of the way); 0: at once")
-      ->check(CLI::Range(0.0, 60.0));
+      ->check(finite_in(0.0, 60.0));
   cmd->add_option("--lod-scale", a->lod_scale, "Multiplies the distances at which lighting moves to finer levels")
-      ->check(CLI::Range(1e-3, 1e3));
+      ->check(finite_in(1e-3, 1e3));
   cmd->add_option("--time", a->time, "Scene time of the first frame, seconds (places the sun)");
-  cmd->add_option("--time-speed", a->time_speed, "Scene seconds per game second (0 holds the sun)")->check(CLI::Range(0.0, 1e6));
-  cmd->add_option("--frame-time", a->frame_time, "Headless: game seconds per frame")->check(CLI::Range(0.0, 3600.0));
+  cmd->add_option("--time-speed", a->time_speed, "Scene seconds per game second (0 holds the sun)")->check(finite_in(0.0, 1e6));
+  cmd->add_option("--frame-time", a->frame_time, "Headless: game seconds per frame")->check(finite_in(0.0, 3600.0));
   cmd->add_option("--exposure", a->exposure, "Exposure, or 'auto' (adapts to the frame's mean log luminance)");
   cmd->add_flag("--points", a->points, "Headless: also write each frame's per-point table (points_NNNN.npy)");
   cmd->add_option("--step-at", a->step_frame, "Headless: at this frame the sun's clock jumps by --step seconds");

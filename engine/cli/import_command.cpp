@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/number_checks.h"
 #include "cli/progress_bar.h"
 #include "import/mesh_import.h"
 #include "lod/lod_builder.h"
@@ -90,13 +91,13 @@ void add_import_command(CLI::App& app, int& status) {
   cmd->add_option("IN", a->inputs, "Mesh files, merged into one mesh set");
   cmd->add_option("-o,--out", a->out, "Output mesh set (.numeta; its .nupoints and .nulod go beside it)");
   cmd->add_option("--check", a->check, "Check a mesh set's LOD invariants and print its levels (no import)");
-  cmd->add_option("--levels", a->levels, "Levels, the source included")->check(CLI::Range(1, int(NU_MAX_LOD_LEVELS)));
+  cmd->add_option("--levels", a->levels, "Levels, the source included")->check(whole_in(1, int(NU_MAX_LOD_LEVELS)));
   cmd->add_option("--budget-ratio", a->budget_ratio, "Triangles of a level per triangle of the next coarser one")
-      ->check(CLI::Range(1.5f, 64.0f));
+      ->check(finite_in(1.5f, 64.0f));
   cmd->add_option("--voxel-size", a->voxel_size, "Voxel size of the finest remeshed level, metres (0: the mean edge length)")
-      ->check(CLI::Range(0.0f, 1e6f));
-  cmd->add_option("--adaptivity", a->adaptivity, "OpenVDB volumeToMesh adaptivity")->check(CLI::Range(0.0f, 1.0f));
-  cmd->add_option("--metres-per-unit", a->metres_per_unit, "Scale of OBJ, PLY, STL and OFF files")->check(CLI::Range(1e-9f, 1e9f));
+      ->check(finite_in(0.0f, 1e6f));
+  cmd->add_option("--adaptivity", a->adaptivity, "OpenVDB volumeToMesh adaptivity")->check(finite_in(0.0f, 1.0f));
+  cmd->add_option("--metres-per-unit", a->metres_per_unit, "Scale of OBJ, PLY, STL and OFF files")->check(finite_in(1e-9f, 1e9f));
   cmd->callback([a, &status] { status = a->check.empty() ? run_import(*a) : run_check(*a); });
 }
 

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/number_checks.h"
 #include "gi/irradiance_solver.h"
 #include "gl/context.h"
 #include "scene/flatten.h"
@@ -92,12 +93,12 @@ void add_irradiance_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("SCENE", a->scene, "Built-in scene name, scene .json, .numeta mesh set or mesh file")->required();
   cmd->add_option("--out", a->out, "Output table (.npy or .csv)")->required();
   cmd->add_option("--res", a->res, "View resolution")->check(CLI::IsMember({8, 16, 32, 64}));
-  cmd->add_option("--bounces", a->bounces, "Bounces B (B + 1 passes; 0: emitters only)")->check(CLI::Range(0, 1000));
+  cmd->add_option("--bounces", a->bounces, "Bounces B (B + 1 passes; 0: emitters only)")->check(whole_in(0, 1000));
   cmd->add_option("--tolerance", a->tolerance, "Stop once the relative change per pass is below this")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finite_in(0.0, 1.0));
   cmd->add_option("--mode", a->mode, "Bounce iteration")->check(CLI::IsMember({"jacobi", "in-place"}));
   cmd->add_option("--coverage", a->coverage, "Kernel coverage")->check(CLI::IsMember({"area", "point"}));
-  cmd->add_option("--chunk", a->chunk, "Views per dispatch")->check(CLI::Range(1u, 1u << 20));
+  cmd->add_option("--chunk", a->chunk, "Views per dispatch")->check(whole_in(1u, 1u << 20));
   cmd->add_option("--time", a->time, "Seconds since the start (places the suns)");
   cmd->add_option("--backend", a->backend, "GL backend (egl, osmesa, glfw); default NUSSELT_GL_BACKEND or egl");
   cmd->add_flag("--float64", a->float64, "Write .npy as float64 (default float32)");
@@ -106,9 +107,9 @@ void add_irradiance_command(CLI::App& app, int& /*status*/) {
                 "Also time each pass of the kernel on the same views (emitters only, every variant twice)");
   cmd->add_option("--lod-pixels", a->lod_pixels,
                   "Refine a triangle where its level's geometric error spans more than this many view pixels")
-      ->check(CLI::Range(1e-3, 1e3));
+      ->check(finite_in(1e-3, 1e3));
   cmd->add_option("--stride", a->stride, "Render every K-th point only (the others get E = 0): a probe of a large scene")
-      ->check(CLI::Range(1u, 1u << 30));
+      ->check(whole_in(1u, 1u << 30));
   cmd->callback([a] { run(*a); });
 }
 

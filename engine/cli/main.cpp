@@ -1,10 +1,12 @@
 // nusselt: the one program of the project. Subcommands: game, import, info, irradiance, reference, scene,
 // selftest, shader, trace.
 #include <exception>
+#include <string>
 
 #include <spdlog/spdlog.h>
 
 #include "cli/commands.h"
+#include "cli/number_checks.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Nusselt: unified dynamic global illumination"};
@@ -21,6 +23,11 @@ int main(int argc, char** argv) {
   nusselt::cli::add_selftest_command(app, status);
   nusselt::cli::add_shader_command(app, status);
   nusselt::cli::add_trace_command(app, status);
+  nusselt::cli::check_numbers(app);
+  if (const std::string unknown = nusselt::cli::unknown_subcommand(app, argc, argv); !unknown.empty()) {
+    spdlog::error("{}", unknown);
+    return 1;
+  }
   app.parse_complete_callback([&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info); });
   try {
     app.parse(argc, argv);

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/number_checks.h"
 #include "cli/progress_bar.h"
 #include "reference/irradiance_reference.h"
 #include "scene/flatten.h"
@@ -62,10 +63,10 @@ void add_reference_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--out", a->out, "Output table (.npy or .csv)")->required();
   cmd->add_option("--mode", a->mode, "consistent: the kernel's vertex-radiance model; physical: path tracing")
       ->check(CLI::IsMember({"consistent", "physical"}));
-  cmd->add_option("--bounces", a->bounces, "Bounces B")->check(CLI::Range(0, 100));
-  cmd->add_option("--spp", a->spp, "Rays per point and pass (16 stratified sets, rounded up to squares)")->check(CLI::Range(1u, 1u << 24));
+  cmd->add_option("--bounces", a->bounces, "Bounces B")->check(whole_in(0, 100));
+  cmd->add_option("--spp", a->spp, "Rays per point and pass (16 stratified sets, rounded up to squares)")->check(whole_in(1u, 1u << 24));
   cmd->add_option("--seed", a->seed, "Random seed (same seed, same numbers, any thread count)");
-  cmd->add_option("--stride", a->stride, "Estimate every K-th point only (others get 0)")->check(CLI::Range(1u, 1u << 30));
+  cmd->add_option("--stride", a->stride, "Estimate every K-th point only (others get 0)")->check(whole_in(1u, 1u << 30));
   cmd->add_option("--time", a->time, "Seconds since the start (places the suns)");
   cmd->add_flag("--float64", a->float64, "Write .npy as float64 (default float32)");
   cmd->callback([a] { run(*a); });

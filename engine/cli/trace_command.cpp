@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "cli/exposure_option.h"
+#include "cli/number_checks.h"
 #include "cli/progress_bar.h"
 #include "gl/gl_error.h"
 #include "reference/progressive_view.h"
@@ -105,18 +106,18 @@ void add_trace_command(CLI::App& app, int& /*status*/) {
   auto a = std::make_shared<TraceArgs>();
   cmd->add_option("SCENE", a->scene, "Built-in scene name, scene .json, .numeta mesh set or mesh file")->required();
   cmd->add_option("--out", a->out, "Image file (.png or .ppm)")->required();
-  cmd->add_option("--width", a->width, "Image width in pixels")->check(CLI::Range(1, 16384));
-  cmd->add_option("--height", a->height, "Image height in pixels")->check(CLI::Range(1, 16384));
-  cmd->add_option("--spp", a->spp, "Samples per pixel (n x n jittered, rounded up to a square)")->check(CLI::Range(1, 4096));
-  cmd->add_option("--light-samples", a->light_samples, "Emitter samples per shading point")->check(CLI::Range(1, 4096));
-  cmd->add_option("--depth", a->depth, "Reflections and refractions followed")->check(CLI::Range(0, 64));
+  cmd->add_option("--width", a->width, "Image width in pixels")->check(whole_in(1, 16384));
+  cmd->add_option("--height", a->height, "Image height in pixels")->check(whole_in(1, 16384));
+  cmd->add_option("--spp", a->spp, "Samples per pixel (n x n jittered, rounded up to a square)")->check(whole_in(1, 4096));
+  cmd->add_option("--light-samples", a->light_samples, "Emitter samples per shading point")->check(whole_in(1, 4096));
+  cmd->add_option("--depth", a->depth, "Reflections and refractions followed")->check(whole_in(0, 64));
   cmd->add_option("--camera", a->camera, "Camera name (default: the scene's first, or a framing one)");
   cmd->add_option("--exposure", a->exposure, "Multiplier before sRGB encoding, or 'auto' (mean luminance to 18 % grey)");
   cmd->add_option("--seed", a->seed, "Random seed");
   cmd->add_option("--time", a->time, "Seconds since the start (places the suns)");
   cmd->add_flag("--interactive", a->interactive, "Progressive view in a window (WASD, mouse); the file gets the last image");
   cmd->add_option("--frames", a->frames, "Interactive: stop after N frames or once converged (0: until closed)")
-      ->check(CLI::Range(0, 1 << 30));
+      ->check(whole_in(0, 1 << 30));
   cmd->callback([a] { run(*a); });
 }
 
