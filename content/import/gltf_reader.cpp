@@ -126,6 +126,32 @@ scene::Material to_material(const tinygltf::Material& g, int index) {
   return m;
 }
 
+// Deepest node nesting read (glTF sets no limit; exporters stay far below it).
+constexpr int kMaxNodeDepth = 256;
+
+const char* primitive_mode_name(int mode) {
+  switch (mode) {
+    case TINYGLTF_MODE_POINTS: return "points";
+    case TINYGLTF_MODE_LINE: return "lines";
+    case TINYGLTF_MODE_LINE_LOOP: return "a line loop";
+    case TINYGLTF_MODE_LINE_STRIP: return "a line strip";
+    default: return "an unknown kind";
+  }
+}
+
+// The triangle list of a triangle strip or fan's indices (glTF 2.0 section 3.7.2.1): strip
+// triangle k is (k, k + 1, k + 2), its first two swapped when k is odd so that every triangle
+// keeps the strip's winding; fan triangle k is (0, k + 1, k + 2).
+std::vector<std::uint32_t> strip_or_fan_triangles(const std::vector<std::uint32_t>& idx, int mode) {
+  std::vector<std::uint32_t> out;
+  for (std::size_t k = 0; k + 2 < idx.size(); ++k) {
+    if (mode == TINYGLTF_MODE_TRIANGLE_FAN) out.insert(out.end(), {idx[0], idx[k + 1], idx[k + 2]});
+    else if (k % 2 == 0) out.insert(out.end(), {idx[k], idx[k + 1], idx[k + 2]});
+    else out.insert(out.end(), {idx[k + 1], idx[k], idx[k + 2]});
+  }
+  return out;
+}
+
 }  // namespace
 
 ImportedMesh read_gltf(const std::filesystem::path& file) {
@@ -133,7 +159,7 @@ ImportedMesh read_gltf(const std::filesystem::path& file) {
   loader.SetImageLoader(skip_image, nullptr);
   tinygltf::Model model;
   std::string error, warning;
-  const bool binary = file.extension() == ".glb";
+  const bool binary = mesh_file_format(file) == MeshFileFormat::Glb;
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &error, &warning, file.string())
                          : loader.LoadASCIIFromFile(&model, &error, &warning, file.string());
   if (!ok) throw scene::SceneError(fmt::format("{}: not a readable glTF 2.0 file: {}", file.string(), error));
@@ -154,10 +180,14 @@ ImportedMesh read_gltf(const std::filesystem::path& file) {
   } else {
     for (std::size_t i = 0; i < model.nodes.size(); ++i) roots.push_back(int(i));
   }
-  int depth_guard = 0;
+  // glTF's nodes form trees; a file may still give a node as its own descendant, or nest them
+  // deeper than any exporter does: both are refused before the recursion can exhaust the stack.
+  std::vector<bool> on_path(model.nodes.size(), false);
+  int depth = 0;
   std::function<void(int, const glm::mat4&)> visit = [&](int index, const glm::mat4& parent) {
     if (index < 0 || std::size_t(index) >= model.nodes.size()) reader.fail(fmt::format("node {}", index), "no such node");
-    if (++depth_guard > 100000) reader.fail("nodes", "the node graph has a cycle or is too large");
+    if (on_path[index]) reader.fail(fmt::format("node {}", index), "it is its own descendant (the node graph has a cycle)");
+    if (depth >= kMaxNodeDepth) reader.fail(fmt::format("node {}", index), fmt::format("nodes nested more than {} deep", kMaxNodeDepth));
     const tinygltf::Node& node = model.nodes[index];
     const glm::mat4 world = parent * local_matrix(node);
     if (node.mesh >= 0) {
@@ -165,8 +195,10 @@ ImportedMesh read_gltf(const std::filesystem::path& file) {
       const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(world));
       const bool mirrored = glm::determinant(glm::mat3(world)) < 0;
       for (const tinygltf::Primitive& prim : model.meshes[node.mesh].primitives) {
-        if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
-          out.warnings.push_back(fmt::format("mesh {}: a primitive of mode {} (not triangles) was skipped", node.mesh, prim.mode));
+        const int mode = prim.mode == -1 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+        if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+          out.warnings.push_back(fmt::format("mesh {}: a primitive of {} (mode {}, no triangles) was skipped", node.mesh,
+                                             primitive_mode_name(mode), mode));
           continue;
         }
         auto position = prim.attributes.find("POSITION");
@@ -183,6 +215,7 @@ ImportedMesh read_gltf(const std::filesystem::path& file) {
         } else {
           for (std::uint32_t k = 0; k < positions.size(); ++k) idx.push_back(k);
         }
+        if (mode != TINYGLTF_MODE_TRIANGLES) idx = strip_or_fan_triangles(idx, mode);
         if (idx.size() % 3 != 0) reader.fail(fmt::format("mesh {}", node.mesh), "index count is not a multiple of 3");
         const std::uint32_t material =
             prim.material >= 0 && std::size_t(prim.material) < model.materials.size() ? std::uint32_t(prim.material)
@@ -205,7 +238,11 @@ ImportedMesh read_gltf(const std::filesystem::path& file) {
         }
       }
     }
+    on_path[index] = true;
+    ++depth;
     for (int child : node.children) visit(child, world);
+    --depth;
+    on_path[index] = false;
   };
   for (int root : roots) visit(root, glm::mat4(1.0f));
   return out;

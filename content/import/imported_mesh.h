@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -25,5 +26,10 @@ struct ImportedMesh {
 
 // 8-bit sRGB-encoded channel -> linear (files store vertex colours encoded).
 float srgb_to_linear(float encoded);
+
+// The file formats the importer reads, told by the file's extension in any case (exporters write
+// ".STL" as often as ".stl").
+enum class MeshFileFormat { None, Obj, Ply, Stl, Off, Gltf, Glb };
+MeshFileFormat mesh_file_format(const std::filesystem::path& file);
 
 }  // namespace nusselt::content

@@ -1,6 +1,7 @@
 // From a reader's ImportedMesh to a valid single-level scene::Mesh.
 #include "import/mesh_import.h"
 
+#include <cctype>
 #include <cmath>
 #include <map>
 
@@ -109,10 +110,19 @@ scene::Mesh build(ImportedMesh in, const std::filesystem::path& file, const Impo
 
 float srgb_to_linear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
 
-bool is_importable(const std::filesystem::path& file) {
-  const std::string ext = file.extension().string();
-  return ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".off" || ext == ".gltf" || ext == ".glb";
+MeshFileFormat mesh_file_format(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".obj") return MeshFileFormat::Obj;
+  if (ext == ".ply") return MeshFileFormat::Ply;
+  if (ext == ".stl") return MeshFileFormat::Stl;
+  if (ext == ".off") return MeshFileFormat::Off;
+  if (ext == ".gltf") return MeshFileFormat::Gltf;
+  if (ext == ".glb") return MeshFileFormat::Glb;
+  return MeshFileFormat::None;
 }
+
+bool is_importable(const std::filesystem::path& file) { return mesh_file_format(file) != MeshFileFormat::None; }
 
 ImportResult import_mesh_file(const std::filesystem::path& file, const ImportOptions& options) {
   if (!is_importable(file))
@@ -120,8 +130,10 @@ ImportResult import_mesh_file(const std::filesystem::path& file, const ImportOpt
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw scene::SceneError(fmt::format("{}: no such file", file.string()));
-  const std::string ext = file.extension().string();
-  ImportedMesh in = (ext == ".gltf" || ext == ".glb") ? read_gltf(file) : ext == ".obj" ? read_obj(file) : read_with_openmesh(file);
+  const MeshFileFormat format = mesh_file_format(file);
+  ImportedMesh in = format == MeshFileFormat::Gltf || format == MeshFileFormat::Glb ? read_gltf(file)
+                    : format == MeshFileFormat::Obj                                  ? read_obj(file)
+                                                                                     : read_with_openmesh(file);
   ImportResult result;
   result.warnings = in.warnings;
   result.mesh = build(std::move(in), file, options, result.warnings);

@@ -173,10 +173,10 @@ void check_stl_size(const std::filesystem::path& file) {
 }  // namespace
 
 ImportedMesh read_with_openmesh(const std::filesystem::path& file) {
-  const std::string ext = file.extension().string();
-  if (ext == ".ply") check_ply_header(file);
-  if (ext == ".off") check_off_counts(file);
-  if (ext == ".stl") check_stl_size(file);
+  const MeshFileFormat format = mesh_file_format(file);
+  if (format == MeshFileFormat::Ply) check_ply_header(file);
+  if (format == MeshFileFormat::Off) check_off_counts(file);
+  if (format == MeshFileFormat::Stl) check_stl_size(file);
   TriMesh mesh;
   mesh.request_vertex_normals();
   mesh.request_vertex_colors();
@@ -197,7 +197,7 @@ ImportedMesh read_with_openmesh(const std::filesystem::path& file) {
   }
   // OpenMesh's STL reader reports vertex normals but leaves them unset (STL stores facet normals
   // only, and OpenMesh's property storage is not zero-initialized): never take them from STL.
-  const bool stl = file.extension() == ".stl";
+  const bool stl = format == MeshFileFormat::Stl;
   if (options.check(OpenMesh::IO::Options::VertexNormal) && !stl)
     for (const auto v : mesh.vertices()) {
       const auto n = mesh.normal(v);

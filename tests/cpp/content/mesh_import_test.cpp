@@ -131,6 +131,70 @@ TEST(MeshImport, GltfNodesMaterialsAndMirroring) {
   EXPECT_EQ(lamp.albedo, glm::vec3(0.5f));
 }
 
+// A quad of four positions drawn twice, as a triangle strip (indices 0 1 2 3) and as a fan
+// (0 1 3 2), each under its own node; `nodes` replaces the node list when given.
+std::string gltf_strip_and_fan(const std::string& nodes = {}) {
+  const std::string base64 = "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAACAPwAAgD8AAAAAAAABAAIAAwAAAAEAAwACAA==";
+  return R"({"asset": {"version": "2.0"},
+  "buffers": [{"byteLength": 64, "uri": "data:application/octet-stream;base64,)" + base64 + R"("}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 8},
+                  {"buffer": 0, "byteOffset": 56, "byteLength": 8}],
+  "accessors": [
+    {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0,0,0], "max": [1,1,0]},
+    {"bufferView": 1, "componentType": 5123, "count": 4, "type": "SCALAR"},
+    {"bufferView": 2, "componentType": 5123, "count": 4, "type": "SCALAR"}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "mode": 5},
+                             {"attributes": {"POSITION": 0}, "mode": 0}]},
+             {"primitives": [{"attributes": {"POSITION": 0}, "indices": 2, "mode": 6}]}],
+  "nodes": )" + (nodes.empty() ? std::string(R"([{"mesh": 0}, {"mesh": 1, "translation": [0, 0, 1]}])") : nodes) +
+         R"(})";
+}
+
+TEST(MeshImport, GltfTriangleStripsAndFansAreTriangulatedWithTheirWinding) {
+  test::TempDir dir;
+  write(dir.path() / "quads.gltf", gltf_strip_and_fan());
+  const ImportResult r = import_mesh_file(dir.path() / "quads.gltf");
+  const scene::Mesh& m = r.mesh;
+  ASSERT_EQ(m.finest().triangles.size(), 4u);  // two per quad
+  double area = 0.0;
+  for (const scene::MeshTriangle& t : m.finest().triangles) {
+    const glm::vec3 a = m.points.positions[t.v[0]], b = m.points.positions[t.v[1]], c = m.points.positions[t.v[2]];
+    const glm::vec3 n = glm::cross(b - a, c - a);
+    EXPECT_GT(n.z, 0.0f);  // every triangle faces +z, as the strip's and the fan's first one does
+    area += 0.5 * glm::length(n);
+  }
+  EXPECT_DOUBLE_EQ(area, 2.0);  // both unit quads covered once
+  // The points primitive is left out with a warning that names what it is.
+  EXPECT_THAT(r.warnings, ::testing::Contains(HasSubstr("a primitive of points (mode 0, no triangles) was skipped")));
+}
+
+TEST(MeshImport, GltfNodeCyclesAndDeepNestingAreClearErrors) {
+  test::TempDir dir;
+  write(dir.path() / "cycle.gltf", gltf_strip_and_fan(R"([{"mesh": 0, "children": [1]}, {"children": [0]}])"));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "cycle.gltf"); },
+              ThrowsMessage<SceneError>(HasSubstr("node 0: it is its own descendant (the node graph has a cycle)")));
+  std::string chain = "[";
+  for (int i = 0; i < 5000; ++i) chain += (i ? ", " : "") + std::string(R"({"children": [)") + std::to_string(i + 1) + "]}";
+  chain += R"(, {"mesh": 0}])";
+  write(dir.path() / "deep.gltf", gltf_strip_and_fan(chain));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "deep.gltf"); },
+              ThrowsMessage<SceneError>(HasSubstr("nodes nested more than 256 deep")));
+}
+
+TEST(MeshImport, ExtensionsAreReadInAnyCase) {
+  test::TempDir dir;
+  write(dir.path() / "T.STL",
+        "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n");
+  write(dir.path() / "Q.Off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+  write(dir.path() / "QUADS.GLTF", gltf_strip_and_fan());
+  EXPECT_TRUE(is_importable(dir.path() / "T.STL"));
+  EXPECT_EQ(import_mesh_file(dir.path() / "T.STL").mesh.finest().triangles.size(), 1u);
+  EXPECT_EQ(import_mesh_file(dir.path() / "Q.Off").mesh.finest().triangles.size(), 2u);
+  EXPECT_EQ(import_mesh_file(dir.path() / "QUADS.GLTF").mesh.finest().triangles.size(), 4u);
+  EXPECT_EQ(mesh_file_format(dir.path() / "x.GlB"), MeshFileFormat::Glb);
+  EXPECT_EQ(mesh_file_format(dir.path() / "x.stl.bak"), MeshFileFormat::None);
+}
+
 TEST(MeshImport, GltfAccessorBeyondItsBufferIsAClearError) {
   test::TempDir dir;
   write(dir.path() / "bad.gltf", gltf_text(100));
