@@ -13,6 +13,8 @@
 namespace nusselt::gl {
 namespace {
 
+// Deepest chain of includes expanded (the project's own shaders nest three deep).
+constexpr std::size_t kMaxIncludeDepth = 64;
 const std::regex include_line(R"re(^[ \t]*#[ \t]*include[ \t]+"([^"]+)"[ \t]*$)re");
 const std::regex include_like(R"(^[ \t]*#[ \t]*include\b.*)");
 // `#include <...>` is C++'s: it stays as it is, for `#ifdef __cplusplus` parts of shared headers.
@@ -116,6 +118,9 @@ class Expander {
       emit("");
       return;
     }
+    if (stack_.size() >= kMaxIncludeDepth)  // before the recursion can exhaust the stack
+      throw ShaderError(fmt::format("{}:{}: includes nested more than {} deep (from {})", parent, number,
+                                    kMaxIncludeDepth, stack_.front()));
     std::ifstream probe(root_ / path, std::ios::binary);
     if (!probe) throw ShaderError(fmt::format("{}:{}: cannot open include \"{}\"", parent, number, path));
     size_t id = result_.files.size();

@@ -12,6 +12,7 @@ INCLUDE_LIKE = re.compile(r'^[ \t]*#[ \t]*include\b')
 INCLUDE_SYSTEM = re.compile(r'^[ \t]*#[ \t]*include[ \t]*<[^>]+>[ \t]*$')
 VERSION_LINE = re.compile(r'^[ \t]*#[ \t]*version\b')
 DEFINE_NAME = re.compile(r'^[A-Za-z_][A-Za-z0-9_]*$')
+MAX_INCLUDE_DEPTH = 64  # deepest chain of includes expanded, as the C++ loader's kMaxIncludeDepth
 
 
 class ShaderError(RuntimeError):
@@ -101,6 +102,8 @@ class _Expander:
         if path in self.done:
             self.out.append("")
             return
+        if len(self.stack) >= MAX_INCLUDE_DEPTH:
+            raise ShaderError(f"{parent}:{number}: includes nested more than {MAX_INCLUDE_DEPTH} deep (from {self.stack[0]})")
         if not (self.root / path).is_file():
             raise ShaderError(f'{parent}:{number}: cannot open include "{path}"')
         ident = len(self.files)

@@ -83,6 +83,16 @@ TEST_F(ShaderSource, IncludeCycleIsNamedWithItsChain) {
   EXPECT_EQ(error_of("m.comp"), "b.glsl:2: include cycle: m.comp -> a.glsl -> b.glsl -> a.glsl");
 }
 
+TEST_F(ShaderSource, DeepIncludeChainsAreRefusedBeforeTheStackRunsOut) {
+  for (int i = 0; i < 99; ++i)
+    write("d" + std::to_string(i) + ".glsl", "#include \"d" + std::to_string(i + 1) + ".glsl\"\n");
+  write("d99.glsl", "int end;\n");
+  write("m.comp", "#version 430\n#include \"d0.glsl\"\n");
+  EXPECT_EQ(error_of("m.comp"), "d62.glsl:1: includes nested more than 64 deep (from m.comp)");
+  write("n.comp", "#version 430\n#include \"d37.glsl\"\n");  // 63 includes deep: expanded
+  EXPECT_NE(gl::expand_shader(root_, "n.comp", {}).text.find("int end;"), std::string::npos);
+}
+
 TEST_F(ShaderSource, MissingIncludeNamesTheIncludingFileAndLine) {
   write("m.comp", "#version 430\n\n#include \"nowhere.glsl\"\n");
   EXPECT_EQ(error_of("m.comp"), "m.comp:3: cannot open include \"nowhere.glsl\"");

@@ -1,5 +1,7 @@
 """The harness's loader follows the rules of engine/gl/shader_source.h and produces the same
 bytes as the C++ loader for every shader, every define combination and the edge cases."""
+import subprocess
+
 import pytest
 
 from nusselt_harness import SHADER_ROOT, ShaderError, expand_shader, map_log_to_files
@@ -52,6 +54,22 @@ def test_include_cycle_names_its_chain(tmp_path):
     with pytest.raises(ShaderError) as error:
         expand_shader(tmp_path, "m.comp")
     assert str(error.value) == "b.glsl:2: include cycle: m.comp -> a.glsl -> b.glsl -> a.glsl"
+
+
+def test_deep_include_chains_are_refused_as_the_engine_refuses_them(tmp_path, run_nusselt, nusselt_bin):
+    for i in range(99):
+        write(tmp_path, f"d{i}.glsl", f'#include "d{i + 1}.glsl"\n')
+    write(tmp_path, "d99.glsl", "int end;\n")
+    write(tmp_path, "m.comp", '#version 430\n#include "d0.glsl"\n')
+    message = "d62.glsl:1: includes nested more than 64 deep (from m.comp)"
+    with pytest.raises(ShaderError) as error:
+        expand_shader(tmp_path, "m.comp")
+    assert str(error.value) == message
+    done = subprocess.run([str(nusselt_bin), "shader", "m.comp", "--shaders", str(tmp_path)], capture_output=True,
+                          text=True, timeout=60)
+    assert done.returncode != 0 and message in done.stdout + done.stderr
+    write(tmp_path, "n.comp", '#version 430\n#include "d37.glsl"\n')  # 63 includes deep: expanded
+    assert run_nusselt("shader", "n.comp", "--shaders", str(tmp_path)) == expand_shader(tmp_path, "n.comp").text.encode()
 
 
 def test_invalid_defines_are_rejected(tmp_path):
