@@ -50,14 +50,12 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
   std::vector<glm::vec4> emission(point_count);
   for (std::uint32_t i = 0; i < point_count; ++i)
     emission[i] = glm::vec4(scene.materials[scene.points[i].material].emission, 0.0f);
-  std::vector<std::uint32_t> views = options.views;
-  if (views.empty()) {
-    views.resize(point_count);
-    std::iota(views.begin(), views.end(), 0u);
-  }
-  for (std::uint32_t v : views)
+  std::vector<std::uint32_t> every_point(point_count);
+  std::iota(every_point.begin(), every_point.end(), 0u);
+  const bool probe = !options.views.empty();
+  for (std::uint32_t v : options.views)
     if (v >= point_count) throw std::invalid_argument(fmt::format("view point {} beyond the {} points", v, point_count));
-  const auto view_count = static_cast<std::uint32_t>(views.size());
+  const std::vector<std::uint32_t>& probes = probe ? options.views : every_point;
 
   KernelConfig config = options.kernel;
   config.transmittance = uses_transmittance(scene);
@@ -69,15 +67,25 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
   const gl::Buffer root_buffer = gl::Buffer::table(roots);
   const gl::Buffer nodes = cluster_node_table(scene);
   const gl::Buffer materials = gl::Buffer::from(scene.materials);
-  const gl::Buffer view_buffer = gl::Buffer::from(views);
+  // The bounce passes render every point (a probe's bounce light comes from all of them), the last
+  // pass the probes only.
+  const gl::Buffer all_views = gl::Buffer::from(every_point);
+  const gl::Buffer probe_views = gl::Buffer::from(probes);
   gl::Buffer radiance[2] = {gl::Buffer::from(emission), gl::Buffer::from(emission)};
   const gl::Buffer irradiance = gl::Buffer::from(std::vector<glm::vec4>(point_count, glm::vec4(0.0f)));
-  const gl::Buffer stats(view_count * sizeof(gpu::GpuViewStats));
+  const std::uint32_t most_views = options.bounces > 0 ? point_count : std::uint32_t(probes.size());
+  const gl::Buffer stats(most_views * sizeof(gpu::GpuViewStats));
   const gl::Buffer nudges = gl::Buffer::from(scene.view_nudges);
 
   std::vector<glm::vec4> previous = emission, now, e;
   int in = 0;
-  for (int pass = 0; pass <= options.bounces; ++pass) {
+  bool last = false;
+  for (int pass = 0; pass <= options.bounces && !last; ++pass) {
+    // The last pass: the bounces asked for, or the first after the tolerance was met.
+    last = pass == options.bounces || solution.converged;
+    const bool probes_only = last && probe;
+    const gl::Buffer& view_buffer = probes_only ? probe_views : all_views;
+    const auto view_count = static_cast<std::uint32_t>(probes_only ? probes.size() : point_count);
     const int out = 1 - in;
     const KernelBuffers buffers{&points,     &tris,  &materials, &radiance[in], &view_buffer, &irradiance, &radiance[out],
                                 &stats,      &nudges, &children, &levels,       &root_buffer, static_cast<std::uint32_t>(roots.size()),
@@ -90,15 +98,15 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
       // In place: each chunk's new radiance is copied into the input before the next chunk:
       // just the chunk's rows when the views are all points in order, else the whole table
       // (a chunk of a subset need not be contiguous).
-      const bool every_point = options.views.empty();
+      const bool in_order = !probes_only;
       for (std::uint32_t first = 0; first < view_count; first += options.chunk) {
         const std::uint32_t count = std::min(options.chunk, view_count - first);
         kernel.run(buffers, first, count, count, scene.background, options.origin_offset);
         glBindBuffer(GL_COPY_READ_BUFFER, radiance[out].id());
         glBindBuffer(GL_COPY_WRITE_BUFFER, radiance[in].id());
-        const GLintptr offset = every_point ? GLintptr(first) * 16 : 0;
+        const GLintptr offset = in_order ? GLintptr(first) * 16 : 0;
         glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, offset, offset,
-                            GLsizeiptr(every_point ? count : point_count) * 16);
+                            GLsizeiptr(in_order ? count : point_count) * 16);
       }
       glBindBuffer(GL_COPY_READ_BUFFER, 0);
       glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
@@ -107,12 +115,14 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
 
     PassStats ps;
     ps.pass = pass;
+    ps.views = view_count;
     ps.gpu_ms = timer.elapsed_ms();
     now = radiance[out].read_all<glm::vec4>();
     e = irradiance.read_all<glm::vec4>();
     require_finite(now, "radiance", pass);
     require_finite(e, "irradiance", pass);
-    const auto view_stats = stats.read_all<gpu::GpuViewStats>();
+    std::vector<gpu::GpuViewStats> view_stats = stats.read_all<gpu::GpuViewStats>();
+    view_stats.resize(view_count);
     double visited = 0, rasterized = 0, culled = 0, recorded = 0;
     for (const auto& s : view_stats) {
       visited += s.triangles_visited;
@@ -126,14 +136,33 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
     ps.triangles_rasterized_per_view = rasterized / view_count;
     ps.triangles_culled_per_view = culled / view_count;
     ps.triangles_recorded_per_view = recorded / view_count;
-    ps.relative_change = pass == 0 ? 1.0 : relative_change(now, previous);
+    if (probes_only && pass > 0) {
+      // Only the probes were rendered: the change over them (the other rows are older passes').
+      std::vector<glm::vec4> now_probes, previous_probes;
+      for (std::uint32_t v : probes) {
+        now_probes.push_back(now[v]);
+        previous_probes.push_back(previous[v]);
+      }
+      ps.relative_change = relative_change(now_probes, previous_probes);
+    } else {
+      ps.relative_change = pass == 0 ? 1.0 : relative_change(now, previous);
+    }
     solution.passes.push_back(ps);
     previous = now;
     if (options.mode == BounceMode::Jacobi) in = out;
-    if (pass > 0 && ps.relative_change < options.tolerance) {
+    if (pass > 0 && ps.relative_change < options.tolerance && !solution.converged) {
       solution.converged = true;
-      break;
+      last = last || !probe;  // a probe still takes its last pass from the converged radiance
     }
+  }
+  if (probe) {  // the others report nothing: no irradiance, their emission
+    std::vector<bool> probed(point_count, false);
+    for (std::uint32_t v : probes) probed[v] = true;
+    for (std::uint32_t i = 0; i < point_count; ++i)
+      if (!probed[i]) {
+        e[i] = glm::vec4(0.0f);
+        now[i] = emission[i];
+      }
   }
   solution.irradiance = xyz(e);
   solution.radiance = xyz(now);

@@ -29,13 +29,16 @@ struct SolveOptions {
   std::uint32_t chunk = 1024;          // views per dispatch
   float origin_offset = kDefaultOriginOffset;
   bool lod = true;  // select triangles per view by LOD; false: every view draws the finest levels
-  // The points to render (empty: all). The others keep sending out their emission and get no
-  // irradiance (zero): a probe of a few points in a large scene.
+  // The points to report (empty: all): a probe of a few points in a large scene. The others get
+  // no irradiance (zero) and their emission as radiance in the solution. With bounces, every
+  // pass but the last still renders every point, since the light a probe receives is reflected
+  // by all of them; only the last renders the probes (at B = 0 that is the only pass).
   std::vector<std::uint32_t> views;
 };
 
 struct PassStats {
   int pass = 0;
+  std::uint32_t views = 0;       // points this pass rendered
   double relative_change = 1.0;  // 1 for pass 0 (everything is new)
   double gpu_ms = 0.0;
   double triangles_visited_per_view = 0.0;     // tested against LOD thresholds

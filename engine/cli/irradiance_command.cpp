@@ -76,7 +76,7 @@ void run(const IrradianceArgs& a) {
   fmt::print("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const gi::PassStats& p : solution.passes)
     fmt::print("| {} | {:.3e} | {:.1f} | {:.0f} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {} | {} |\n", p.pass,
-               p.relative_change, p.gpu_ms, p.gpu_ms > 0 ? views / (p.gpu_ms / 1000) : 0.0,
+               p.relative_change, p.gpu_ms, p.gpu_ms > 0 ? p.views / (p.gpu_ms / 1000) : 0.0,
                p.triangles_visited_per_view, p.triangles_rasterized_per_view, p.triangles_culled_per_view,
                p.triangles_recorded_per_view, p.views_walked_again, p.queue_overflows);
   if (a.tolerance > 0)
@@ -108,7 +108,8 @@ void add_irradiance_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--lod-pixels", a->lod_pixels,
                   "Refine a triangle where its level's geometric error spans more than this many view pixels")
       ->check(finite_in(1e-3, 1e3));
-  cmd->add_option("--stride", a->stride, "Render every K-th point only (the others get E = 0): a probe of a large scene")
+  cmd->add_option("--stride", a->stride, "Report every K-th point only (the others get E = 0): a probe of a large scene; with --bounces, "
+                  "every pass but the last still renders every point, whose light the probes receive")
       ->check(whole_in(1u, 1u << 30));
   cmd->callback([a] { run(*a); });
 }

@@ -168,6 +168,22 @@ def test_stride_renders_every_kth_point_only(run_nusselt, tmp_path):
     np.testing.assert_allclose(table[~rendered, 9], 1.0)  # not rendered: they keep sending out their emission
 
 
+def test_stride_with_bounces_gives_the_probes_what_the_full_run_gives(run_nusselt, tmp_path):
+    """A probe's bounce light comes from every point: the bounce passes render them all and only the
+    last pass the probes, so the probes' irradiance is bit for bit that of the full run (Jacobi)
+    where it used to miss the light of every point not probed (up to 9x too dark)."""
+    run_nusselt("irradiance", "cornell", "--res", "8", "--bounces", "2", "--out", str(tmp_path / "full.npy"))
+    printed = run_nusselt("irradiance", "cornell", "--res", "8", "--bounces", "2", "--stride", "50",
+                          "--out", str(tmp_path / "probe.npy")).decode()
+    full, probe = np.load(tmp_path / "full.npy"), np.load(tmp_path / "probe.npy")
+    probed = np.arange(len(full)) % 50 == 0
+    np.testing.assert_array_equal(probe[probed, 6:12], full[probed, 6:12])
+    assert (probe[probed, 7] > 0).any()
+    assert (probe[~probed, 6:9] == 0).all()
+    rows = [line for line in printed.splitlines() if line.startswith("| ") and line.split("|")[1].strip() in "012"]
+    assert [int(r.split("|")[1]) for r in rows] == [0, 1, 2], printed
+
+
 def test_scene_list_and_info(run_nusselt):
     listed = run_nusselt("scene", "list").decode()
     for name in ("cornell", "coaxial_disk", "half_occluded_disk", "furnace", "valley", "heightfield", "foliage"):
