@@ -74,7 +74,7 @@ target_link_libraries(nusselt_game PUBLIC nusselt_gi nusselt_render nusselt_refe
 
 add_executable(nusselt
   cli/main.cpp
-  cli/number_checks.cpp
+  cli/option_checks.cpp
   cli/game_command.cpp
   cli/import_command.cpp
   cli/info_command.cpp

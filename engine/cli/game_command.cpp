@@ -8,7 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/exposure_option.h"
-#include "cli/number_checks.h"
+#include "cli/option_checks.h"
 #include "game/game_session.h"
 #include "game/headless_game.h"
 #include "game/window_game.h"
@@ -120,7 +120,8 @@ void add_game_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--step-at", a->step_frame, "Headless: at this frame the sun's clock jumps by --step seconds");
   cmd->add_option("--step", a->step, "Headless: seconds the sun's clock jumps at --step-at");
   cmd->add_flag("--no-warm-start", a->no_warm_start, "Keep the budget on the first frame too (it starts unlit)");
-  cmd->add_option("--screenshot", a->screenshot, "Window: save the last frame (with --frames) to this PNG");
+  cmd->add_option("--screenshot", a->screenshot, "Window: save the last frame (with --frames) to this PNG")
+      ->check(output_file({".png"}));
   cmd->add_flag("--no-overlay", a->no_overlay, "Window: no Dear ImGui overlay");
   cmd->add_option("--backend", a->backend, "Headless GL backend (egl, osmesa); default NUSSELT_GL_BACKEND or egl");
   cmd->callback([a] { run(*a); });

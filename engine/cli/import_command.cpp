@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
-#include "cli/number_checks.h"
+#include "cli/option_checks.h"
 #include "cli/progress_bar.h"
 #include "import/mesh_import.h"
 #include "lod/lod_builder.h"
@@ -89,7 +89,8 @@ void add_import_command(CLI::App& app, int& status) {
   auto* cmd = app.add_subcommand("import", "Mesh files (OBJ+MTL, PLY, STL, OFF, glTF) in, a mesh set with LOD levels out");
   auto a = std::make_shared<ImportArgs>();
   cmd->add_option("IN", a->inputs, "Mesh files, merged into one mesh set");
-  cmd->add_option("-o,--out", a->out, "Output mesh set (.numeta; its .nupoints and .nulod go beside it)");
+  cmd->add_option("-o,--out", a->out, "Output mesh set (.numeta; its .nupoints and .nulod go beside it)")
+      ->check(output_file({std::string(scene::kMetaExtension)}));
   cmd->add_option("--check", a->check, "Check a mesh set's LOD invariants and print its levels (no import)");
   cmd->add_option("--levels", a->levels, "Levels, the source included")->check(whole_in(1, int(NU_MAX_LOD_LEVELS)));
   cmd->add_option("--budget-ratio", a->budget_ratio, "Triangles of a level per triangle of the next coarser one")

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
-#include "cli/number_checks.h"
+#include "cli/option_checks.h"
 #include "gi/irradiance_solver.h"
 #include "gl/context.h"
 #include "scene/flatten.h"
@@ -91,7 +91,7 @@ void add_irradiance_command(CLI::App& app, int& /*status*/) {
   auto* cmd = app.add_subcommand("irradiance", "Per-point irradiance of a scene, written as .npy or .csv");
   auto a = std::make_shared<IrradianceArgs>();
   cmd->add_option("SCENE", a->scene, "Built-in scene name, scene .json, .numeta mesh set or mesh file")->required();
-  cmd->add_option("--out", a->out, "Output table (.npy or .csv)")->required();
+  cmd->add_option("--out", a->out, "Output table (.npy or .csv)")->required()->check(output_file({".npy", ".csv"}));
   cmd->add_option("--res", a->res, "View resolution")->check(CLI::IsMember({8, 16, 32, 64}));
   cmd->add_option("--bounces", a->bounces, "Bounces B (B + 1 passes; 0: emitters only)")->check(whole_in(0, 1000));
   cmd->add_option("--tolerance", a->tolerance, "Stop once the relative change per pass is below this")

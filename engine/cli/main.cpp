@@ -6,7 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "cli/commands.h"
-#include "cli/number_checks.h"
+#include "cli/option_checks.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Nusselt: unified dynamic global illumination"};

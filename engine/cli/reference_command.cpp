@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
-#include "cli/number_checks.h"
+#include "cli/option_checks.h"
 #include "cli/progress_bar.h"
 #include "reference/irradiance_reference.h"
 #include "scene/flatten.h"
@@ -60,7 +60,7 @@ void add_reference_command(CLI::App& app, int& /*status*/) {
   auto* cmd = app.add_subcommand("reference", "Monte Carlo reference of per-point irradiance (CPU, Embree)");
   auto a = std::make_shared<ReferenceArgs>();
   cmd->add_option("SCENE", a->scene, "Built-in scene name, scene .json, .numeta mesh set or mesh file")->required();
-  cmd->add_option("--out", a->out, "Output table (.npy or .csv)")->required();
+  cmd->add_option("--out", a->out, "Output table (.npy or .csv)")->required()->check(output_file({".npy", ".csv"}));
   cmd->add_option("--mode", a->mode, "consistent: the kernel's vertex-radiance model; physical: path tracing")
       ->check(CLI::IsMember({"consistent", "physical"}));
   cmd->add_option("--bounces", a->bounces, "Bounces B")->check(whole_in(0, 100));

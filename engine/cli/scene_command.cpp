@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 #include "scene/builtin_scenes.h"
 #include "scene/flat_scene_files.h"
 #include "scene/flatten.h"
@@ -71,7 +72,7 @@ void add_scene_command(CLI::App& app, int& /*status*/) {
   auto target = std::make_shared<std::string>();
   auto mesh_sets = std::make_shared<bool>(false);
   out->add_option("SCENE", *source, "Built-in scene name, scene .json, .numeta mesh set or mesh file")->required();
-  out->add_option("OUT", *target, "The scene file to write (.json)")->required();
+  out->add_option("OUT", *target, "The scene file to write (.json)")->required()->check(output_file({".json"}));
   out->add_flag("--mesh-sets", *mesh_sets, "Also write every mesh as a binary mesh set and refer to it");
   out->callback([source, target, mesh_sets] {
     scene::export_scene(content::load_scene(*source), *target, *mesh_sets);

@@ -11,7 +11,7 @@
 
 #include "cli/commands.h"
 #include "cli/exposure_option.h"
-#include "cli/number_checks.h"
+#include "cli/option_checks.h"
 #include "cli/progress_bar.h"
 #include "gl/gl_error.h"
 #include "reference/progressive_view.h"
@@ -105,7 +105,7 @@ void add_trace_command(CLI::App& app, int& /*status*/) {
   auto* cmd = app.add_subcommand("trace", "Render an image with the CPU Whitted ray tracer (Embree)");
   auto a = std::make_shared<TraceArgs>();
   cmd->add_option("SCENE", a->scene, "Built-in scene name, scene .json, .numeta mesh set or mesh file")->required();
-  cmd->add_option("--out", a->out, "Image file (.png or .ppm)")->required();
+  cmd->add_option("--out", a->out, "Image file (.png or .ppm)")->required()->check(output_file({".png", ".ppm"}));
   cmd->add_option("--width", a->width, "Image width in pixels")->check(whole_in(1, 16384));
   cmd->add_option("--height", a->height, "Image height in pixels")->check(whole_in(1, 16384));
   cmd->add_option("--spp", a->spp, "Samples per pixel (n x n jittered, rounded up to a square)")->check(whole_in(1, 4096));

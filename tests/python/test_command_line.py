@@ -1,7 +1,7 @@
-"""The command line's shared checks (engine/cli/number_checks.h): every numeric option of every
+"""The command line's shared checks (engine/cli/option_checks.h): every numeric option of every
 subcommand shows its default and what it accepts in --help, refuses what its variable cannot mean
 (NaN, infinities, "1e3" for an integer) with a message that names the option, before any work;
-and a subcommand that does not exist is named."""
+output paths are checked before any work; and a subcommand that does not exist is named."""
 import re
 import subprocess
 
@@ -57,3 +57,19 @@ def test_values_outside_an_options_range_are_refused_with_the_range(nusselt_bin)
 def test_an_unknown_subcommand_is_named(nusselt_bin, args, message):
     done = subprocess.run([str(nusselt_bin), *args], capture_output=True, text=True, timeout=60)
     assert done.returncode != 0 and message in done.stderr + done.stdout, done.stderr
+
+
+@pytest.mark.parametrize("args, message", [
+    (["irradiance", "valley", "--out", "x.txt"], "--out: x.txt: the output must end in .npy or .csv"),
+    (["reference", "valley", "--out", "x.json"], "--out: x.json: the output must end in .npy or .csv"),
+    (["trace", "valley", "--out", "x.bmp"], "--out: x.bmp: the output must end in .png or .ppm"),
+    (["import", "in.obj", "-o", "x.ply"], "--out: x.ply: the output must end in .numeta"),
+    (["scene", "export", "valley", "x.yaml"], "OUT: x.yaml: the output must end in .json"),
+    (["game", "--screenshot", "x.jpg"], "--screenshot: x.jpg: the output must end in .png"),
+    (["irradiance", "valley", "--out", "folder.npy"], "--out: folder.npy: is a folder, not a file"),
+])
+def test_output_paths_are_checked_before_any_work(nusselt_bin, tmp_path, args, message):
+    (tmp_path / "folder.npy").mkdir()
+    done = subprocess.run([str(nusselt_bin), *args], capture_output=True, text=True, timeout=20, cwd=tmp_path)
+    assert done.returncode != 0 and message in done.stderr + done.stdout, done.stderr
+    assert [p.name for p in tmp_path.iterdir()] == ["folder.npy"]  # nothing written, and the valley not lit

@@ -1,9 +1,10 @@
-// Numeric option checks and the unknown-subcommand message (see number_checks.h).
-#include "cli/number_checks.h"
+// Numeric option checks and the unknown-subcommand message (see option_checks.h).
+#include "cli/option_checks.h"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <vector>
 
 #include <fmt/format.h>
@@ -68,6 +69,23 @@ CLI::Validator whole_in(long long lo, long long hi, const std::string& help) {
 CLI::Validator finite_in(double lo, double hi) {
   const std::string range = std::isinf(lo) && std::isinf(hi) ? "finite" : fmt::format("in [{:.6g} - {:.6g}]", lo, hi);
   return CLI::Validator([lo, hi](std::string& text) { return check_finite(text, lo, hi); }, range, kFinite);
+}
+
+CLI::Validator output_file(const std::vector<std::string>& extensions) {
+  std::string names;
+  for (std::size_t i = 0; i < extensions.size(); ++i)
+    names += (i == 0 ? "" : i + 1 == extensions.size() ? " or " : ", ") + extensions[i];
+  return CLI::Validator(
+      [extensions, names](std::string& text) -> std::string {
+        const std::filesystem::path path(text);
+        bool known = false;
+        for (const std::string& e : extensions) known = known || path.extension() == e;
+        if (!known) return fmt::format("{}: the output must end in {}", text, names);
+        std::error_code ec;
+        if (std::filesystem::is_directory(path, ec)) return fmt::format("{}: is a folder, not a file", text);
+        return {};
+      },
+      "file " + names);
 }
 
 void check_numbers(CLI::App& app) { check_options(app); }
