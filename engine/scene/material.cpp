@@ -58,9 +58,10 @@ std::string validate(const Material& m) {
     return fmt::format("{} must lie in [0, 1) per channel (an albedo of 1 or more makes the bounces diverge), got "
                        "({}, {}, {})",
                        known->albedo, m.albedo.x, m.albedo.y, m.albedo.z);
-  if (!finite(m.emission) || m.emission.x < 0 || m.emission.y < 0 || m.emission.z < 0)
-    return fmt::format("emission must be finite and >= 0 per channel, got ({}, {}, {})", m.emission.x, m.emission.y,
-                       m.emission.z);
+  if (!finite(m.emission) || m.emission.x < 0 || m.emission.y < 0 || m.emission.z < 0 || m.emission.x > kMaxEmission ||
+      m.emission.y > kMaxEmission || m.emission.z > kMaxEmission)
+    return fmt::format("emission must lie in [0, {:g}] per channel, got ({}, {}, {})", kMaxEmission, m.emission.x,
+                       m.emission.y, m.emission.z);
   if (!std::isfinite(m.param)) return fmt::format("{} must be finite", known->param.empty() ? "param" : known->param);
   for (int c = 0; c < 3; ++c)
     if (!(m.reflectance[c] >= 0.0f && m.albedo[c] + m.reflectance[c] < 1.0f))

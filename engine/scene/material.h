@@ -22,6 +22,14 @@ enum class MaterialKind : std::uint32_t {
   Atmosphere = NU_MATERIAL_ATMOSPHERE,    // atmosphere volume boundary
 };
 
+// The largest emitted radiance a material or a sun may have, W/(m^2 sr): 13 orders of magnitude
+// above the sun's surface (about 2e7), and low enough that no sum the kernel forms can leave
+// float's range. Radiance grows through the bounces to at most Le / (1 - albedo), 1.7e7 x Le for
+// the largest albedo below 1 (1 - 6e-8), and a view sums radiance times its triangles' weights,
+// at most the disk's 3,228 pixels (R = 64) for each of ~1,000 overlapping layers, times pi:
+// 1e20 x 1.7e7 x 3.2e6 x pi = 1.7e34, far below float's 3.4e38 (1e36 overflowed before).
+inline constexpr float kMaxEmission = 1e20f;
+
 struct Material {
   std::string id;  // unique within a scene; meshes refer to materials by id
   MaterialKind kind = MaterialKind::Diffuse;

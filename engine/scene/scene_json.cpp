@@ -392,8 +392,9 @@ Scene parse_scene_json(std::string_view text, const std::string& label, const Sc
   Scene scene;
   scene.name = r.string("name", "");
   scene.background = r.vec3("background", scene.background);
-  if (scene.background.x < 0 || scene.background.y < 0 || scene.background.z < 0)
-    r.field("background").fail("expected a radiance >= 0 per channel");
+  for (int c = 0; c < 3; ++c)
+    if (!(scene.background[c] >= 0 && scene.background[c] <= kMaxEmission))
+      r.field("background").fail(fmt::format("expected a radiance in [0, {:g}] per channel", kMaxEmission));
   for (const Located& m : r.array("materials")) {
     Material material = read_material(m, options.base_dir);
     if (scene.find_material(material.id)) m.fail(fmt::format("material id '{}' is defined twice", material.id));

@@ -1,6 +1,7 @@
 """`nusselt irradiance` on every kind of SCENE (built-in name, scene JSON, binary mesh set, mesh
 file), read back with numpy: the table's shape and columns, the closed forms it must reproduce,
 and the C++ path agreeing with the harness running the same kernel."""
+import json
 import subprocess
 
 import numpy as np
@@ -182,6 +183,38 @@ def test_stride_with_bounces_gives_the_probes_what_the_full_run_gives(run_nussel
     assert (probe[~probed, 6:9] == 0).all()
     rows = [line for line in printed.splitlines() if line.startswith("| ") and line.split("|")[1].strip() in "012"]
     assert [int(r.split("|")[1]) for r in rows] == [0, 1, 2], printed
+
+
+def test_the_largest_emission_accepted_stays_finite_and_a_larger_one_is_refused(run_nusselt, nusselt_bin, tmp_path):
+    """Emission is bounded where no sum of the kernel can overflow (kMaxEmission, 1e20): the furnace
+    at that emission and an albedo just below 1 gives finite E = pi L through its bounces; 1e21 is
+    refused by name before any work (1e36 used to overflow into inf after the whole computation)."""
+    run_nusselt("scene", "export", "furnace", str(tmp_path / "f.json"))
+    scene = json.loads((tmp_path / "f.json").read_text())
+    scene["materials"][0]["emission"] = [1e20, 1e20, 1e20]
+    scene["materials"][0]["albedo"] = [0.999, 0.999, 0.999]
+    (tmp_path / "hot.json").write_text(json.dumps(scene))
+    run_nusselt("irradiance", str(tmp_path / "hot.json"), "--res", "8", "--bounces", "30", "--out", str(tmp_path / "e.npy"))
+    table = np.load(tmp_path / "e.npy")
+    assert np.isfinite(table).all()
+    # pass k sees L_k = Le (1 + a + ... + a^k): E = pi L after 30 bounces, to the furnace's rounding
+    expected = np.pi * 1e20 * sum(0.999 ** k for k in range(31))
+    np.testing.assert_allclose(table[:, 6:9], expected, rtol=1e-4)
+    scene["materials"][0]["emission"] = [1e21, 0, 0]
+    (tmp_path / "hotter.json").write_text(json.dumps(scene))
+    done = subprocess.run([str(nusselt_bin), "irradiance", str(tmp_path / "hotter.json"), "--out", str(tmp_path / "x.npy")],
+                          capture_output=True, text=True, timeout=60)
+    said = done.stderr + done.stdout
+    assert done.returncode != 0 and "/materials/0: emission must lie in [0, 1e+20] per channel" in said, said
+    assert not (tmp_path / "x.npy").exists()
+    from nusselt_harness.paths import REPO_ROOT  # a sun's radiance has the same bound
+    hillside = json.loads((REPO_ROOT / "tests" / "data" / "scenes" / "hillside.json").read_text())
+    hillside["suns"][0]["radiance"] = [1e21, 1, 1]
+    (tmp_path / "sunny.json").write_text(json.dumps(hillside))
+    done = subprocess.run([str(nusselt_bin), "irradiance", str(tmp_path / "sunny.json"), "--out", str(tmp_path / "x.npy")],
+                          capture_output=True, text=True, timeout=60)
+    said = done.stderr + done.stdout
+    assert done.returncode != 0 and "radiance must lie in [0, 1e+20] per channel" in said, said
 
 
 def test_scene_list_and_info(run_nusselt):
