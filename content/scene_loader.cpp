@@ -25,7 +25,7 @@ scene::Scene single_mesh_scene(const std::filesystem::path& file, scene::Mesh me
   scene::Scene s;
   s.name = file.stem().string();
   const std::string name = mesh.name.empty() ? s.name : mesh.name;
-  s.meshes.push_back(scene::SceneMesh{name, scene::MeshFile{file.string()}, std::make_shared<scene::Mesh>(std::move(mesh))});
+  s.meshes.push_back(scene::SceneMesh{name, scene::MeshFile{file.string(), std::filesystem::absolute(file).lexically_normal().string()}, std::make_shared<scene::Mesh>(std::move(mesh))});
   s.add_instance(0);
   return s;
 }

@@ -30,6 +30,10 @@ struct GeneratorCall {
 };
 struct MeshFile {
   std::string path;  // the mesh set's metadata file, relative to the scene file's folder or absolute
+  // The file's absolute path when it was read from a scene file or a command line (empty when
+  // `path` is relative to the folder the scene is written to): a scene written elsewhere refers to
+  // the same file, relative to its own folder.
+  std::string resolved;
 };
 
 struct SceneMesh {

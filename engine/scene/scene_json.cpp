@@ -250,6 +250,7 @@ SceneMesh read_mesh(const Located& where, const SceneReadOptions& options) {
     } catch (const SceneError& e) {
       f.fail(e.what());
     }
+    if (!options.base_dir.empty() || path.is_absolute()) file.resolved = std::filesystem::absolute(path).lexically_normal().string();
     m.origin = std::move(file);
   }
   r.finish();
@@ -443,7 +444,18 @@ std::shared_ptr<const Texture> parse_texture_json_text(std::string_view text, co
   return read_texture(Located{j, "", label}, {}, 0);
 }
 
-std::string scene_to_json(const Scene& scene) {
+namespace {
+// How a scene file in `folder` refers to mesh file `f`: relative to that folder when f's absolute
+// path is known, else as read.
+std::string mesh_file_reference(const MeshFile& f, const std::filesystem::path& folder) {
+  if (f.resolved.empty() || folder.empty()) return f.path;
+  const std::filesystem::path relative =
+      std::filesystem::path(f.resolved).lexically_relative(std::filesystem::absolute(folder).lexically_normal());
+  return relative.empty() ? f.resolved : relative.generic_string();
+}
+}  // namespace
+
+std::string scene_to_json(const Scene& scene, const std::filesystem::path& folder) {
   ordered out = ordered::object();
   out["format"] = kSceneFormat;
   out["version"] = kSceneFormatVersion;
@@ -468,7 +480,7 @@ std::string scene_to_json(const Scene& scene) {
       j["generator"] = call->generator;
       j["params"] = to_json(call->params);
     } else {
-      j["file"] = std::get<MeshFile>(m.origin).path;
+      j["file"] = mesh_file_reference(std::get<MeshFile>(m.origin), folder);
     }
     meshes.push_back(std::move(j));
   }
@@ -502,7 +514,7 @@ std::string scene_to_json(const Scene& scene) {
 
 void write_scene_json(const Scene& scene, const std::filesystem::path& file) {
   try {
-    io::write_file_atomically(file, scene_to_json(scene));
+    io::write_file_atomically(file, scene_to_json(scene, file.parent_path().empty() ? "." : file.parent_path()));
   } catch (const io::IoError& e) {
     throw SceneError(e.what());
   }
@@ -510,6 +522,11 @@ void write_scene_json(const Scene& scene, const std::filesystem::path& file) {
 
 void export_scene(const Scene& scene, const std::filesystem::path& json_path, bool mesh_sets) {
   Scene out = scene;
+  if (json_path.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(json_path.parent_path(), ec);
+    if (ec) throw SceneError(fmt::format("{}: cannot create the folder: {}", json_path.parent_path().string(), ec.message()));
+  }
   if (mesh_sets) {
     const std::string folder_name = json_path.stem().string() + "_meshes";
     const std::filesystem::path folder = json_path.parent_path() / folder_name;

@@ -39,8 +39,10 @@ std::string texture_to_json_text(const Texture& texture);
 std::shared_ptr<const Texture> parse_texture_json_text(std::string_view text, const std::string& label);
 
 // The scene as JSON text (2-space indent). Meshes are written as their origin (generator call
-// or mesh file), never as triangles; numbers round-trip exactly.
-std::string scene_to_json(const Scene& scene);
+// or mesh file), never as triangles; numbers round-trip exactly. Given the folder the text is for,
+// mesh files whose absolute path is known are referred to relative to it (so that the file loads
+// from there); without, as they were read.
+std::string scene_to_json(const Scene& scene, const std::filesystem::path& folder = {});
 // Writes scene_to_json atomically (io/atomic_file.h). Throws SceneError.
 void write_scene_json(const Scene& scene, const std::filesystem::path& file);
 

@@ -201,5 +201,25 @@ TEST(SceneJson, MeshFilesAreFoundBesideTheSceneFile) {
   EXPECT_EQ(files, 4);  // scene.json and the three files of the mesh set
 }
 
+TEST(SceneJson, AnExportedSceneLoadsFromWhereItWasWritten) {
+  test::TempDir dir;
+  Scene s = make_builtin_scene("coaxial_disk");
+  std::filesystem::create_directories(dir.path() / "src" / "m");
+  write_mesh_set(*s.meshes[1].mesh, dir.path() / "src" / "m" / "emitter.numeta");
+  s.meshes[1].origin = MeshFile{"m/emitter.numeta"};
+  write_scene_json(s, dir.path() / "src" / "scene.json");
+  const Scene source = read_scene_json(dir.path() / "src" / "scene.json");
+  // Written elsewhere, the mesh file is referred to from the new folder.
+  export_scene(source, dir.path() / "dst" / "deeper" / "out.json", false);
+  const Scene moved = read_scene_json(dir.path() / "dst" / "deeper" / "out.json");
+  EXPECT_EQ(std::get<MeshFile>(moved.meshes[1].origin).path, "../../src/m/emitter.numeta");
+  test::expect_same_flat_scene(flatten(s), flatten(moved));
+  // Written beside the source, it reads as before; and so does text written for no folder.
+  export_scene(source, dir.path() / "src" / "again.json", false);
+  EXPECT_EQ(std::get<MeshFile>(read_scene_json(dir.path() / "src" / "again.json").meshes[1].origin).path,
+            "m/emitter.numeta");
+  EXPECT_NE(scene_to_json(source).find("\"file\": \"m/emitter.numeta\""), std::string::npos);
+}
+
 }  // namespace
 }  // namespace nusselt::scene
