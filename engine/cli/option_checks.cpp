@@ -1,4 +1,4 @@
-// Numeric option checks and the unknown-subcommand message (see option_checks.h).
+// Option checks and the unknown-subcommand message (see option_checks.h).
 #include "cli/option_checks.h"
 
 #include <cerrno>
