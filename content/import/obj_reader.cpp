@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include <fmt/format.h>
 #include <tiny_obj_loader.h>
@@ -16,29 +18,55 @@ namespace nusselt::content {
 
 namespace {
 
-// tinyobjloader reads "nan", "inf" or 1e999 without complaint (as 0 or infinity): check every
-// vertex line's coordinates first, so that a bad number is an error naming its line.
-void require_finite_vertices(const std::filesystem::path& file) {
+// tinyobjloader reads "nan", "inf" or 1e999 without complaint (as 0 or infinity): check the
+// numbers of every line that starts with one of `keywords` first (up to `fields` of them), so
+// that a bad number is an error naming its file, line and keyword. Numbers must fit a float.
+void require_finite_numbers(const std::filesystem::path& file, std::initializer_list<const char*> keywords,
+                            int fields) {
   std::ifstream in(file, std::ios::binary);
   std::string line;
   for (std::size_t number = 1; std::getline(in, line); ++number) {
-    std::size_t i = line.find_first_not_of(" \t");
-    if (i == std::string::npos || line.compare(i, 2, "v ") != 0) continue;
-    std::istringstream fields(line.substr(i + 2));
-    std::string token;
-    for (int k = 0; k < 3 && fields >> token; ++k) {
+    std::istringstream words(line);
+    std::string keyword, token;
+    if (!(words >> keyword)) continue;
+    bool checked = false;
+    for (const char* k : keywords) checked = checked || keyword == k;
+    if (!checked) continue;
+    for (int k = 0; k < fields && words >> token; ++k) {
       char* end = nullptr;
       const double value = std::strtod(token.c_str(), &end);
-      if (end == token.c_str() || *end != '\0' || !std::isfinite(value))
-        throw scene::SceneError(fmt::format("{}:{}: vertex coordinate '{}' is not a finite number", file.string(), number, token));
+      if (end == token.c_str() || *end != '\0' || !std::isfinite(value) || !std::isfinite(float(value)))
+        throw scene::SceneError(fmt::format("{}:{}: {} '{}' is not a finite number", file.string(), number,
+                                            keyword == "v"    ? std::string("vertex coordinate")
+                                            : keyword == "vn" ? std::string("normal component")
+                                            : keyword == "vt" ? std::string("texture coordinate")
+                                                              : keyword + " value",
+                                            token));
     }
   }
+}
+
+// The material libraries an OBJ file names (mtllib lines), beside it.
+std::vector<std::filesystem::path> material_libraries(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::vector<std::filesystem::path> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string keyword, name;
+    if (words >> keyword && keyword == "mtllib")
+      while (words >> name) out.push_back(file.parent_path() / name);
+  }
+  return out;
 }
 
 }  // namespace
 
 ImportedMesh read_obj(const std::filesystem::path& file) {
-  require_finite_vertices(file);
+  require_finite_numbers(file, {"v", "vn", "vt"}, 6);  // positions may carry a colour
+  std::error_code ec;
+  for (const std::filesystem::path& library : material_libraries(file))
+    if (std::filesystem::is_regular_file(library, ec)) require_finite_numbers(library, {"Kd", "Ka", "Ks", "Ke", "Ns", "d", "Tr", "Ni"}, 3);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = true;

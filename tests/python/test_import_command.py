@@ -136,6 +136,21 @@ def test_bad_input_is_a_clear_error_and_leaves_nothing(nusselt_bin, tmp_path, co
     assert not (tmp_path / "out").exists() or not list((tmp_path / "out").iterdir())
 
 
+@pytest.mark.parametrize("library, message", [
+    ("newmtl a\nKd nan 0.5 0.5\n", "lib.mtl:2: Kd value 'nan' is not a finite number"),
+    ("newmtl a\nKd 0.5 0.5 0.5\nKe 1e39 0 0\n", "lib.mtl:3: Ke value '1e39' is not a finite number"),  # beyond float
+    ("newmtl a\nKd 0.5 0.5 0.5\nKe 1e25 0 0\n", "material 'a': emission must lie in [0, 1e+20] per channel"),
+])
+def test_bad_numbers_in_a_material_library_are_clear_errors(nusselt_bin, tmp_path, library, message):
+    """tinyobjloader turns 'nan' into 0 and 1e39 into infinity without a word: the importer checks
+    the library's numbers first, and the emission against the scene's bound."""
+    (tmp_path / "lib.mtl").write_text(library)
+    (tmp_path / "m.obj").write_text("mtllib lib.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n")
+    done = run(nusselt_bin, "import", tmp_path / "m.obj", "-o", tmp_path / "out" / "m.numeta")
+    assert done.returncode != 0 and message in done.stdout + done.stderr, done.stdout + done.stderr
+    assert not (tmp_path / "out").exists() or not list((tmp_path / "out").iterdir())
+
+
 def test_check_refuses_a_damaged_set_and_bad_arguments(nusselt_bin, tmp_path):
     assert run(nusselt_bin, "import", SAMPLE, "-o", tmp_path / "lamp.numeta").returncode == 0
     lod = tmp_path / "lamp.nulod"
