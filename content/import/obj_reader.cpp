@@ -21,14 +21,18 @@ namespace {
 // tinyobjloader reads "nan", "inf" or 1e999 without complaint (as 0 or infinity): check the
 // numbers of every line that starts with one of `keywords` first (up to `fields` of them), so
 // that a bad number is an error naming its file, line and keyword. Numbers must fit a float.
-void require_finite_numbers(const std::filesystem::path& file, std::initializer_list<const char*> keywords,
-                            int fields) {
+// Returns the material libraries the file names (mtllib lines), beside it.
+std::vector<std::filesystem::path> require_finite_numbers(const std::filesystem::path& file,
+                                                          std::initializer_list<const char*> keywords, int fields) {
   std::ifstream in(file, std::ios::binary);
+  std::vector<std::filesystem::path> libraries;
   std::string line;
   for (std::size_t number = 1; std::getline(in, line); ++number) {
     std::istringstream words(line);
     std::string keyword, token;
     if (!(words >> keyword)) continue;
+    if (keyword == "mtllib")
+      while (words >> token) libraries.push_back(file.parent_path() / token);
     bool checked = false;
     for (const char* k : keywords) checked = checked || keyword == k;
     if (!checked) continue;
@@ -44,28 +48,14 @@ void require_finite_numbers(const std::filesystem::path& file, std::initializer_
                                             token));
     }
   }
-}
-
-// The material libraries an OBJ file names (mtllib lines), beside it.
-std::vector<std::filesystem::path> material_libraries(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::vector<std::filesystem::path> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream words(line);
-    std::string keyword, name;
-    if (words >> keyword && keyword == "mtllib")
-      while (words >> name) out.push_back(file.parent_path() / name);
-  }
-  return out;
+  return libraries;
 }
 
 }  // namespace
 
 ImportedMesh read_obj(const std::filesystem::path& file) {
-  require_finite_numbers(file, {"v", "vn", "vt"}, 6);  // positions may carry a colour
   std::error_code ec;
-  for (const std::filesystem::path& library : material_libraries(file))
+  for (const std::filesystem::path& library : require_finite_numbers(file, {"v", "vn", "vt"}, 6))  // v may carry a colour
     if (std::filesystem::is_regular_file(library, ec)) require_finite_numbers(library, {"Kd", "Ka", "Ks", "Ke", "Ns", "d", "Tr", "Ni"}, 3);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;

@@ -47,6 +47,12 @@ std::optional<MaterialKind> kind_from_name(std::string_view name) {
   return std::nullopt;
 }
 
+bool admissible_radiance(const glm::vec3& r) {
+  for (int c = 0; c < 3; ++c)
+    if (!(r[c] >= 0.0f && r[c] <= kMaxEmission)) return false;  // NaN fails too
+  return true;
+}
+
 std::string validate(const Material& m) {
   const KindInfo* known = nullptr;
   for (const KindInfo& k : kKinds)
@@ -58,8 +64,7 @@ std::string validate(const Material& m) {
     return fmt::format("{} must lie in [0, 1) per channel (an albedo of 1 or more makes the bounces diverge), got "
                        "({}, {}, {})",
                        known->albedo, m.albedo.x, m.albedo.y, m.albedo.z);
-  if (!finite(m.emission) || m.emission.x < 0 || m.emission.y < 0 || m.emission.z < 0 || m.emission.x > kMaxEmission ||
-      m.emission.y > kMaxEmission || m.emission.z > kMaxEmission)
+  if (!admissible_radiance(m.emission))
     return fmt::format("emission must lie in [0, {:g}] per channel, got ({}, {}, {})", kMaxEmission, m.emission.x,
                        m.emission.y, m.emission.z);
   if (!std::isfinite(m.param)) return fmt::format("{} must be finite", known->param.empty() ? "param" : known->param);

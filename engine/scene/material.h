@@ -30,6 +30,10 @@ enum class MaterialKind : std::uint32_t {
 // 1e20 x 1.7e7 x 3.2e6 x pi = 1.7e34, far below float's 3.4e38 (1e36 overflowed before).
 inline constexpr float kMaxEmission = 1e20f;
 
+// Whether a radiance (an emission, a sun's surface, the background) is finite and within
+// [0, kMaxEmission] per channel.
+bool admissible_radiance(const glm::vec3& radiance);
+
 struct Material {
   std::string id;  // unique within a scene; meshes refer to materials by id
   MaterialKind kind = MaterialKind::Diffuse;

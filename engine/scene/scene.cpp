@@ -57,9 +57,8 @@ Bounds Scene::bounds(bool include_suns, double time) const {
 }
 
 std::string validate(const Scene& scene) {
-  for (int c = 0; c < 3; ++c)
-    if (!(scene.background[c] >= 0 && scene.background[c] <= kMaxEmission))
-      return fmt::format("background radiance must lie in [0, {:g}] per channel", kMaxEmission);
+  if (!admissible_radiance(scene.background))
+    return fmt::format("background radiance must lie in [0, {:g}] per channel", kMaxEmission);
   std::set<std::string> ids;
   for (const Material& m : scene.materials) {
     if (std::string why = validate(m); !why.empty()) return fmt::format("material '{}': {}", m.id, why);

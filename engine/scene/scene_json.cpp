@@ -235,7 +235,7 @@ SceneMesh read_mesh(const Located& where, const SceneReadOptions& options) {
     }
     m.origin = std::move(call);
   } else {
-    MeshFile file{r.string("file")};
+    MeshFile file{r.string("file"), {}};
     Located f = r.field("file");
     if (!options.allow_mesh_files) f.fail("mesh files are not allowed here");
     std::filesystem::path path(file.path);
@@ -393,9 +393,8 @@ Scene parse_scene_json(std::string_view text, const std::string& label, const Sc
   Scene scene;
   scene.name = r.string("name", "");
   scene.background = r.vec3("background", scene.background);
-  for (int c = 0; c < 3; ++c)
-    if (!(scene.background[c] >= 0 && scene.background[c] <= kMaxEmission))
-      r.field("background").fail(fmt::format("expected a radiance in [0, {:g}] per channel", kMaxEmission));
+  if (!admissible_radiance(scene.background))
+    r.field("background").fail(fmt::format("expected a radiance in [0, {:g}] per channel", kMaxEmission));
   for (const Located& m : r.array("materials")) {
     Material material = read_material(m, options.base_dir);
     if (scene.find_material(material.id)) m.fail(fmt::format("material id '{}' is defined twice", material.id));
@@ -545,7 +544,7 @@ void export_scene(const Scene& scene, const std::filesystem::path& json_path, bo
       } catch (const std::exception& e) {
         throw SceneError(fmt::format("writing mesh '{}': {}", m.name, e.what()));
       }
-      m.origin = MeshFile{folder_name + "/" + file};
+      m.origin = MeshFile{folder_name + "/" + file, {}};  // relative to the scene file written
     }
   }
   write_scene_json(out, json_path);

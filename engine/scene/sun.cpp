@@ -62,8 +62,7 @@ std::string validate(const Sun& s) {
   if (!std::isfinite(s.phase_deg)) return "phase_deg must be finite";
   if (!(s.angular_diameter_deg > 0 && s.angular_diameter_deg < 90)) return "angular_diameter_deg must lie in (0, 90)";
   if (!(s.distance > 0 && s.distance < 1e9)) return "distance must lie in (0, 1e9) metres";
-  if (!finite(s.radiance) || s.radiance.x < 0 || s.radiance.y < 0 || s.radiance.z < 0 || s.radiance.x > kMaxEmission ||
-      s.radiance.y > kMaxEmission || s.radiance.z > kMaxEmission)
+  if (!admissible_radiance(s.radiance))
     return fmt::format("radiance must lie in [0, {:g}] per channel", kMaxEmission);
   if (s.segments < 4 || s.segments > 1024) return "segments must lie in [4, 1024]";
   return {};

@@ -200,21 +200,20 @@ def test_the_largest_emission_accepted_stays_finite_and_a_larger_one_is_refused(
     # pass k sees L_k = Le (1 + a + ... + a^k): E = pi L after 30 bounces, to the furnace's rounding
     expected = np.pi * 1e20 * sum(0.999 ** k for k in range(31))
     np.testing.assert_allclose(table[:, 6:9], expected, rtol=1e-4)
+
+    def refused(content, message):
+        (tmp_path / "bad.json").write_text(json.dumps(content))
+        done = subprocess.run([str(nusselt_bin), "irradiance", str(tmp_path / "bad.json"), "--out", str(tmp_path / "x.npy")],
+                              capture_output=True, text=True, timeout=60)
+        said = done.stderr + done.stdout
+        assert done.returncode != 0 and message in said, said
+        assert not (tmp_path / "x.npy").exists()
     scene["materials"][0]["emission"] = [1e21, 0, 0]
-    (tmp_path / "hotter.json").write_text(json.dumps(scene))
-    done = subprocess.run([str(nusselt_bin), "irradiance", str(tmp_path / "hotter.json"), "--out", str(tmp_path / "x.npy")],
-                          capture_output=True, text=True, timeout=60)
-    said = done.stderr + done.stdout
-    assert done.returncode != 0 and "/materials/0: emission must lie in [0, 1e+20] per channel" in said, said
-    assert not (tmp_path / "x.npy").exists()
+    refused(scene, "/materials/0: emission must lie in [0, 1e+20] per channel")
     from nusselt_harness.paths import REPO_ROOT  # a sun's radiance has the same bound
     hillside = json.loads((REPO_ROOT / "tests" / "data" / "scenes" / "hillside.json").read_text())
     hillside["suns"][0]["radiance"] = [1e21, 1, 1]
-    (tmp_path / "sunny.json").write_text(json.dumps(hillside))
-    done = subprocess.run([str(nusselt_bin), "irradiance", str(tmp_path / "sunny.json"), "--out", str(tmp_path / "x.npy")],
-                          capture_output=True, text=True, timeout=60)
-    said = done.stderr + done.stdout
-    assert done.returncode != 0 and "radiance must lie in [0, 1e+20] per channel" in said, said
+    refused(hillside, "radiance must lie in [0, 1e+20] per channel")
 
 
 def test_scene_list_and_info(run_nusselt):

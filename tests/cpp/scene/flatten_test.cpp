@@ -70,7 +70,7 @@ TEST(Flatten, SceneMaterialsOverrideMeshMaterialsById) {
   mesh->materials.push_back(own);
   mesh->materials[0].albedo = glm::vec3(0.9f);  // the file's idea of 'paint'; the scene's wins
   mesh->points.materials[0] = 1;
-  s.meshes.push_back(SceneMesh{"m", MeshFile{"m.numeta"}, mesh});
+  s.meshes.push_back(SceneMesh{"m", MeshFile{"m.numeta", {}}, mesh});
   s.add_instance(0);
   const FlatScene flat = flatten(s);
   EXPECT_THAT(flat.material_ids, ::testing::ElementsAre("paint", "own"));

@@ -187,7 +187,7 @@ TEST(SceneJson, MeshFilesAreFoundBesideTheSceneFile) {
   test::TempDir dir;
   Scene s = make_builtin_scene("coaxial_disk");
   write_mesh_set(*s.meshes[1].mesh, dir.path() / "emitter.numeta");
-  s.meshes[1].origin = MeshFile{"emitter.numeta"};
+  s.meshes[1].origin = MeshFile{"emitter.numeta", {}};
   write_scene_json(s, dir.path() / "scene.json");
   const Scene loaded = read_scene_json(dir.path() / "scene.json");
   test::expect_same_flat_scene(flatten(s), flatten(loaded));
@@ -206,7 +206,7 @@ TEST(SceneJson, AnExportedSceneLoadsFromWhereItWasWritten) {
   Scene s = make_builtin_scene("coaxial_disk");
   std::filesystem::create_directories(dir.path() / "src" / "m");
   write_mesh_set(*s.meshes[1].mesh, dir.path() / "src" / "m" / "emitter.numeta");
-  s.meshes[1].origin = MeshFile{"m/emitter.numeta"};
+  s.meshes[1].origin = MeshFile{"m/emitter.numeta", {}};
   write_scene_json(s, dir.path() / "src" / "scene.json");
   const Scene source = read_scene_json(dir.path() / "src" / "scene.json");
   // Written elsewhere, the mesh file is referred to from the new folder.
