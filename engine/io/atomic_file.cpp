@@ -48,6 +48,13 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view b
     ::unlink(temp.c_str());
     fail(path, "renaming the temporary file over it", error);
   }
+  // The rename lives in the folder's entry table: flush that too, so that after a power loss the
+  // file is the new one or the old one, not missing. Best effort: some file systems refuse it.
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  if (const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
 }
 
 std::string read_file(const std::filesystem::path& path, std::size_t max_bytes) {

@@ -4,7 +4,13 @@
 
 #include <zlib.h>
 
+#include <signal.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -105,12 +111,13 @@ MeshSetBytes encode_mesh_set(const Mesh& mesh, const std::string& base_name) {
   write_header(meta, kMetaMagic);
   meta.string(mesh.name);
   meta.string(mesh.source);
-  meta.string(base_name + std::string(kPointsExtension));
-  meta.string(base_name + std::string(kLodExtension));
+  const std::uint32_t points_crc = crc32_of(out.points), lod_crc = crc32_of(out.lod);
+  meta.string(mesh_data_file_name(base_name, points_crc, kPointsExtension));
+  meta.string(mesh_data_file_name(base_name, lod_crc, kLodExtension));
   meta.u64(out.points.size());
-  meta.u32(crc32_of(out.points));
+  meta.u32(points_crc);
   meta.u64(out.lod.size());
-  meta.u32(crc32_of(out.lod));
+  meta.u32(lod_crc);
   meta.u32(static_cast<std::uint32_t>(mesh.points.size()));
   meta.u32(static_cast<std::uint32_t>(mesh.levels.size()));
   meta.u64(mesh.triangle_count());
@@ -343,16 +350,85 @@ Mesh decode_mesh_set(const MeshSetBytes& bytes, const std::string& label) {
 }
 
 // ---- Files ----------------------------------------------------------------------------------
+std::string mesh_data_file_name(const std::string& base_name, std::uint32_t crc32, std::string_view extension) {
+  return fmt::format("{}.{:08x}{}", base_name, crc32, extension);
+}
+
+namespace {
+
+// What a file name in a mesh set's folder is to the set with stem `base`.
+enum class SetFile { kOther, kData, kTemporary };
+
+bool is_data_suffix(std::string_view rest) {
+  // What follows "BASE.": "nupoints" (sets written before data files were named by their
+  // checksums) or "XXXXXXXX.nupoints" with eight lowercase hex digits; likewise for .nulod.
+  for (std::string_view ext : {kPointsExtension, kLodExtension}) {
+    if (rest == ext.substr(1)) return true;
+    if (rest.size() == 8 + ext.size() && rest.substr(8) == ext &&
+        std::all_of(rest.begin(), rest.begin() + 8, [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) && !std::isupper(static_cast<unsigned char>(c)); }))
+      return true;
+  }
+  return false;
+}
+
+// A temporary of io::write_file_atomically is TARGET.tmp.PID; `pid` receives the PID.
+SetFile classify(const std::string& name, const std::string& base, long& pid) {
+  if (name.size() <= base.size() + 1 || name.compare(0, base.size() + 1, base + ".") != 0) return SetFile::kOther;
+  std::string_view rest = std::string_view(name).substr(base.size() + 1);
+  if (const std::size_t tmp = rest.rfind(".tmp."); tmp != std::string_view::npos) {
+    const std::string_view digits = rest.substr(tmp + 5);
+    const std::string_view target = rest.substr(0, tmp);
+    if (digits.empty() || digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      return SetFile::kOther;
+    if (target != kMetaExtension.substr(1) && !is_data_suffix(target)) return SetFile::kOther;
+    pid = std::stol(std::string(digits));
+    return SetFile::kTemporary;
+  }
+  return is_data_suffix(rest) ? SetFile::kData : SetFile::kOther;
+}
+
+bool process_is_alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
+
+// Removes, from the set `base` in `folder`, the temporaries whose writer is gone and, when `keep`
+// is given, the data files the committed metadata no longer names. Failures are ignored: a
+// leftover file is harmless, and the set itself is already committed.
+void remove_stale_files(const std::filesystem::path& folder, const std::string& base, const std::set<std::string>* keep) {
+  std::error_code ec;
+  std::vector<std::filesystem::path> doomed;
+  for (std::filesystem::directory_iterator it(folder.empty() ? "." : folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    long pid = 0;
+    switch (classify(name, base, pid)) {
+      case SetFile::kTemporary:
+        if (!process_is_alive(pid)) doomed.push_back(it->path());
+        break;
+      case SetFile::kData:
+        if (keep && !keep->count(name)) doomed.push_back(it->path());
+        break;
+      case SetFile::kOther:
+        break;
+    }
+  }
+  for (const std::filesystem::path& p : doomed) std::filesystem::remove(p, ec);
+}
+
+}  // namespace
+
 void write_mesh_set(const Mesh& mesh, const std::filesystem::path& meta_path) {
   if (meta_path.extension() != kMetaExtension)
     throw SceneError(fmt::format("{}: a mesh set's metadata file must end in {}", meta_path.string(), kMetaExtension));
   const std::string base = meta_path.stem().string();
   const MeshSetBytes bytes = encode_mesh_set(mesh, base);
+  const MeshMeta meta = decode_mesh_meta(bytes.meta, meta_path.string());
   const std::filesystem::path folder = meta_path.parent_path();
-  // Data first, metadata last: the metadata's checksums then vouch for a complete set.
-  io::write_file_atomically(folder / (base + std::string(kPointsExtension)), bytes.points);
-  io::write_file_atomically(folder / (base + std::string(kLodExtension)), bytes.lod);
+  remove_stale_files(folder, base, nullptr);  // what a killed writer left
+  // The data files have names of their own (their checksums), so writing them leaves the
+  // previous set whole; the metadata's rename is the one step that switches to the new set.
+  io::write_file_atomically(folder / meta.points_file, bytes.points);
+  io::write_file_atomically(folder / meta.lod_file, bytes.lod);
   io::write_file_atomically(meta_path, bytes.meta);
+  const std::set<std::string> keep = {meta.points_file, meta.lod_file};
+  remove_stale_files(folder, base, &keep);
 }
 
 Mesh read_mesh_set(const std::filesystem::path& meta_path) {

@@ -153,7 +153,7 @@ def test_bad_numbers_in_a_material_library_are_clear_errors(nusselt_bin, tmp_pat
 
 def test_check_refuses_a_damaged_set_and_bad_arguments(nusselt_bin, tmp_path):
     assert run(nusselt_bin, "import", SAMPLE, "-o", tmp_path / "lamp.numeta").returncode == 0
-    lod = tmp_path / "lamp.nulod"
+    (lod,) = tmp_path.glob("lamp.*.nulod")
     data = bytearray(lod.read_bytes())
     data[-1] ^= 0xFF
     lod.write_bytes(bytes(data))

@@ -3,7 +3,10 @@
 // counts that disagree, indices out of range, broken LOD links; atomic writing.
 #include <zlib.h>
 
+#include <unistd.h>
+
 #include <fstream>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -57,16 +60,86 @@ TEST(MeshFormat, RoundTripsEveryFieldExactly) {
   EXPECT_EQ(bytes.lod.size(), 24 + 16 * 3 + 16 * m.triangle_count() + 8 * (m.levels[0].triangles.size() + m.levels[1].triangles.size()));
 }
 
+std::set<std::string> file_names(const std::filesystem::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) names.insert(e.path().filename().string());
+  return names;
+}
+
+void write_bytes(const std::filesystem::path& path, std::string_view bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
 TEST(MeshFormat, FilesRoundTripAndWritingLeavesNoTemporaries) {
   test::TempDir dir;
   const Mesh m = small_terrain();
   write_mesh_set(m, dir.path() / "terrain.numeta");
   test::expect_same_mesh(m, read_mesh_set(dir.path() / "terrain.numeta"));
-  std::vector<std::string> names;
-  for (const auto& e : std::filesystem::directory_iterator(dir.path())) names.push_back(e.path().filename().string());
-  EXPECT_THAT(names, ::testing::UnorderedElementsAre("terrain.numeta", "terrain.nupoints", "terrain.nulod"));
+  const MeshSetBytes bytes = encode_mesh_set(m, "terrain");
+  const MeshMeta meta = decode_mesh_meta(bytes.meta, "terrain.numeta");
+  EXPECT_EQ(meta.points_file, fmt::format("terrain.{:08x}.nupoints", crc32(0, reinterpret_cast<const Bytef*>(bytes.points.data()), uInt(bytes.points.size()))));
+  EXPECT_EQ(meta.lod_file, mesh_data_file_name("terrain", meta.lod_crc32, kLodExtension));
+  EXPECT_EQ(file_names(dir.path()), (std::set<std::string>{"terrain.numeta", meta.points_file, meta.lod_file}));
   EXPECT_THAT([&] { write_mesh_set(m, dir.path() / "terrain.json"); },
               ThrowsMessage<SceneError>(HasSubstr("must end in .numeta")));
+}
+
+// The writer's only steps that change what is on disk are three renames and the clean-up after
+// the last. Replaying each prefix of them (and what a killed writer leaves: partial temporaries)
+// shows the previous set loading unchanged until the metadata's rename, and the new one after it.
+TEST(MeshFormat, AnInterruptedRewriteLeavesThePreviousSetLoadable) {
+  test::TempDir dir;
+  const std::filesystem::path meta_path = dir.path() / "terrain.numeta";
+  const Mesh old_mesh = small_terrain();
+  Mesh new_mesh = old_mesh;
+  new_mesh.points.colours[0] = glm::vec3(0.125f);
+  new_mesh.levels.back().distance_threshold *= 0.5f;
+  write_mesh_set(old_mesh, meta_path);
+
+  const MeshSetBytes next = encode_mesh_set(new_mesh, "terrain");
+  const MeshMeta next_meta = decode_mesh_meta(next.meta, "next");
+  const std::string dead = ".tmp.999999999";  // above any pid_max: no such process
+  write_bytes(dir.path() / (next_meta.points_file + dead), next.points.substr(0, next.points.size() / 2));
+  test::expect_same_mesh(old_mesh, read_mesh_set(meta_path));
+  io::write_file_atomically(dir.path() / next_meta.points_file, next.points);
+  test::expect_same_mesh(old_mesh, read_mesh_set(meta_path));
+  io::write_file_atomically(dir.path() / next_meta.lod_file, next.lod);
+  write_bytes(dir.path() / ("terrain.numeta" + dead), next.meta.substr(0, 10));
+  test::expect_same_mesh(old_mesh, read_mesh_set(meta_path));
+
+  // Files of other sets, a live writer's temporary and the unhashed data of an older writer.
+  const std::string live = fmt::format("terrain.numeta.tmp.{}", ::getppid());  // not ours: ours is the writer's
+  for (const char* name : {"terrain2.numeta", "terrain2.nupoints", "terrain.12345678.nupoints.bak", "terrain.xyz"})
+    write_bytes(dir.path() / name, "other");
+  write_bytes(dir.path() / live, "being written");
+  write_bytes(dir.path() / "terrain.nupoints", "older writer");
+
+  write_mesh_set(new_mesh, meta_path);
+  test::expect_same_mesh(new_mesh, read_mesh_set(meta_path));
+  EXPECT_EQ(file_names(dir.path()),
+            (std::set<std::string>{"terrain.numeta", next_meta.points_file, next_meta.lod_file, live, "terrain2.numeta",
+                                   "terrain2.nupoints", "terrain.12345678.nupoints.bak", "terrain.xyz"}));
+}
+
+// Sets written before data files were named by their checksums (NAME.nupoints) still load.
+TEST(MeshFormat, SetsWithUnhashedDataNamesLoad) {
+  test::TempDir dir;
+  const Mesh m = small_terrain();
+  write_mesh_set(m, dir.path() / "terrain.numeta");
+  const MeshMeta meta = decode_mesh_meta(io::read_file(dir.path() / "terrain.numeta", 1 << 20), "m");
+  std::filesystem::rename(dir.path() / meta.points_file, dir.path() / "terrain.nupoints");
+  std::filesystem::rename(dir.path() / meta.lod_file, dir.path() / "terrain.nulod");
+  std::string old_meta = io::read_file(dir.path() / "terrain.numeta", 1 << 20);
+  for (const std::string& name : {meta.points_file, meta.lod_file}) {
+    const std::string unhashed = "terrain" + name.substr(name.rfind('.'));
+    // Strings are a u32 length and the bytes: rewrite the name and its length in place.
+    const std::size_t at = old_meta.find(name);
+    ASSERT_NE(at, std::string::npos);
+    const std::uint32_t length = static_cast<std::uint32_t>(unhashed.size());
+    old_meta.replace(at - 4, 4 + name.size(), std::string(reinterpret_cast<const char*>(&length), 4) + unhashed);
+  }
+  write_bytes(dir.path() / "terrain.numeta", old_meta);
+  test::expect_same_mesh(m, read_mesh_set(dir.path() / "terrain.numeta"));
 }
 
 TEST(MeshFormat, EveryTruncationOfEveryFileIsAClearError) {
@@ -94,11 +167,11 @@ TEST(MeshFormat, FlippedBitsAreCaughtByTheChecksums) {
     MeshSetBytes bad = good;
     bad.points[at] ^= 0x10;
     EXPECT_THAT([&] { decode_mesh_set(bad, "t.numeta"); },
-                ThrowsMessage<SceneError>(HasSubstr("t.numeta -> terrain.nupoints: CRC-32")));
+                ThrowsMessage<SceneError>(HasSubstr(fmt::format("t.numeta -> terrain.{:08x}.nupoints: CRC-32", crc32(0, reinterpret_cast<const Bytef*>(good.points.data()), uInt(good.points.size()))))));
   }
   MeshSetBytes bad = good;
   bad.lod[bad.lod.size() - 3] ^= 1;
-  EXPECT_THAT([&] { decode_mesh_set(bad, "t.numeta"); }, ThrowsMessage<SceneError>(HasSubstr("terrain.nulod: CRC-32")));
+  EXPECT_THAT([&] { decode_mesh_set(bad, "t.numeta"); }, ThrowsMessage<SceneError>(HasSubstr(".nulod: CRC-32")));
 }
 
 TEST(MeshFormat, HeadersAreChecked) {
@@ -162,7 +235,8 @@ TEST(MeshFormat, BrokenLodLinksAreRefused) {
   // Re-sign the damaged file so that the checksum does not catch it first.
   bad.meta = encode_mesh_set(m, "terrain").meta;
   const std::uint32_t crc = static_cast<std::uint32_t>(::crc32(::crc32(0, nullptr, 0), reinterpret_cast<const unsigned char*>(lod.data()), lod.size()));
-  const std::size_t crc_at = bad.meta.find("terrain.nulod") + std::string("terrain.nulod").size() + 20;  // after both sizes and the points CRC
+  const std::string lod_name = decode_mesh_meta(bad.meta, "t").lod_file;
+  const std::size_t crc_at = bad.meta.find(lod_name) + lod_name.size() + 20;  // after both sizes and the points CRC
   put_u32(bad.meta, crc_at, crc);
   EXPECT_THAT([&] { decode_mesh_set(bad, "t.numeta"); }, ThrowsMessage<SceneError>(HasSubstr("has two parents in level 0")));
   // A range beyond the next level.
