@@ -62,7 +62,11 @@ int run_import(const ImportArgs& a) {
       bar.update(i * 100 + std::size_t(100.0 * done / std::max(1, total)), a.inputs.size() * 100);
     };
     content::LodReport report;
-    parts.push_back(content::build_lod(imported.mesh, lod, &report));
+    try {
+      parts.push_back(content::build_lod(imported.mesh, lod, &report));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("{}: {}", a.inputs[i], e.what()));
+    }
     fmt::print("{}: {} ({}), triangles per level:", a.inputs[i], report.summary(), report.why);
     for (std::size_t n : report.triangles) fmt::print(" {}", n);
     fmt::print("\n");

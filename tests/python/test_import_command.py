@@ -151,6 +151,18 @@ def test_bad_numbers_in_a_material_library_are_clear_errors(nusselt_bin, tmp_pat
     assert not (tmp_path / "out").exists() or not list((tmp_path / "out").iterdir())
 
 
+@pytest.mark.parametrize("voxel", ["1e-6", "5e-5"])
+def test_a_voxel_size_whose_level_set_cannot_fit_is_refused_before_allocating(nusselt_bin, tmp_path, voxel):
+    """OpenVDB's allocation failure used to escape through its destructors (exit 134): the
+    importer now estimates the grid from the surface area first and names a size that fits."""
+    done = run(nusselt_bin, "import", SAMPLE, "-o", tmp_path / "out" / "lamp.numeta", "--voxel-size", voxel)
+    text = done.stdout + done.stderr
+    assert done.returncode == 1, text
+    assert f"torus_lamp.obj: a level set at voxel size {float(voxel):.3g} m would need about" in text, text
+    assert "use a voxel size of at least" in text and "GiB available" in text, text
+    assert not (tmp_path / "out").exists() or not list((tmp_path / "out").iterdir())
+
+
 def test_check_refuses_a_damaged_set_and_bad_arguments(nusselt_bin, tmp_path):
     assert run(nusselt_bin, "import", SAMPLE, "-o", tmp_path / "lamp.numeta").returncode == 0
     (lod,) = tmp_path.glob("lamp.*.nulod")
