@@ -57,6 +57,7 @@ class Flattener {
       out_.point_colours.emplace_back(mesh.points.colours[i], 1.0f);
       out_.bounds.extend(p.position);
     }
+    check_float_resolution(mesh, world, inst, name);
     // A transform with negative determinant mirrors the mesh: swap two indices so that the front
     // stays counter-clockwise.
     const bool mirrored = glm::determinant(glm::mat3(world)) < 0;
@@ -144,6 +145,42 @@ class Flattener {
     }
   }
   glm::dvec3 position(std::uint32_t point) const { return glm::dvec3(out_.points[point].position); }
+
+  // Far from the origin float32 cannot hold a mesh's shape: at x metres positions are rounded by
+  // up to x * 2^-24, and once that is a sizeable part of the mesh's edges its triangles fold and
+  // views see holes (a 2 m disk at 10,000 km was 11 % off, STABILITY.md). The rounding must stay
+  // within kMaxRoundingPerEdge of the instance's typical edge: the median over its finest
+  // triangles of each one's shortest edge (computed in double from the mesh's own coordinates,
+  // which are not far out; the shortest, since a long thin triangle folds by its short side).
+  // Otherwise the scene is refused with what to do about it.
+  void check_float_resolution(const Mesh& mesh, const glm::mat4& world, const FlatInstance& inst,
+                              const std::string& name) const {
+    double farthest = 0.0;
+    for (std::uint32_t i = 0; i < inst.point_count; ++i) {
+      const glm::vec3& p = out_.points[inst.first_point + i].position;
+      farthest = std::max({farthest, std::abs(double(p.x)), std::abs(double(p.y)), std::abs(double(p.z))});
+    }
+    const double rounding = farthest * std::ldexp(1.0, -24);
+    const glm::dmat3 linear(world);
+    std::vector<double> edges;
+    edges.reserve(mesh.finest().triangles.size());
+    for (const MeshTriangle& t : mesh.finest().triangles) {
+      double shortest = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 3; ++k)
+        shortest = std::min(shortest, glm::length(linear * (glm::dvec3(mesh.points.positions[t.v[(k + 1) % 3]]) -
+                                                            glm::dvec3(mesh.points.positions[t.v[k]]))));
+      edges.push_back(shortest);
+    }
+    if (edges.empty()) return;
+    std::nth_element(edges.begin(), edges.begin() + edges.size() / 2, edges.end());
+    const double median = edges[edges.size() / 2];
+    if (median > 0.0 && rounding > kMaxRoundingPerEdge * median)
+      throw SceneError(fmt::format(
+          "instance '{}': its points lie up to {:.4g} m from the origin, where float32 rounds a position by up to "
+          "{:.2g} m, more than {} of its typical edge ({:.3g} m, the median shortest edge of its triangles): move the scene nearer the origin (translate its "
+          "root nodes so that what is viewed lies within about {:.3g} m of it)",
+          name, farthest, rounding, kMaxRoundingPerEdge, median, kMaxRoundingPerEdge * median * std::ldexp(1.0, 24)));
+  }
 
   // Per point: the sum of the unit directions to the centroids of its triangles, made tangent
   // (a slightly non-planar fan must not push the origin through the surface), 1/1000 of its

@@ -29,6 +29,10 @@ struct FlatInstance {
 // and the CPU reference (reference/) start there alike.
 inline constexpr float kViewOriginOffset = 1e-5f;
 
+// How much of an instance's median edge float32's rounding of its world positions may be before
+// flattening refuses the scene (chosen by the offset sweep of STABILITY.md).
+inline constexpr double kMaxRoundingPerEdge = 0.25;
+
 // What a material carries beyond its GPU record (gpu::GpuMaterial), for the CPU tracer only.
 struct MaterialExtra {
   glm::vec3 reflectance{0.0f};
@@ -62,8 +66,9 @@ struct FlatScene {
 };
 
 // Flattens `scene` with its suns placed at `time` seconds. Throws SceneError if the scene fails
-// validate(Scene) or the flat tables would exceed 32-bit indices, or if a transform maps a
-// normal to zero length or a position to a non-finite value.
+// validate(Scene) or the flat tables would exceed 32-bit indices, if a transform maps a normal
+// to zero length or a position to a non-finite value, or if an instance lies so far from the
+// origin that float32 rounds its positions by more than kMaxRoundingPerEdge of its median edge.
 FlatScene flatten(const Scene& scene, double time = 0.0);
 
 // The points of `sun`'s instance in `flat` with the sun placed at `time` seconds: what flatten(scene,

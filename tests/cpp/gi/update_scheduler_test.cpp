@@ -142,8 +142,9 @@ TEST_F(Scheduler, KeepsTheBudgetAndTheStalenessBound) {
       // Everything needed was lit within the last max_wait frames.
       const std::vector<gpu::GpuPointState> states = scheduler.read_states();
       for (std::uint32_t p = 0; p < states.size(); ++p)
-        if (states[p].flags & NU_POINT_DIRTY && states[p].wait > 0)
+        if (states[p].flags & NU_POINT_DIRTY && states[p].wait > 0) {
           EXPECT_GE(states[p].lit_frame + config.max_wait, scheduler.frame()) << "point " << p;
+        }
     }
   }
   EXPECT_GT(overdue_frames, 0u) << "the budget is too small for the bound alone: the bound must have acted";

@@ -179,6 +179,24 @@ TEST(Flatten, RefusesAnInvalidScene) {
   EXPECT_THAT([&] { flatten(s); }, ::testing::ThrowsMessage<SceneError>(::testing::HasSubstr("albedo must lie in [0, 1)")));
 }
 
+// The coaxial disk (emitter triangles' median shortest edge 0.0245 m) far from the origin: at
+// 1e5 m float32 rounds by 0.006 m, a quarter of that edge at 1.03e5 m; at 1e6 m by 0.06 m.
+TEST(Flatten, RefusesAnInstanceFloat32CannotResolveWhereItLies) {
+  for (const float offset : {0.0f, 1e5f, 1e6f}) {
+    Scene s = make_builtin_scene("coaxial_disk");
+    for (Node& n : s.nodes) n.transform.translation = glm::vec3(offset);
+    if (offset < 1e6f) {
+      EXPECT_NO_THROW(flatten(s)) << offset;
+    } else {
+      EXPECT_THAT([&] { flatten(s); },
+                  ::testing::ThrowsMessage<SceneError>(::testing::AllOf(
+                      ::testing::HasSubstr("instance 'emitter': its points lie up to 1e+06 m from the origin, where "
+                                           "float32 rounds a position by up to 0.06 m"),
+                      ::testing::HasSubstr("move the scene nearer the origin"))));
+    }
+  }
+}
+
 TEST(Generators, AreDeterministicAndValid) {
   for (const Generator& g : generators()) {
     const ParamSet params{{"material", std::string("x")}};
