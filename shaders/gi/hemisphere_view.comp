@@ -32,8 +32,9 @@
 // every other triangle is drawn. Positions in the next list follow the items' order (a ballot of
 // the invocations that emit, each counting the bits below its own; never an atomic counter), so
 // the cut, the thread that draws each triangle and therefore every sum are the same on every run.
-// When the list is full, the parent is drawn instead and the overflow counted. Roots at the finest
-// levels turn LOD off.
+// When a round's refinements do not fit in the list, the round is decided again with its
+// refinement distances halved until they do (the nearest triangles keep theirs); the parents left
+// are drawn and counted as overflows. Roots at the finest levels turn LOD off.
 //
 // One walk per view: the depth pass records every triangle it draws in its invocation's share of a
 // scratch table (binding 14: entry n of invocation i at slot n * NU_VIEW_THREADS + i). The id pass
@@ -114,6 +115,8 @@
 #else
 #define NU_LOD_LIST_CAPACITY (NU_LOD_QUEUE_CAPACITY / 2u)
 #endif
+// Halvings of the refinement distances a round that overflows its list may try (gi/lod_walk.glsl).
+#define NU_LOD_TIGHTENINGS 32u
 
 layout(local_size_x = NU_VIEW_THREADS) in;
 
@@ -196,6 +199,7 @@ shared uint cut_entries;        // entries recorded, all invocations together
 shared uvec2 lod_list[2][NU_LOD_LIST_CAPACITY];  // entries as in Roots
 shared uint lod_prefix[NU_LOD_LIST_CAPACITY + 1u];  // triangles before each entry of the list walked now
 shared uint lod_filled[2];
+shared uint lod_refused;  // nonzero: a refinement of the round found the next list full
 // Per round parity: nonzero when some entry of the round is a node range or of a level with a
 // refinement distance (atomicOr from every invocation).
 shared uint lod_refines[2];

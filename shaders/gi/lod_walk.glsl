@@ -22,14 +22,6 @@ bool node_visible(GpuClusterNode node) {
   return true;
 }
 
-// Whether the view refines triangle `index` (whose children are `range`): where its nearest point
-// is closer than its own refinement distance (GpuChildRange), scaled to the view's resolution.
-bool refine(uint index, GpuChildRange range) {
-  GpuTriangle tri = triangles[index];
-  return distance_to_triangle(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c)) <
-         range.distance_threshold * u_lod_scale;
-}
-
 // The inclusive prefix sum of `value` over the workgroup's invocations (Hillis-Steele, in
 // emit_scan); every invocation must call it. emit_scan[NU_VIEW_THREADS - 1] is then the total.
 uint workgroup_inclusive_scan(uint value) {
@@ -57,9 +49,96 @@ uint lod_entry_of(uint k, uint entries) {
   return lo;
 }
 
+// One item of the list walked now (the k-th of `total`): a node's or a triangle's `index`, and
+// what it would hand on, `child`: a node that can show always does (reach = +inf), a triangle
+// with children where its nearest point (`distance`) is closer than `reach` times the round's
+// tightening (see walk()). Culled nodes are counted when `count_culled`.
+struct WalkItem {
+  uint index;
+  bool node;
+  float distance, reach;  // reach < 0: hands on nothing
+  uvec2 child;
+};
+
+bool hands_on(WalkItem item, float tighten) { return item.reach >= 0.0 && item.distance < item.reach * tighten; }
+
+WalkItem walk_item(uint k, uint total, uint source, uint entries, bool count_culled) {
+  WalkItem item = WalkItem(0u, false, 0.0, -1.0, uvec2(0u));
+  if (k >= total) return item;
+  uint e = lod_entry_of(k, entries);
+  uvec2 entry = lod_entry(source, e);
+  item.index = entry.x + (k - lod_prefix[e]);
+  uint level = entry.y & 0xffffu;
+  item.node = level == NU_NODE_LEVEL;
+  if (item.node) {
+    GpuClusterNode n = nodes[item.index];
+    if (node_visible(n)) {
+      item.reach = uintBitsToFloat(0x7f800000u);  // +inf: always
+      item.child = uvec2(n.first, n.count_level);
+    } else if (count_culled) {
+      atomicAdd(culled, n.triangles);
+    }
+  } else {
+    GpuChildRange range = children[item.index];
+    if (range.count > 0u) {
+      GpuTriangle tri = triangles[item.index];
+      item.distance = distance_to_triangle(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c));
+      item.reach = range.distance_threshold * u_lod_scale;
+      item.child = uvec2(range.first, (range.count << 16) | (level + 1u));
+    }
+  }
+  return item;
+}
+
+// One step's ballot: each invocation that emits sets its bit in the step's word array, and each
+// learns how many invocations below it emit (x) and how many emit in all (y): list slots in item
+// order with one barrier. Every invocation must call it, then end_step.
+uvec2 ballot_step(bool emit, uint step) {
+  uint thread = gl_LocalInvocationID.x;
+  uint ballot = step & 1u;
+  if (emit) atomicOr(emit_ballot[ballot][thread / 32u], 1u << (thread % 32u));
+  barrier();
+  uint before = 0u, emitted = 0u;
+  for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) {
+    uint word = emit_ballot[ballot][w];
+    emitted += bitCount(word);
+    if (w < thread / 32u) before += bitCount(word);
+    else if (w == thread / 32u) before += bitCount(word & ((1u << (thread % 32u)) - 1u));
+  }
+  return uvec2(before, emitted);
+}
+
+// Closes a step: the list `target` grows by `emitted` (up to its capacity) and the next step's
+// ballot is cleared. Every invocation must call it.
+void end_step(inout uint step, uint target, uint emitted) {
+  barrier();
+  if (gl_LocalInvocationID.x == 0u) {
+    lod_filled[target] = min(lod_filled[target] + emitted, NU_LOD_LIST_CAPACITY);
+    for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) emit_ballot[(step & 1u) ^ 1u][w] = 0u;
+  }
+  barrier();
+  ++step;
+}
+
+// 2^-n, exactly, from its bits (n < 127).
+float power_of_half(uint n) { return uintBitsToFloat((127u - n) << 23); }
+
 // Walks the cut (see the header) and draws it with `pass`. Every invocation must call it. The
 // host builds the tree with every cluster at one depth and at most NU_MAX_CLUSTERS of them, so
 // the rounds over nodes come first and their lists never fill: a node is never refused a slot.
+//
+// A round whose refinements do not all fit in the next list must not refuse them in item order:
+// a coarse triangle next to the view point, drawn in place of its children, can cover the whole
+// view with its back (an inward sphere's chords lie in front of its surface) and the view goes
+// black. Such a round is decided again with its refinement distances halved as often as it takes
+// for what still refines to fit (found by bisection, at most NU_LOD_TIGHTENINGS halvings; beyond
+// that in item order as before): the nearest triangles keep their refinement and the farther
+// ones are drawn as they are and counted as overflows. The triangles that refine at no distance are drawn in the first pass, once.
+#define WALK_FIRST 0u
+#define WALK_COUNT 1u
+#define WALK_FINAL 2u
+#define WALK_DONE 3u
+
 void walk(int pass, inout vec3 sum, inout float weight) {
   uint thread = gl_LocalInvocationID.x;
   uint source = 2u;  // 2: the roots
@@ -67,6 +146,7 @@ void walk(int pass, inout vec3 sum, inout float weight) {
   uint step = 0u;  // the walk's steps of NU_VIEW_THREADS items, over all rounds (ballot parity)
   if (thread == 0u) {
     lod_refines[0] = 0u;
+    lod_refused = 0u;
     for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) emit_ballot[0][w] = 0u;
   }
   barrier();
@@ -109,61 +189,56 @@ void walk(int pass, inout vec3 sum, inout float weight) {
       }
       break;
     }
-    for (uint base = 0u; base < total; base += NU_VIEW_THREADS) {
-      uint k = base + thread;
-      uint index = 0u, emit = 0u;
-      bool node = false;
-      uvec2 child = uvec2(0u);
-      if (k < total) {
-        uint e = lod_entry_of(k, entries);
-        uvec2 entry = lod_entry(source, e);
-        index = entry.x + (k - lod_prefix[e]);
-        uint level = entry.y & 0xffffu;
-        node = level == NU_NODE_LEVEL;
-        if (node) {
-          GpuClusterNode n = nodes[index];
-          if (node_visible(n)) {
-            emit = 1u;
-            child = uvec2(n.first, n.count_level);
-          } else if (pass == PASS_DEPTH) {
-            atomicAdd(culled, n.triangles);
-          }
-        } else {
-          GpuChildRange range = children[index];
-          if (range.count > 0u && refine(index, range)) {
-            emit = 1u;
-            child = uvec2(range.first, (range.count << 16) | (level + 1u));
-          }
-        }
+    // The round's passes over its items (one loop, so that the kernel holds one copy of it):
+    // WALK_FIRST draws what refines at no distance and queues the rest; only if the list was
+    // too small, WALK_COUNT passes bisect the halvings at which the refinements fit, and
+    // WALK_FINAL queues those and draws the others.
+    uint phase = WALK_FIRST;
+    // Bisection over the halvings: `fewest_fit` is the fewest known to fit (NU_LOD_TIGHTENINGS + 1:
+    // none known), every count below `fewest_open` is known not to.
+    uint fewest_open = 1u, fewest_fit = NU_LOD_TIGHTENINGS + 1u;
+    float tighten = 1.0;
+    while (phase != WALK_DONE) {
+      for (uint base = 0u; base < total; base += NU_VIEW_THREADS) {
+        uint k = base + thread;
+        WalkItem item = walk_item(k, total, source, entries, pass == PASS_DEPTH && phase == WALK_FIRST);
+        bool emit = hands_on(item, tighten);
+        uvec2 slots = ballot_step(emit, step);
+        uint slot = lod_filled[target] + slots.x;
+        bool queued = emit && slot < NU_LOD_LIST_CAPACITY;
+        if (queued && phase != WALK_COUNT) lod_list[target][slot] = item.child;
+        // FIRST draws what refines at no distance; FINAL what would refine but was left out (one
+        // call of draw(): each is a copy of the rasterizer in the compiled kernel).
+        bool wanted = hands_on(item, 1.0), left_out = wanted && !queued;
+        if (phase == WALK_FIRST && emit && !queued) lod_refused = 1u;
+        if (phase == WALK_FINAL && pass == PASS_DEPTH && left_out) atomicAdd(overflows, 1u);
+        bool drawn = phase == WALK_FIRST ? k < total && !emit : phase == WALK_FINAL && left_out;
+        if (drawn && !item.node) draw(item.index, pass, sum, weight);
+        end_step(step, target, slots.y);
       }
-      // Slots in item order: the invocations that emit set their bit in this step's ballot, and each
-      // counts the bits below its own (one barrier where a prefix sum takes twelve).
-      uint ballot = step & 1u;
-      if (emit == 1u) atomicOr(emit_ballot[ballot][thread / 32u], 1u << (thread % 32u));
-      barrier();
-      uint before = 0u, emitted = 0u;
-      for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) {
-        uint word = emit_ballot[ballot][w];
-        emitted += bitCount(word);
-        if (w < thread / 32u) before += bitCount(word);
-        else if (w == thread / 32u) before += bitCount(word & ((1u << (thread % 32u)) - 1u));
+      // The next phase (uniform: from shared memory after end_step's barrier).
+      if (phase == WALK_FIRST) {
+        phase = lod_refused != 0u ? WALK_COUNT : WALK_DONE;
+      } else if (phase == WALK_COUNT) {
+        bool fits = lod_filled[target] < NU_LOD_LIST_CAPACITY;  // a list filled exactly counts as full
+        uint tried = (fewest_open + fewest_fit) / 2u;
+        if (fits) fewest_fit = tried; else fewest_open = tried + 1u;
+        if (fewest_open >= fewest_fit) phase = WALK_FINAL;
+      } else {
+        phase = WALK_DONE;
       }
-      uint slot = lod_filled[target] + before;
-      bool queued = emit == 1u && slot < NU_LOD_LIST_CAPACITY;
-      if (queued) lod_list[target][slot] = child;
-      if (k < total && !queued && !node) draw(index, pass, sum, weight);
-      if (pass == PASS_DEPTH && emit == 1u && !queued) atomicAdd(overflows, 1u);
+      if (phase == WALK_COUNT) tighten = power_of_half((fewest_open + fewest_fit) / 2u);
+      if (phase == WALK_FINAL)  // if none fits: item order, as far as the list goes
+        tighten = fewest_fit <= NU_LOD_TIGHTENINGS ? power_of_half(fewest_fit) : 1.0;
       barrier();
-      if (thread == 0u) {
-        lod_filled[target] = min(lod_filled[target] + emitted, NU_LOD_LIST_CAPACITY);
-        for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) emit_ballot[ballot ^ 1u][w] = 0u;  // the next step's
+      if (thread == 0u && phase != WALK_DONE) {
+        lod_filled[target] = 0u;
+        lod_refused = 0u;
       }
       barrier();
-      ++step;
     }
     entries = lod_filled[target];
     source = target;
     barrier();
   }
 }
-

@@ -1,6 +1,7 @@
 // LOD selection in the kernel: a terrain under an emitting dome lit with LOD on and off agrees
 // to within the levels' geometric error, LOD visits fewer triangles, the walk is deterministic,
-// and a full list overflows safely (the parent is drawn, the event counted).
+// and a full list overflows safely (the parent is drawn, the event counted) and keeps the
+// refinements nearest the view point.
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -115,6 +116,32 @@ TEST_F(Lod, AFullListDrawsTheParentAndCountsTheOverflow) {
     ASSERT_TRUE(std::isfinite(e.x) && std::isfinite(e.y) && std::isfinite(e.z));
     ASSERT_LE(e.x, 3.1416f);  // never more than the dome's pi
   }
+}
+
+// Inside an emitting sphere with levels every view sees pi, if the triangles around the view point
+// are refined: a coarser level's chords lie in front of the finest surface and show the view
+// their backs. Asking for 100 times the refinement fills every list; when the refused items were
+// the last in item order, the chords next to the view point were often among them and those views
+// came out black (0.3 % of pi). With the round decided again at tighter distances they keep
+// their refinement.
+TEST_F(Lod, AnOverflowingListKeepsTheRefinementsNearestTheView) {
+  scene::Scene s;
+  scene::Material shell;
+  shell.id = "shell";
+  shell.emission = glm::vec3(1.0f);
+  s.materials = {shell};
+  s.add_instance(s.add_generated_mesh("shell", "sphere",
+                                      scene::ParamSet{{"radius", 1.0}, {"segments", 256.0}, {"rings", 128.0},
+                                                      {"levels", 5.0}, {"inward", true},
+                                                      {"material", std::string("shell")}}));
+  SolveOptions options;
+  options.kernel.resolution = 16;
+  options.kernel.lod_pixels = 0.01f;
+  const scene::FlatScene flat = scene::flatten(s);
+  for (std::uint32_t i = 0; i < flat.points.size(); i += 1500) options.views.push_back(i);
+  const Solution r = solve_irradiance(flat, options);
+  EXPECT_GT(r.passes[0].queue_overflows, 0u);
+  for (std::uint32_t p : options.views) EXPECT_NEAR(r.irradiance[p].x, 3.14159265f, 0.003f) << "point " << p;
 }
 
 }  // namespace
