@@ -13,7 +13,7 @@ add_library(nusselt_content_import STATIC
   import/openmesh_reader.cpp)
 target_include_directories(nusselt_content_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nusselt_content_import PUBLIC nusselt_scene
-                      PRIVATE OpenMeshCore TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader)
+                      PRIVATE OpenMeshCore TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
 # GCC 12 warns about OpenMesh's own property containers when they are instantiated here.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(import/openmesh_reader.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

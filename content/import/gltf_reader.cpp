@@ -1,9 +1,12 @@
 // glTF 2.0 reading with tinygltf. The only file that includes tiny_gltf.h.
 #include "import/gltf_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <functional>
+#include <set>
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -11,6 +14,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include "scene/scene_error.h"
@@ -152,6 +156,68 @@ std::vector<std::uint32_t> strip_or_fan_triangles(const std::vector<std::uint32_
   return out;
 }
 
+// The file's JSON (for a .glb, its JSON chunk), or a null value when it cannot be had: then
+// tinygltf's own error is the clearer message. A glTF 1.0 binary (header version 1) is refused
+// here, since its layout is not 2.0's.
+nlohmann::json peek_json(const std::filesystem::path& file, bool binary) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return nullptr;
+  std::string text;
+  if (binary) {
+    char header[20] = {};
+    if (!in.read(header, sizeof header)) return nullptr;
+    std::uint32_t version = 0, chunk_length = 0, chunk_type = 0;
+    std::memcpy(&version, header + 4, 4);
+    std::memcpy(&chunk_length, header + 12, 4);
+    std::memcpy(&chunk_type, header + 16, 4);
+    if (std::memcmp(header, "glTF", 4) != 0) return nullptr;
+    if (version == 1)
+      throw scene::SceneError(fmt::format("{}: a glTF 1.0 binary (GLB version 1), which the importer does not read: it "
+                                          "reads glTF 2.0 (convert it, e.g. with Blender or gltf-pipeline)",
+                                          file.string()));
+    if (chunk_type != 0x4E4F534Au || chunk_length > (64u << 20)) return nullptr;  // "JSON"
+    text.resize(chunk_length);
+    if (!in.read(text.data(), chunk_length)) return nullptr;
+  } else {
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  return nlohmann::json::parse(text, nullptr, false);  // discarded (not an exception) if malformed
+}
+
+// What tinygltf would read wrongly or not at all is refused with its name: another major
+// version than 2 and extensions the file requires (Draco compression above all).
+void refuse_unsupported(const std::filesystem::path& file, const nlohmann::json& json) {
+  if (!json.is_object()) return;
+  // glTF 1.0 keyed its top-level collections by name; 2.0 made them arrays (1.0 files may lack
+  // an asset.version to say so).
+  for (const char* collection : {"accessors", "bufferViews", "buffers", "meshes", "nodes", "materials"})
+    if (auto c = json.find(collection); c != json.end() && c->is_object())
+      throw scene::SceneError(fmt::format("{}: glTF 1.0 (its '{}' is an object keyed by name, not 2.0's array), which "
+                                          "the importer does not read: it reads glTF 2.0 (convert it, e.g. with "
+                                          "Blender or gltf-pipeline)",
+                                          file.string(), collection));
+  if (auto asset = json.find("asset"); asset != json.end() && asset->is_object()) {
+    if (auto v = asset->find("version"); v != asset->end() && v->is_string() && v->get<std::string>().rfind("2.", 0) != 0)
+      throw scene::SceneError(fmt::format("{}: glTF {} (asset.version), which the importer does not read: it reads glTF "
+                                          "2.0 (convert it, e.g. with Blender or gltf-pipeline)",
+                                          file.string(), v->get<std::string>()));
+  }
+  auto required = json.find("extensionsRequired");
+  if (required == json.end() || !required->is_array() || required->empty()) return;
+  std::string names;
+  for (const auto& e : *required) names += (names.empty() ? "" : ", ") + (e.is_string() ? e.get<std::string>() : e.dump());
+  const bool draco = std::any_of(required->begin(), required->end(),
+                                 [](const nlohmann::json& e) { return e == "KHR_draco_mesh_compression"; });
+  if (draco)
+    throw scene::SceneError(fmt::format("{}: Draco-compressed meshes (KHR_draco_mesh_compression), which the importer "
+                                        "does not decode: export without Draco compression, or decompress the file "
+                                        "(e.g. gltf-transform copy)",
+                                        file.string()));
+  throw scene::SceneError(fmt::format("{}: the file requires the glTF extension(s) {}, which the importer does not "
+                                      "support",
+                                      file.string(), names));
+}
+
 }  // namespace
 
 ImportedMesh read_gltf(const std::filesystem::path& file) {
@@ -160,6 +226,7 @@ ImportedMesh read_gltf(const std::filesystem::path& file) {
   tinygltf::Model model;
   std::string error, warning;
   const bool binary = mesh_file_format(file) == MeshFileFormat::Glb;
+  refuse_unsupported(file, peek_json(file, binary));
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &error, &warning, file.string())
                          : loader.LoadASCIIFromFile(&model, &error, &warning, file.string());
   if (!ok) throw scene::SceneError(fmt::format("{}: not a readable glTF 2.0 file: {}", file.string(), error));
@@ -184,6 +251,7 @@ ImportedMesh read_gltf(const std::filesystem::path& file) {
   // deeper than any exporter does: both are refused before the recursion can exhaust the stack.
   std::vector<bool> on_path(model.nodes.size(), false);
   int depth = 0;
+  std::set<std::string> skipped_modes;
   std::function<void(int, const glm::mat4&)> visit = [&](int index, const glm::mat4& parent) {
     if (index < 0 || std::size_t(index) >= model.nodes.size()) reader.fail(fmt::format("node {}", index), "no such node");
     if (on_path[index]) reader.fail(fmt::format("node {}", index), "it is its own descendant (the node graph has a cycle)");
@@ -199,6 +267,7 @@ ImportedMesh read_gltf(const std::filesystem::path& file) {
         if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
           out.warnings.push_back(fmt::format("mesh {}: a primitive of {} (mode {}, no triangles) was skipped", node.mesh,
                                              primitive_mode_name(mode), mode));
+          skipped_modes.insert(primitive_mode_name(mode));
           continue;
         }
         auto position = prim.attributes.find("POSITION");
@@ -245,6 +314,15 @@ ImportedMesh read_gltf(const std::filesystem::path& file) {
     on_path[index] = false;
   };
   for (int root : roots) visit(root, glm::mat4(1.0f));
+  if (out.triangles.empty()) {
+    std::string modes;
+    for (const std::string& m : skipped_modes) modes += (modes.empty() ? "" : " and ") + m;
+    throw scene::SceneError(
+        model.meshes.empty() ? fmt::format("{}: no meshes (nothing to import)", file.string())
+        : !modes.empty()     ? fmt::format("{}: no triangles: its primitives are {} only, which have no surface to light",
+                                           file.string(), modes)
+                             : fmt::format("{}: no triangles: no node of its scene refers to a mesh with any", file.string()));
+  }
   return out;
 }
 

@@ -43,7 +43,12 @@ scene::Mesh build(ImportedMesh in, const std::filesystem::path& file, const Impo
   // Triangles: indices in range, finite positions, non-zero area.
   std::vector<std::size_t> kept;
   std::vector<glm::vec3> face_normal_sum(in.positions.size(), glm::vec3(0.0f));
-  std::size_t degenerate = 0;
+  std::size_t degenerate = 0, not_finite = 0;
+  if (in.triangles.empty())
+    throw scene::SceneError(in.positions.empty()
+                                ? fmt::format("{}: an empty mesh (no vertices, no faces)", label)
+                                : fmt::format("{}: no faces: {} vertices and no triangle (points or lines only?), no "
+                                              "surface to light", label, in.positions.size()));
   for (std::size_t t = 0; t < in.triangles.size(); ++t) {
     const auto& v = in.triangles[t];
     for (std::uint32_t i : v)
@@ -56,13 +61,16 @@ scene::Mesh build(ImportedMesh in, const std::filesystem::path& file, const Impo
     const glm::vec3 n = glm::cross(b - a, c - a);  // twice the area, along the front normal
     if (!finite(a) || !finite(b) || !finite(c) || !finite(n) || glm::length(n) == 0.0f) {
       ++degenerate;
+      if (!finite(a) || !finite(b) || !finite(c)) ++not_finite;
       continue;
     }
     kept.push_back(t);
     for (std::uint32_t i : v) face_normal_sum[i] += n;
   }
   if (degenerate) warnings.push_back(fmt::format("{} degenerate triangles (zero area or not finite) dropped", degenerate));
-  if (kept.empty()) throw scene::SceneError(fmt::format("{}: no triangle with a non-zero area", label));
+  if (kept.empty())
+    throw scene::SceneError(fmt::format("{}: no triangle with a non-zero area: all {} are degenerate{}", label, degenerate,
+                                        not_finite ? fmt::format(" ({} with non-finite vertex positions)", not_finite) : ""));
 
   // Points: one per (vertex, material), so that each lit point has one material.
   scene::Mesh mesh;

@@ -54,6 +54,14 @@ std::vector<std::filesystem::path> require_finite_numbers(const std::filesystem:
 }  // namespace
 
 ImportedMesh read_obj(const std::filesystem::path& file) {
+  {
+    // tinyobjloader reads bytes as ASCII: UTF-16 text would parse as nothing at all.
+    std::ifstream in(file, std::ios::binary);
+    unsigned char bom[2] = {};
+    if (in.read(reinterpret_cast<char*>(bom), 2) && ((bom[0] == 0xFE && bom[1] == 0xFF) || (bom[0] == 0xFF && bom[1] == 0xFE)))
+      throw scene::SceneError(fmt::format("{}: UTF-16 text (byte-order mark {:02X} {:02X}), which the OBJ reader does "
+                                          "not read: save it as ASCII or UTF-8", file.string(), bom[0], bom[1]));
+  }
   std::error_code ec;
   for (const std::filesystem::path& library : require_finite_numbers(file, {"v", "vn", "vt"}, 6))  // v may carry a colour
     if (std::filesystem::is_regular_file(library, ec)) require_finite_numbers(library, {"Kd", "Ka", "Ks", "Ke", "Ns", "d", "Tr", "Ni"}, 3);
@@ -66,6 +74,15 @@ ImportedMesh read_obj(const std::filesystem::path& file) {
     throw scene::SceneError(fmt::format("{}: not a readable OBJ file: {}", file.string(),
                                         reader.Error().empty() ? "tinyobjloader gave no reason" : reader.Error()));
   const tinyobj::attrib_t& a = reader.GetAttrib();
+  std::size_t faces = 0, lines = 0, points = 0;
+  for (const tinyobj::shape_t& shape : reader.GetShapes())
+    faces += shape.mesh.num_face_vertices.size(), lines += shape.lines.num_line_vertices.size(),
+        points += shape.points.indices.size();
+  if (faces == 0 && !a.vertices.empty())
+    throw scene::SceneError(fmt::format("{}: no faces: {} vertices{}, no surface to light", file.string(),
+                                        a.vertices.size() / 3,
+                                        lines || points ? fmt::format(" in {} lines and {} points", lines, points)
+                                                        : std::string(" and nothing else")));
   ImportedMesh out;
   if (!reader.Warning().empty()) out.warnings.push_back(fmt::format("OBJ reader: {}", reader.Warning()));
   // OBJ indexes positions and normals separately: a vertex here is a (position, normal) pair.

@@ -1,10 +1,13 @@
 // OpenMesh-based reading. The only file that includes OpenMesh's headers.
 #include "import/openmesh_reader.h"
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -20,24 +23,55 @@ namespace nusselt::content {
 namespace {
 using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
 
-[[noreturn]] void bad_ply(const std::filesystem::path& file, std::size_t line, const std::string& what) {
-  throw scene::SceneError(fmt::format("{}:{}: not a well-formed PLY header: {}", file.string(), line, what));
+[[noreturn]] void bad_ply(const std::filesystem::path& file, std::size_t line, const std::string& what,
+                          const std::vector<std::string>& notes = {}) {
+  std::string also;
+  for (const std::string& n : notes) also += "; " + n;
+  throw scene::SceneError(fmt::format("{}:{}: not a well-formed PLY header: {}{}", file.string(), line, what, also));
 }
+
+// A PLY header as OpenMesh is given it: each line's words joined by one space, blank lines
+// dropped; `differs` when the file's own header is not already that (its body starts at `end`).
+struct PlyHeader {
+  std::string normalized;
+  std::uint64_t end = 0;
+  bool differs = false;
+  std::vector<std::string> warnings;
+};
 
 // OpenMesh's PLY reader trusts its header (a malformed element line crashes it: found by
 // tests/fuzz/fuzz_mesh_import.cpp), so the header is checked against the PLY grammar first:
 // "ply", one format line, then comments, obj_info, element and property lines up to end_header,
 // every property inside an element, known types only, counts that are whole numbers, and for
-// binary files a body at least as long as the fixed-size elements need.
-void check_ply_header(const std::filesystem::path& file) {
+// binary files a body at least as long as the fixed-size elements need. What other readers
+// (Assimp, Blender, MeshLab) let pass and OpenMesh does not, blank lines, runs of spaces or tabs
+// around the words and lines without a keyword (old Blender exporters wrote "Created by ..."
+// without "comment"), is accepted and normalized (PlyHeader): such lines are read as comments,
+// with a warning, and named if the header then fails.
+PlyHeader check_ply_header(const std::filesystem::path& file) {
+  static const std::set<std::string> kKeywords = {"comment", "obj_info", "element", "property", "end_header"};
   std::ifstream in(file, std::ios::binary);
-  std::string line;
+  std::string line, original;
   std::size_t number = 0;
+  PlyHeader header;
   auto next = [&]() -> bool {
-    if (!std::getline(in, line)) return false;
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    return true;
+    for (;;) {
+      if (!std::getline(in, line)) return false;
+      ++number;
+      original += line + "\n";
+      std::istringstream words(line);
+      std::string word, joined;
+      while (words >> word) joined += (joined.empty() ? "" : " ") + word;
+      line = joined;
+      if (line.empty()) continue;  // a blank line
+      if (number > 2 && !kKeywords.count(line.substr(0, line.find(' ')))) {
+        header.warnings.push_back(fmt::format("PLY header line {}: '{}' has no keyword: read as a comment", number,
+                                              line.substr(0, 60)));
+        continue;
+      }
+      header.normalized += line + "\n";
+      return true;
+    }
   };
   if (!next() || line != "ply") bad_ply(file, 1, "the first line must be 'ply'");
   if (!next()) bad_ply(file, number, "no format line");
@@ -58,7 +92,7 @@ void check_ply_header(const std::filesystem::path& file) {
   std::uint64_t count = 0, record = 0, body_needed = 0, total_elements = 0;
   while (next()) {
     std::istringstream fields(line);
-    if (!(fields >> word)) bad_ply(file, number, "an empty line");
+    fields >> word;  // never empty: next() skips blank lines
     if (word == "comment" || word == "obj_info") continue;
     if (word == "end_header") {
       ended = true;
@@ -68,31 +102,33 @@ void check_ply_header(const std::filesystem::path& file) {
       if (in_element && fixed) body_needed += count * record;
       std::string name, rest;
       long long n = -1;
-      if (!(fields >> name >> n) || n < 0 || (fields >> rest)) bad_ply(file, number, "expected 'element NAME COUNT'");
+      if (!(fields >> name >> n) || n < 0 || (fields >> rest))
+        bad_ply(file, number, "expected 'element NAME COUNT'", header.warnings);
       in_element = true, fixed = true, count = std::uint64_t(n), record = 0;
       total_elements += count;
       continue;
     }
     if (word == "property") {
-      if (!in_element) bad_ply(file, number, "a property before any element");
+      if (!in_element) bad_ply(file, number, "a property before any element", header.warnings);
       std::string type, name, rest;
-      if (!(fields >> type)) bad_ply(file, number, "expected a property type");
+      if (!(fields >> type)) bad_ply(file, number, "expected a property type", header.warnings);
       if (type == "list") {
         std::string count_type, item_type;
         if (!(fields >> count_type >> item_type >> name) || !kTypes.count(count_type) || !kTypes.count(item_type) ||
             (fields >> rest))
-          bad_ply(file, number, "expected 'property list COUNT_TYPE ITEM_TYPE NAME'");
+          bad_ply(file, number, "expected 'property list COUNT_TYPE ITEM_TYPE NAME'", header.warnings);
         fixed = false;
       } else {
         if (!kTypes.count(type) || !(fields >> name) || (fields >> rest))
-          bad_ply(file, number, "expected 'property TYPE NAME' with a known type");
+          bad_ply(file, number, "expected 'property TYPE NAME' with a known type", header.warnings);
         record += size_of(type);
       }
       continue;
     }
-    bad_ply(file, number, fmt::format("unknown keyword '{}'", word));
   }
-  if (!ended) bad_ply(file, number, "no end_header line");
+  if (!ended) bad_ply(file, number, "no end_header line", header.warnings);
+  header.end = std::uint64_t(in.tellg());
+  header.differs = header.normalized != original;
   if (in_element && fixed) body_needed += count * record;
   if (kind == "ascii") {
     // Every element is a line of at least two bytes ("0\n").
@@ -108,7 +144,31 @@ void check_ply_header(const std::filesystem::path& file) {
       throw scene::SceneError(fmt::format("{}: the PLY body is shorter than its header's elements need ({} bytes, {} given)",
                                           file.string(), body_needed, size < header_end ? 0 : size - header_end));
   }
+  return header;
 }
+
+// A copy of a PLY file with its header normalized, removed when this goes out of scope.
+class NormalizedPly {
+ public:
+  NormalizedPly(const std::filesystem::path& file, const PlyHeader& header) {
+    static int serial = 0;
+    path_ = std::filesystem::temp_directory_path() /
+            fmt::format("nusselt-ply-{}-{}.ply", static_cast<long>(::getpid()), ++serial);
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(std::streamoff(header.end));
+    std::ofstream out(path_, std::ios::binary | std::ios::trunc);
+    out << header.normalized << in.rdbuf();
+    if (!out) throw scene::SceneError(fmt::format("{}: could not write a normalized copy to {}", file.string(), path_.string()));
+  }
+  ~NormalizedPly() {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+  }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
 
 // OpenMesh's OFF reader reserves what the counts line says (a garbage count is a 4 GB
 // allocation: found by the fuzzer): the counts must fit the file, each vertex a line of at least
@@ -174,7 +234,13 @@ void check_stl_size(const std::filesystem::path& file) {
 
 ImportedMesh read_with_openmesh(const std::filesystem::path& file) {
   const MeshFileFormat format = mesh_file_format(file);
-  if (format == MeshFileFormat::Ply) check_ply_header(file);
+  std::unique_ptr<NormalizedPly> normalized;
+  std::vector<std::string> header_warnings;
+  if (format == MeshFileFormat::Ply) {
+    const PlyHeader header = check_ply_header(file);
+    if (header.differs) normalized = std::make_unique<NormalizedPly>(file, header);
+    header_warnings = header.warnings;
+  }
   if (format == MeshFileFormat::Off) check_off_counts(file);
   if (format == MeshFileFormat::Stl) check_stl_size(file);
   TriMesh mesh;
@@ -185,11 +251,12 @@ ImportedMesh read_with_openmesh(const std::filesystem::path& file) {
   options += OpenMesh::IO::Options::VertexNormal;
   options += OpenMesh::IO::Options::VertexColor;
   options += OpenMesh::IO::Options::FaceColor;
-  if (!OpenMesh::IO::read_mesh(mesh, file.string(), options))
+  if (!OpenMesh::IO::read_mesh(mesh, normalized ? normalized->path().string() : file.string(), options))
     throw scene::SceneError(fmt::format("{}: OpenMesh could not read it as a {} mesh", file.string(),
                                         file.extension().string()));
 
   ImportedMesh out;
+  out.warnings = header_warnings;
   out.positions.reserve(mesh.n_vertices());
   for (const auto v : mesh.vertices()) {
     const auto p = mesh.point(v);

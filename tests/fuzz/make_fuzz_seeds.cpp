@@ -14,6 +14,17 @@ namespace {
 void write(const std::filesystem::path& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
+
+// A binary STL of one triangle: 80 header bytes, the count, and one 50-byte record.
+std::string binary_stl() {
+  std::string out(80, ' ');
+  const std::uint32_t count = 1;
+  out.append(reinterpret_cast<const char*>(&count), 4);
+  const float record[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};
+  out.append(reinterpret_cast<const char*>(record), sizeof record);
+  out.append(2, '\0');  // attribute byte count
+  return out;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -40,7 +51,8 @@ int main(int argc, char** argv) {
     write(dir / "mesh_points" / (std::string(generator) + ".nupoints"), bytes.points);
     write(dir / "mesh_lod" / (std::string(generator) + ".nulod"), bytes.lod);
   }
-  // Mesh files, one per fuzzed format; the first byte picks it (fuzz_mesh_import.cpp: 0 OBJ, 1 glTF).
+  // Mesh files, one per fuzzed format; the first byte picks it (fuzz_mesh_import.cpp: 0 OBJ, 1 glTF,
+  // 3 OFF, 4 STL).
   const std::pair<char, std::string> files[] = {
       {0, "mtllib none.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\nusemtl a\nf 1//1 2//1 3//1\n"
           "usemtl b\nf 1 3 4\nf 1 2 3 4\n"},
@@ -50,6 +62,9 @@ int main(int argc, char** argv) {
              "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
              "bufferViews": [{"buffer": 0, "byteLength": 36}],
              "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}]})"},
+      {3, "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n4 0 1 2 3\n"},
+      {4, "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid s\n"},
+      {4, binary_stl()},
   };
   int n = 0;
   for (const auto& [format, text] : files) write(dir / "mesh_import" / ("seed" + std::to_string(n++)), std::string(1, format) + text);

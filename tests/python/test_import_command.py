@@ -126,7 +126,9 @@ def test_several_files_merge_into_one_set(nusselt_bin, tmp_path):
 @pytest.mark.parametrize("content, message", [
     ("v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "vertex coordinate 'nan' is not a finite number"),
     ("v 1e999 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "is not a finite number"),
-    ("# nothing at all\n", "no triangle"),
+    ("# nothing at all\n", "an empty mesh (no vertices, no faces)"),
+    ("v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2 3\n", "no faces: 3 vertices in 1 lines and 0 points"),
+    ("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n", "no triangle with a non-zero area: all 1 are degenerate"),
     ("v 0 0 0\nv 1 0 0\nf 1 2 7\n", "vertex"),
 ])
 def test_bad_input_is_a_clear_error_and_leaves_nothing(nusselt_bin, tmp_path, content, message):

@@ -1,11 +1,14 @@
 // The importer on small real files of each format written by the test: geometry, winding,
 // normals, colours and materials come through; bad files give clear errors; a scene file can
 // refer to a mesh file; load_scene takes every kind of SCENE argument.
+#include <unistd.h>
+
 #include <fstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <glm/geometric.hpp>
 
 #include "import/imported_mesh.h"
@@ -70,6 +73,32 @@ TEST(MeshImport, PlyVertexColoursAreLinearized) {
   EXPECT_NEAR(m.points.colours[0].x, 1.0f, 1e-6f);
   EXPECT_NEAR(m.points.colours[0].y, srgb_to_linear(128 / 255.0f), 1e-6f);  // about 0.216
   EXPECT_NEAR(m.points.normals[0].z, 1.0f, 1e-6f);
+}
+
+// Headers that rply, Blender and MeshLab read and OpenMesh alone does not: blank lines, tabs and
+// runs of spaces around the words, CRLF line ends, in text and binary files.
+TEST(MeshImport, PlyHeadersAreReadAsOtherReadersReadThem) {
+  test::TempDir dir;
+  write(dir.path() / "loose.ply",
+        "ply  \r\nformat   ascii 1.0\r\n\r\ncomment exported by hand\r\nelement vertex 3\r\nproperty\tfloat x\r\n"
+        "property float  y\r\nproperty float z \r\n\r\nelement face 1\r\nproperty list uchar int vertex_indices\r\n"
+        "end_header   \r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n");
+  EXPECT_EQ(import_mesh_file(dir.path() / "loose.ply").mesh.finest().triangles.size(), 1u);
+  std::string binary = "ply\r\nformat binary_little_endian 1.0\r\n\r\nelement vertex 3\r\nproperty float x\r\n"
+                       "property float y\r\nproperty float z\r\nelement face 1\r\n"
+                       "property list uchar int vertex_indices\r\nend_header\n";
+  const float corners[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  binary.append(reinterpret_cast<const char*>(corners), sizeof corners);
+  const std::uint8_t n = 3;
+  const std::int32_t face[3] = {0, 1, 2};
+  binary.append(reinterpret_cast<const char*>(&n), 1).append(reinterpret_cast<const char*>(face), sizeof face);
+  write(dir.path() / "loose_binary.ply", binary);
+  const scene::Mesh m = import_mesh_file(dir.path() / "loose_binary.ply").mesh;
+  ASSERT_EQ(m.finest().triangles.size(), 1u);
+  EXPECT_EQ(m.bounds().max, glm::vec3(1, 1, 0));
+  // The normalized copy OpenMesh read is gone.
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::temp_directory_path()))
+    EXPECT_EQ(e.path().filename().string().rfind(fmt::format("nusselt-ply-{}-", ::getpid()), 0), std::string::npos);
 }
 
 TEST(MeshImport, StlAndOffAreRead) {
@@ -181,6 +210,39 @@ TEST(MeshImport, GltfNodeCyclesAndDeepNestingAreClearErrors) {
               ThrowsMessage<SceneError>(HasSubstr("nodes nested more than 256 deep")));
 }
 
+// What the importer does not read is refused with its name: glTF 1.0 (text and binary), Draco
+// compression and other required extensions, and files whose primitives hold no triangles.
+TEST(MeshImport, UnsupportedGltfFeaturesAreRefusedByName) {
+  test::TempDir dir;
+  std::string quads = gltf_strip_and_fan();
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string text = quads;
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  write(dir.path() / "v1.gltf", with(R"("version": "2.0")", R"("version": "1.0")"));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "v1.gltf"); },
+              ThrowsMessage<SceneError>(HasSubstr("v1.gltf: glTF 1.0 (asset.version), which the importer does not read")));
+  std::string glb = "glTF";
+  const std::uint32_t header[4] = {1u, 40u, 20u, 0u};  // version 1, length, content length, format
+  glb.append(reinterpret_cast<const char*>(header), sizeof header);
+  glb += R"({"asset": {"version": "1.0"}})";
+  write(dir.path() / "v1.glb", glb);
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "v1.glb"); },
+              ThrowsMessage<SceneError>(HasSubstr("v1.glb: a glTF 1.0 binary (GLB version 1)")));
+  write(dir.path() / "draco.gltf",
+        with(R"("asset")", R"("extensionsUsed": ["KHR_draco_mesh_compression"], "extensionsRequired": ["KHR_draco_mesh_compression"], "asset")"));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "draco.gltf"); },
+              ThrowsMessage<SceneError>(HasSubstr("draco.gltf: Draco-compressed meshes (KHR_draco_mesh_compression)")));
+  write(dir.path() / "ext.gltf", with(R"("asset")", R"("extensionsRequired": ["EXT_meshopt_compression"], "asset")"));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "ext.gltf"); },
+              ThrowsMessage<SceneError>(HasSubstr("requires the glTF extension(s) EXT_meshopt_compression")));
+  write(dir.path() / "points.gltf", gltf_strip_and_fan(R"([{"children": [1]}, {"mesh": 0}])").replace(
+                                        quads.find(R"("mode": 5)"), 9, R"("mode": 1)"));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "points.gltf"); },
+              ThrowsMessage<SceneError>(HasSubstr("no triangles: its primitives are lines and points only")));
+}
+
 TEST(MeshImport, ExtensionsAreReadInAnyCase) {
   test::TempDir dir;
   write(dir.path() / "T.STL",
@@ -209,7 +271,7 @@ TEST(MeshImport, BadFilesAreClearErrors) {
   write(dir.path() / "empty.obj", "# nothing\n");
   EXPECT_THAT([&] { import_mesh_file(dir.path() / "junk.ply"); }, ThrowsMessage<SceneError>(HasSubstr("junk.ply:1: not a well-formed PLY header")));
   EXPECT_THAT([&] { import_mesh_file(dir.path() / "junk.gltf"); }, ThrowsMessage<SceneError>(HasSubstr("not a readable glTF 2.0 file")));
-  EXPECT_THAT([&] { import_mesh_file(dir.path() / "empty.obj"); }, ThrowsMessage<SceneError>(HasSubstr("no triangle with a non-zero area")));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "empty.obj"); }, ThrowsMessage<SceneError>(HasSubstr("empty.obj: an empty mesh (no vertices, no faces)")));
   EXPECT_THAT([&] { import_mesh_file(dir.path() / "missing.obj"); }, ThrowsMessage<SceneError>(HasSubstr("missing.obj: no such file")));
   EXPECT_THAT([&] { import_mesh_file(dir.path() / "model.fbx"); }, ThrowsMessage<SceneError>(HasSubstr("not a mesh format")));
 }
@@ -252,7 +314,9 @@ TEST(MeshImport, FilesThatBrokeOpenMeshAreClearErrors) {
     EXPECT_THROW(import_mesh_file(dir.path() / name), SceneError) << name;
   }
   EXPECT_THAT([&] { import_mesh_file(dir.path() / "header.ply"); },
-              ThrowsMessage<SceneError>(HasSubstr("header.ply:3: not a well-formed PLY header: unknown keyword 'elementent'")));
+              ThrowsMessage<SceneError>(HasSubstr("header.ply:4: not a well-formed PLY header: a property before any "
+                                                  "element; PLY header line 3: 'elementent face 0' has no keyword: read "
+                                                  "as a comment")));
 }
 
 }  // namespace
