@@ -39,6 +39,12 @@ std::vector<std::uint8_t> to_srgb8(const Image& image, float exposure) {
 void write_image(const std::filesystem::path& path, const Image& image, float exposure) {
   const std::string ext = path.extension().string();
   if (image.width <= 0 || image.height <= 0) throw std::invalid_argument("an image needs a positive size");
+  // A non-finite pixel would be written as black without a word: refuse the image instead.
+  for (std::size_t i = 0; i < image.pixels.size(); ++i)
+    if (!std::isfinite(image.pixels[i].x) || !std::isfinite(image.pixels[i].y) || !std::isfinite(image.pixels[i].z) ||
+        !std::isfinite(exposure))
+      throw std::runtime_error(fmt::format("{}: pixel ({}, {}) is not finite; nothing written", path.string(),
+                                           i % std::size_t(image.width), i / std::size_t(image.width)));
   const std::vector<std::uint8_t> rgb = to_srgb8(image, exposure);
   std::string bytes;
   if (ext == ".png") {

@@ -1,6 +1,7 @@
 // Writing the per-point table.
 #include "scene/point_table.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -35,6 +36,13 @@ void write_point_table(const std::filesystem::path& path, const FlatScene& scene
   if (values.irradiance.size() != n || values.radiance.size() != n ||
       (values.standard_error && values.standard_error->size() != n))
     throw std::invalid_argument("the values do not belong to this scene: one per point is needed");
+  // Every table of values leaves through here (irradiance, reference, game): none with a NaN
+  // or an infinity in it, whatever computed them.
+  auto finite = [](const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  for (std::size_t i = 0; i < n; ++i)
+    if (!finite(values.irradiance[i]) || !finite(values.radiance[i]) ||
+        (values.standard_error && !finite((*values.standard_error)[i])))
+      throw std::runtime_error(fmt::format("{}: point {} has a non-finite value; nothing written", path.string(), i));
   const std::size_t columns = values.standard_error ? 15 : 12;
   const std::string ext = path.extension().string();
   std::string bytes;

@@ -24,7 +24,8 @@ struct PointValues {
   const std::vector<glm::vec3>* standard_error = nullptr;  // adds the three sE columns
 };
 
-// Chooses the format by extension (.npy or .csv) and writes atomically; throws
+// Chooses the format by extension (.npy or .csv) and writes atomically; refuses (runtime_error,
+// nothing written) a table with a non-finite value; throws
 // std::invalid_argument for another extension or values of another length, and io::IoError if
 // writing fails.
 void write_point_table(const std::filesystem::path& path, const FlatScene& scene, const PointValues& values,

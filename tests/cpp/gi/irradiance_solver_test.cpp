@@ -3,8 +3,11 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 
 #include <fmt/format.h>
+#include <limits>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -155,6 +158,12 @@ TEST_F(Solver, TablesAreWrittenAsNpyAndCsv) {
   std::getline(csv, first);
   EXPECT_EQ(first, scene::kPointColumns);
   EXPECT_THROW(scene::write_point_table(dir.path() / "e.txt", flat, {s.irradiance, s.radiance}), std::invalid_argument);
+  // A non-finite value is refused whatever computed it, and nothing is written.
+  std::vector<glm::vec3> bad = s.irradiance;
+  bad[7].z = std::numeric_limits<float>::infinity();
+  EXPECT_THAT([&] { scene::write_point_table(dir.path() / "bad.npy", flat, {bad, s.radiance}); },
+              ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr("point 7 has a non-finite value")));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "bad.npy"));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -147,6 +148,11 @@ TEST(Image, PngAndPpmRoundTripTheEncodedValues) {
   }
   EXPECT_THROW(write_image(temp_file("x.bmp"), img), std::invalid_argument);
   EXPECT_FALSE(std::filesystem::exists(temp_file("x.bmp")));
+  // A non-finite pixel is refused, not written as black.
+  img.at(2, 1).y = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THAT([&] { write_image(temp_file("nan.png"), img); },
+              ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr("pixel (2, 1) is not finite")));
+  EXPECT_FALSE(std::filesystem::exists(temp_file("nan.png")));
 }
 
 }  // namespace
