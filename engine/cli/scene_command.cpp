@@ -59,7 +59,7 @@ void add_scene_command(CLI::App& app, int& /*status*/) {
   auto flat_folder = std::make_shared<std::string>();
   auto flat_time = std::make_shared<double>(0.0);
   flat->add_option("SCENE", *flat_source, "Built-in scene name, scene .json, .numeta mesh set or mesh file")->required();
-  flat->add_option("FOLDER", *flat_folder, "Where to write points.npy, triangles.npy, ... and flat.json")->required();
+  flat->add_option("FOLDER", *flat_folder, "Where to write flat.json and the tables it names (points.CRC.npy, ...)")->required();
   flat->add_option("--time", *flat_time, "Seconds since the start (places the suns)");
   flat->callback([flat_source, flat_folder, flat_time] {
     const scene::FlatScene f = scene::flatten(content::load_scene(*flat_source), *flat_time);

@@ -1,6 +1,11 @@
 // Writing the flattened tables as .npy files.
 #include "scene/flat_scene_files.h"
 
+#include <zlib.h>
+
+#include <map>
+#include <set>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -23,9 +28,40 @@ constexpr const char* kNodeDescr =
     "[('centre', '<f4', (3,)), ('radius', '<f4'), ('cone_axis', '<f4', (3,)), ('cone_cos', '<f4'), ('first', '<u4'), "
     "('count_level', '<u4'), ('triangles', '<u4'), ('reserved', '<u4')]";
 
+// The tables' names, in the order written.
+constexpr const char* kTables[] = {"points", "triangles", "children", "levels", "materials", "nudges", "nodes"};
+
+// Writes one table as NAME.CRC.npy (CRC: the CRC-32 of its bytes, eight hex digits) and returns
+// that file name, so that a new set of tables never overwrites the one flat.json names now.
 template <class T>
-void write_table(const std::filesystem::path& path, const std::vector<T>& items, const char* descr) {
-  io::write_file_atomically(path, io::npy_records(items.data(), items.size() * sizeof(T), items.size(), descr));
+std::string write_table(const std::filesystem::path& folder, const char* name, const std::vector<T>& items,
+                        const char* descr) {
+  const std::string bytes = io::npy_records(items.data(), items.size() * sizeof(T), items.size(), descr);
+  uLong crc = crc32(0L, Z_NULL, 0);
+  for (std::size_t at = 0; at < bytes.size(); at += 1u << 30)
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(bytes.data() + at), uInt(std::min<std::size_t>(bytes.size() - at, 1u << 30)));
+  const std::string file = fmt::format("{}.{:08x}.npy", name, std::uint32_t(crc));
+  io::write_file_atomically(folder / file, bytes);
+  return file;
+}
+
+// After flat.json is in place: the tables it no longer names (NAME.npy of older writers, or
+// NAME.CRC.npy) go. A leftover is harmless, so failures are ignored.
+void remove_stale_tables(const std::filesystem::path& folder, const std::set<std::string>& keep) {
+  std::error_code ec;
+  std::vector<std::filesystem::path> doomed;
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string file = it->path().filename().string();
+    for (const char* name : kTables) {
+      const std::string stem = std::string(name) + ".";
+      const bool legacy = file == stem + "npy";
+      const bool hashed = file.size() == stem.size() + 12 && file.compare(0, stem.size(), stem) == 0 &&
+                          file.compare(file.size() - 4, 4, ".npy") == 0 &&
+                          file.find_first_not_of("0123456789abcdef", stem.size()) == stem.size() + 8;
+      if ((legacy || hashed) && !keep.count(file)) doomed.push_back(it->path());
+    }
+  }
+  for (const std::filesystem::path& p : doomed) std::filesystem::remove(p, ec);
 }
 
 }  // namespace
@@ -33,14 +69,16 @@ void write_table(const std::filesystem::path& path, const std::vector<T>& items,
 void write_flat_scene(const FlatScene& scene, const std::filesystem::path& folder) {
   try {
     std::filesystem::create_directories(folder);
-    write_table(folder / "points.npy", scene.points, kPointDescr);
-    write_table(folder / "triangles.npy", scene.triangles, kTriangleDescr);
-    write_table(folder / "children.npy", scene.children, kChildDescr);
-    write_table(folder / "levels.npy", scene.levels, kLevelDescr);
-    write_table(folder / "materials.npy", scene.materials, kMaterialDescr);
-    write_table(folder / "nudges.npy", scene.view_nudges, kVec4Descr);
-    write_table(folder / "nodes.npy", scene.cluster_tree.nodes, kNodeDescr);
+    nlohmann::ordered_json tables;
+    tables["points"] = write_table(folder, "points", scene.points, kPointDescr);
+    tables["triangles"] = write_table(folder, "triangles", scene.triangles, kTriangleDescr);
+    tables["children"] = write_table(folder, "children", scene.children, kChildDescr);
+    tables["levels"] = write_table(folder, "levels", scene.levels, kLevelDescr);
+    tables["materials"] = write_table(folder, "materials", scene.materials, kMaterialDescr);
+    tables["nudges"] = write_table(folder, "nudges", scene.view_nudges, kVec4Descr);
+    tables["nodes"] = write_table(folder, "nodes", scene.cluster_tree.nodes, kNodeDescr);
     nlohmann::ordered_json meta;
+    meta["tables"] = tables;
     meta["background"] = {scene.background.x, scene.background.y, scene.background.z};
     meta["material_ids"] = scene.material_ids;
     meta["instances"] = nlohmann::ordered_json::array();
@@ -53,7 +91,11 @@ void write_flat_scene(const FlatScene& scene, const std::filesystem::path& folde
     nlohmann::ordered_json roots = nlohmann::ordered_json::array();
     for (const glm::uvec2& r : scene.cluster_tree.roots) roots.push_back({r.x, r.y});
     meta["cluster_tree"] = {{"roots", roots}, {"see_through_roots", scene.cluster_tree.see_through_roots}};
+    // The commit point: until this rename the folder holds the previous scene whole.
     io::write_file_atomically(folder / "flat.json", meta.dump(2) + "\n");
+    std::set<std::string> keep;
+    for (const auto& [name, file] : tables.items()) keep.insert(file.get<std::string>());
+    remove_stale_tables(folder, keep);
   } catch (const std::exception& e) {
     throw SceneError(fmt::format("{}: writing the flattened scene failed: {}", folder.string(), e.what()));
   }

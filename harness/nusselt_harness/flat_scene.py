@@ -80,12 +80,16 @@ def _load(path: Path, dtype: np.dtype) -> np.ndarray:
 def load_flat_scene(folder: Path | str) -> FlatScene:
     folder = Path(folder)
     meta = json.loads((folder / "flat.json").read_text())
-    nudges = np.load(folder / "nudges.npy")["xyzw"][:, :3]
+    # flat.json names its tables (NAME.CRC.npy, engine/scene/flat_scene_files.h); older writers
+    # used NAME.npy.
+    tables = {name: folder / meta.get("tables", {}).get(name, f"{name}.npy")
+              for name in ("points", "triangles", "children", "levels", "materials", "nudges", "nodes")}
+    nudges = np.load(tables["nudges"])["xyzw"][:, :3]
     tree = meta["cluster_tree"]
-    return FlatScene(_load(folder / "points.npy", GPU_POINT), _load(folder / "triangles.npy", GPU_TRIANGLE),
-                     _load(folder / "children.npy", GPU_CHILD_RANGE), _load(folder / "levels.npy", GPU_LOD_LEVEL),
-                     _load(folder / "materials.npy", GPU_MATERIAL), nudges, tuple(meta["background"]),
-                     meta["instances"], _load(folder / "nodes.npy", GPU_CLUSTER_NODE),
+    return FlatScene(_load(tables["points"], GPU_POINT), _load(tables["triangles"], GPU_TRIANGLE),
+                     _load(tables["children"], GPU_CHILD_RANGE), _load(tables["levels"], GPU_LOD_LEVEL),
+                     _load(tables["materials"], GPU_MATERIAL), nudges, tuple(meta["background"]),
+                     meta["instances"], _load(tables["nodes"], GPU_CLUSTER_NODE),
                      np.array(tree["roots"], dtype=np.uint32).reshape(-1, 2), int(tree["see_through_roots"]))
 
 
