@@ -17,7 +17,7 @@ def flatten(nusselt_bin, scene, folder):
 def test_an_interrupted_flattening_leaves_the_previous_scene_and_a_finished_one_cleans_up(nusselt_bin, tmp_path):
     flatten(nusselt_bin, "coaxial_disk", tmp_path)
     disk = load_flat_scene(tmp_path)
-    names = sorted(p.name for p in tmp_path.iterdir())
+    names = sorted((p.name for p in tmp_path.iterdir()), key=lambda n: n != "flat.json")
     tables = r"(children|levels|materials|nodes|nudges|points|triangles)\.[0-9a-f]{8}\.npy"
     assert names[0] == "flat.json" and len(names) == 8 and all(re.fullmatch(tables, n) for n in names[1:]), names
     # What a flattening of another scene leaves when it is killed before flat.json: new tables.
