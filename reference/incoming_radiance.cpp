@@ -11,6 +11,8 @@
 
 namespace nusselt::reference {
 
+constexpr float kOneOverPi = 0.318309886183790671538f;
+
 // One see-through crossing (or the opaque end) along the ray.
 struct IncomingRadiance::Event {
   Hit hit;
@@ -39,9 +41,17 @@ glm::vec3 IncomingRadiance::surface_radiance(const Hit& hit, const glm::vec3& po
   glm::vec3 out = emission_weight * m.emission;
   if (depth > 0 && glm::dot(m.albedo, m.albedo) > 0.0f) {
     const Frame frame(hit.normal);
-    const glm::vec3 d = frame.to_world(cosine_weighted(glm::vec2(rng.uniform(), rng.uniform())));
     const glm::vec3 from = point + hit.normal * scene_.epsilon();
-    out += m.albedo * (*this)(from, d, depth - 1, rng, rays);  // cosine sampling: the pdf cancels cos / pi
+    // Next-event estimation at every path vertex, not only the first: one light sample, weighted
+    // by the balance heuristic against the one cosine-weighted ray below, whose emitter hits take
+    // the other weight (the ray is given this vertex's normal for that).
+    if (lights_) {
+      out += m.albedo * kOneOverPi * lights_->direct_irradiance(from, hit.normal, 1, rng, true);
+      ++rays;
+    }
+    const glm::vec3 d = frame.to_world(cosine_weighted(glm::vec2(rng.uniform(), rng.uniform())));
+    // Cosine sampling: the pdf cancels cos / pi.
+    out += m.albedo * (*this)(from, d, depth - 1, rng, rays, lights_ ? &hit.normal : nullptr);
   }
   return out;
 }

@@ -5,7 +5,9 @@
 //   shows its transmission times its front.
 // - Physical: path tracing of the continuous scene. A surface sends out Le + albedo * E / pi with
 //   E estimated by one cosine-weighted sample around its geometric normal (recursively, up to the
-//   bounce depth); one-sided surfaces and cards as above.
+//   bounce depth) and, with a light sampler, one light sample at that vertex too, the two
+//   combined by the balance heuristic (next-event estimation with multiple importance sampling at
+//   every path vertex); one-sided surfaces and cards as above.
 // See-through materials composite front to back in both: a sheet of opacity a shows a times its
 // radiance and lets 1 - a through; a volume (closed mesh, outward normals) attenuates by
 // exp(-extinction * length inside) and glows over each segment inside it with (1 - its
@@ -33,9 +35,9 @@ class IncomingRadiance {
   IncomingRadiance(const RayScene& scene, Model model);
 
   void set_vertex_radiance(const std::vector<glm::vec3>* radiance) { vertex_radiance_ = radiance; }
-  // With a light sampler, a ray from a view origin (a call with `view_normal`) sees the emission of
-  // the emitters the sampler samples weighted by the balance heuristic (the caller adds the light
-  // samples' share, EmitterSampler::direct_irradiance with mis); bounces see emission in full.
+  // With a light sampler, a ray from a view origin or a path vertex (a call with `view_normal`)
+  // sees the emission of the emitters the sampler samples weighted by the balance heuristic (the
+  // caller adds the light samples' share, EmitterSampler::direct_irradiance with mis).
   void set_light_sampler(const EmitterSampler* lights) { lights_ = lights; }
 
   // Radiance arriving at `origin` from unit `direction`; `depth` bounces left (physical model).
