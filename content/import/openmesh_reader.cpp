@@ -3,6 +3,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <tuple>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -32,10 +35,22 @@ using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
 
 // A PLY header as OpenMesh is given it: each line's words joined by one space, blank lines
 // dropped; `differs` when the file's own header is not already that (its body starts at `end`).
+struct PlyProperty {
+  bool list = false;
+  std::uint32_t count_size = 0, item_size = 0;  // bytes (a list's count; a scalar's or list item's)
+  std::string name;
+};
+struct PlyElement {
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<PlyProperty> properties;
+};
 struct PlyHeader {
   std::string normalized;
   std::uint64_t end = 0;
   bool differs = false;
+  bool ascii = true, big_endian = false;
+  std::vector<PlyElement> elements;
   std::vector<std::string> warnings;
 };
 
@@ -82,7 +97,9 @@ PlyHeader check_ply_header(const std::filesystem::path& file) {
     bad_ply(file, number, "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
   static const std::set<std::string> kTypes = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
                                                "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
-  auto size_of = [](const std::string& t) -> std::uint64_t {
+  header.ascii = kind == "ascii";
+  header.big_endian = kind == "binary_big_endian";
+  auto size_of = [](const std::string& t) -> std::uint32_t {
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
     if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
     if (t == "double" || t == "float64") return 8;
@@ -106,6 +123,7 @@ PlyHeader check_ply_header(const std::filesystem::path& file) {
         bad_ply(file, number, "expected 'element NAME COUNT'", header.warnings);
       in_element = true, fixed = true, count = std::uint64_t(n), record = 0;
       total_elements += count;
+      header.elements.push_back(PlyElement{name, count, {}});
       continue;
     }
     if (word == "property") {
@@ -118,15 +136,36 @@ PlyHeader check_ply_header(const std::filesystem::path& file) {
             (fields >> rest))
           bad_ply(file, number, "expected 'property list COUNT_TYPE ITEM_TYPE NAME'", header.warnings);
         fixed = false;
+        header.elements.back().properties.push_back(PlyProperty{true, size_of(count_type), size_of(item_type), name});
       } else {
         if (!kTypes.count(type) || !(fields >> name) || (fields >> rest))
           bad_ply(file, number, "expected 'property TYPE NAME' with a known type", header.warnings);
         record += size_of(type);
+        header.elements.back().properties.push_back(PlyProperty{false, 0, size_of(type), name});
       }
       continue;
     }
   }
   if (!ended) bad_ply(file, number, "no end_header line", header.warnings);
+  // What OpenMesh's reader takes for granted (a face element's colours without its vertex list
+  // overflow its face table: found by tests/fuzz/fuzz_mesh_import.cpp): vertices with x, y and z,
+  // faces with a vertex list.
+  for (const PlyElement& e : header.elements) {
+    auto has = [&](const char* name, bool list) {
+      return std::any_of(e.properties.begin(), e.properties.end(),
+                         [&](const PlyProperty& p) { return p.name == name && p.list == list; });
+    };
+    if (e.name == "vertex" && e.count > 0 && !(has("x", false) && has("y", false) && has("z", false)))
+      bad_ply(file, number, "the vertex element needs the properties x, y and z", header.warnings);
+    if (e.name == "face" && e.count > 0 && !has("vertex_indices", true) && !has("vertex_index", true))
+      bad_ply(file, number, "the face element needs a list property vertex_indices (or vertex_index)", header.warnings);
+    if (e.name == "face" && e.count > 0 && !e.properties.front().list)
+      bad_ply(file, number,
+              fmt::format("the face element's property '{}' comes before its vertex list, which OpenMesh reads no "
+                          "face from: put vertex_indices first",
+                          e.properties.front().name),
+              header.warnings);
+  }
   header.end = std::uint64_t(in.tellg());
   header.differs = header.normalized != original;
   if (in_element && fixed) body_needed += count * record;
@@ -145,6 +184,75 @@ PlyHeader check_ply_header(const std::filesystem::path& file) {
                                           file.string(), body_needed, size < header_end ? 0 : size - header_end));
   }
   return header;
+}
+
+// The body of a PLY file against its header, before OpenMesh reads it (OpenMesh trusts the list
+// counts it finds there: a face of 10^9 vertices is an out-of-memory). Every record must be
+// complete, every list count a whole number in [0, kMaxPlyList], and an ASCII body's numbers
+// numbers; a failure names the element, the record and the byte offset.
+constexpr std::uint64_t kMaxPlyList = 1024;
+
+void check_ply_body(const std::filesystem::path& file, const PlyHeader& header) {
+  const std::string body = [&] {
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(std::streamoff(header.end));
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }();
+  auto fail = [&](std::uint64_t at, const PlyElement& e, std::uint64_t record, const std::string& what) {
+    throw scene::SceneError(fmt::format("{}: byte {}: element '{}' record {}: {}", file.string(), header.end + at,
+                                        e.name, record, what));
+  };
+  std::uint64_t at = 0;
+  if (header.ascii) {
+    // Whitespace-separated tokens, as OpenMesh reads them.
+    auto token = [&](std::uint64_t& start) -> std::string_view {
+      while (at < body.size() && std::isspace(static_cast<unsigned char>(body[at]))) ++at;
+      start = at;
+      while (at < body.size() && !std::isspace(static_cast<unsigned char>(body[at]))) ++at;
+      return std::string_view(body).substr(start, at - start);
+    };
+    for (const PlyElement& e : header.elements)
+      for (std::uint64_t r = 0; r < e.count; ++r)
+        for (const PlyProperty& p : e.properties) {
+          std::uint64_t start = 0;
+          std::string_view t = token(start);
+          if (t.empty()) fail(start, e, r, "the file ends inside it");
+          std::uint64_t items = 1;
+          if (p.list) {
+            if (t.size() > 6 || !std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
+                (items = std::stoull(std::string(t))) > kMaxPlyList)
+              fail(start, e, r, fmt::format("list count '{}' is not a whole number in [0, {}]", t.substr(0, 20), kMaxPlyList));
+            for (std::uint64_t k = 0; k < items; ++k)
+              if (token(start).empty()) fail(start, e, r, "the file ends inside its list");
+          }
+        }
+    return;
+  }
+  const bool big_endian = header.big_endian;
+  auto read_count = [&](std::uint32_t size) -> std::uint64_t {
+    std::uint64_t v = 0;
+    for (std::uint32_t k = 0; k < size; ++k) {
+      const std::uint8_t byte = static_cast<std::uint8_t>(body[at + k]);
+      v |= std::uint64_t(byte) << (8 * (big_endian ? size - 1 - k : k));
+    }
+    return v;
+  };
+  for (const PlyElement& e : header.elements)
+    for (std::uint64_t r = 0; r < e.count; ++r)
+      for (const PlyProperty& p : e.properties) {
+        if (!p.list) {
+          if (body.size() - at < p.item_size) fail(at, e, r, "the file ends inside it");
+          at += p.item_size;
+          continue;
+        }
+        if (body.size() - at < p.count_size) fail(at, e, r, "the file ends inside it");
+        std::uint64_t items = read_count(p.count_size);
+        // A signed count type holds a negative count as a huge unsigned one: refused alike.
+        if (items > kMaxPlyList) fail(at, e, r, fmt::format("list count {} is beyond {}", items, kMaxPlyList));
+        at += p.count_size;
+        if (body.size() - at < items * p.item_size) fail(at, e, r, "the file ends inside its list");
+        at += items * p.item_size;
+      }
 }
 
 // A copy of a PLY file with its header normalized, removed when this goes out of scope.
@@ -238,6 +346,7 @@ ImportedMesh read_with_openmesh(const std::filesystem::path& file) {
   std::vector<std::string> header_warnings;
   if (format == MeshFileFormat::Ply) {
     const PlyHeader header = check_ply_header(file);
+    check_ply_body(file, header);
     if (header.differs) normalized = std::make_unique<NormalizedPly>(file, header);
     header_warnings = header.warnings;
   }
@@ -246,11 +355,16 @@ ImportedMesh read_with_openmesh(const std::filesystem::path& file) {
   TriMesh mesh;
   mesh.request_vertex_normals();
   mesh.request_vertex_colors();
-  mesh.request_face_colors();
   OpenMesh::IO::Options options;
   options += OpenMesh::IO::Options::VertexNormal;
   options += OpenMesh::IO::Options::VertexColor;
-  options += OpenMesh::IO::Options::FaceColor;
+  // OpenMesh's PLY reader sets a face's colour through the handle of a face it may not have added
+  // (colour properties before the vertex list, or a face it refuses): a heap overflow the fuzzer
+  // found twice. PLY face colours are therefore not read; OFF's are.
+  if (format != MeshFileFormat::Ply) {
+    mesh.request_face_colors();
+    options += OpenMesh::IO::Options::FaceColor;
+  }
   if (!OpenMesh::IO::read_mesh(mesh, normalized ? normalized->path().string() : file.string(), options))
     throw scene::SceneError(fmt::format("{}: OpenMesh could not read it as a {} mesh", file.string(),
                                         file.extension().string()));

@@ -1,11 +1,9 @@
 // libFuzzer target: the content import tool's readers for OBJ (tinyobjloader, plus our finite
-// check), glTF and GLB (tinygltf, plus our version and extension checks), OFF and STL (OpenMesh,
-// behind our checks of the OFF body and the STL size), and the importer's checks on what they
-// return. The first byte picks the format; the rest is written to a file of that extension (the
-// readers take paths). Any outcome but a valid mesh or a SceneError is a bug; sanitizers catch the
-// rest. PLY is not fuzzed here: its header is checked (openmesh_reader.cpp, which stops the
-// crashes this target found there) but OpenMesh still trusts the list counts in a PLY body (a
-// face of 10^20 vertices is an out-of-memory); it comes back here with a strict body reader.
+// check), glTF and GLB (tinygltf, plus our version and extension checks), OFF, STL and PLY
+// (OpenMesh, behind our checks of the OFF body, the STL size and the PLY header and body), and
+// the importer's checks on what they return. The first byte picks the format; the rest is written
+// to a file of that extension (the readers take paths). Any outcome but a valid mesh or a
+// SceneError is a bug; sanitizers catch the rest.
 #include <unistd.h>
 
 #include <cstdint>
@@ -18,8 +16,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  static const char* kExtensions[] = {".obj", ".gltf", ".glb", ".off", ".stl"};
-  const std::string ext = kExtensions[data[0] % 5];
+  static const char* kExtensions[] = {".obj", ".gltf", ".glb", ".off", ".stl", ".ply"};
+  const std::string ext = kExtensions[data[0] % 6];
   static const std::filesystem::path dir = std::filesystem::temp_directory_path() /
                                            ("nusselt-fuzz-import-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

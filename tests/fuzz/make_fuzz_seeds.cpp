@@ -25,6 +25,18 @@ std::string binary_stl() {
   out.append(2, '\0');  // attribute byte count
   return out;
 }
+
+// A binary little-endian PLY of one triangle, with a list count of type uchar.
+std::string binary_ply() {
+  std::string out = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const float corners[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  out.append(reinterpret_cast<const char*>(corners), sizeof corners);
+  const char n = 3;
+  const std::int32_t face[3] = {0, 1, 2};
+  out.append(&n, 1).append(reinterpret_cast<const char*>(face), sizeof face);
+  return out;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -52,7 +64,7 @@ int main(int argc, char** argv) {
     write(dir / "mesh_lod" / (std::string(generator) + ".nulod"), bytes.lod);
   }
   // Mesh files, one per fuzzed format; the first byte picks it (fuzz_mesh_import.cpp: 0 OBJ, 1 glTF,
-  // 3 OFF, 4 STL).
+  // 3 OFF, 4 STL, 5 PLY).
   const std::pair<char, std::string> files[] = {
       {0, "mtllib none.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\nusemtl a\nf 1//1 2//1 3//1\n"
           "usemtl b\nf 1 3 4\nf 1 2 3 4\n"},
@@ -65,6 +77,11 @@ int main(int argc, char** argv) {
       {3, "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n4 0 1 2 3\n"},
       {4, "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid s\n"},
       {4, binary_stl()},
+      {5, "ply\nformat ascii 1.0\ncomment seed\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+          "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 2\n"
+          "property list uchar int vertex_indices\nend_header\n0 0 0 255 0 0\n1 0 0 0 255 0\n1 1 0 0 0 255\n"
+          "0 1 0 9 9 9\n3 0 1 2\n4 0 1 2 3\n"},
+      {5, binary_ply()},
   };
   int n = 0;
   for (const auto& [format, text] : files) write(dir / "mesh_import" / ("seed" + std::to_string(n++)), std::string(1, format) + text);

@@ -299,6 +299,10 @@ TEST(SceneLoader, TakesEveryKindOfSceneArgument) {
 
 // Inputs the import fuzzer (tests/fuzz/fuzz_mesh_import.cpp) found to crash or exhaust memory
 // inside OpenMesh, now refused before OpenMesh reads them.
+const std::string kPlyTriangleHeader =
+    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
+    "property list uchar int vertex_indices\nend_header\n";
+
 TEST(MeshImport, FilesThatBrokeOpenMeshAreClearErrors) {
   test::TempDir dir;
   const std::pair<std::string, std::string> cases[] = {
@@ -308,6 +312,10 @@ TEST(MeshImport, FilesThatBrokeOpenMeshAreClearErrors) {
       {"huge_face.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n333333333333 0 2 3\n"},
       {"short.stl", std::string(90, '\x07')},
       {"short_body.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\nend_header\n"},
+      {"huge_list.ply", kPlyTriangleHeader + "0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n"},
+      {"ends_in_list.ply", kPlyTriangleHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n"},
+      {"no_face_list.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                           "element face 1\nproperty uchar red\nend_header\n0 0 0\n1 0 0\n0 1 0\n9\n"},
   };
   for (const auto& [name, text] : cases) {
     write(dir.path() / name, text);
@@ -317,6 +325,21 @@ TEST(MeshImport, FilesThatBrokeOpenMeshAreClearErrors) {
               ThrowsMessage<SceneError>(HasSubstr("header.ply:4: not a well-formed PLY header: a property before any "
                                                   "element; PLY header line 3: 'elementent face 0' has no keyword: read "
                                                   "as a comment")));
+  // OpenMesh trusts a PLY body's list counts and a face element's layout: both are checked first.
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "huge_list.ply"); },
+              ThrowsMessage<SceneError>(HasSubstr("element 'face' record 0: list count '4000000000' is not a whole "
+                                                  "number in [0, 1024]")));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "ends_in_list.ply"); },
+              ThrowsMessage<SceneError>(HasSubstr("element 'face' record 0: the file ends inside its list")));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "no_face_list.ply"); },
+              ThrowsMessage<SceneError>(HasSubstr("the face element needs a list property vertex_indices")));
+  // A face colour before the vertex list (OpenMesh set it through a face it had not added: a heap
+  // overflow; it reads no face from such a layout) is refused by name.
+  write(dir.path() / "colour_first.ply",
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
+        "property uchar red\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n200 3 0 1 2\n");
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "colour_first.ply"); },
+              ThrowsMessage<SceneError>(HasSubstr("the face element's property 'red' comes before its vertex list")));
 }
 
 }  // namespace
