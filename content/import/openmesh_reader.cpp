@@ -33,8 +33,7 @@ using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
   throw scene::SceneError(fmt::format("{}:{}: not a well-formed PLY header: {}{}", file.string(), line, what, also));
 }
 
-// A PLY header as OpenMesh is given it: each line's words joined by one space, blank lines
-// dropped; `differs` when the file's own header is not already that (its body starts at `end`).
+// A PLY header's elements and their properties, as the body check walks them.
 struct PlyProperty {
   bool list = false;
   std::uint32_t count_size = 0, item_size = 0;  // bytes (a list's count; a scalar's or list item's)
@@ -45,6 +44,9 @@ struct PlyElement {
   std::uint64_t count = 0;
   std::vector<PlyProperty> properties;
 };
+// A PLY header as OpenMesh is given it: each line's words joined by one space, blank and
+// keyword-less lines dropped; `differs` when the file's own header is not already that (its body
+// starts at `end`).
 struct PlyHeader {
   std::string normalized;
   std::uint64_t end = 0;
@@ -188,8 +190,9 @@ PlyHeader check_ply_header(const std::filesystem::path& file) {
 
 // The body of a PLY file against its header, before OpenMesh reads it (OpenMesh trusts the list
 // counts it finds there: a face of 10^9 vertices is an out-of-memory). Every record must be
-// complete, every list count a whole number in [0, kMaxPlyList], and an ASCII body's numbers
-// numbers; a failure names the element, the record and the byte offset.
+// complete (an ASCII one as whitespace-separated tokens, a binary one by its types' sizes) and
+// every list count a whole number in [0, kMaxPlyList]; a failure names the element, the record
+// and the byte offset.
 constexpr std::uint64_t kMaxPlyList = 1024;
 
 void check_ply_body(const std::filesystem::path& file, const PlyHeader& header) {

@@ -7,7 +7,6 @@
 #include <signal.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <set>
@@ -364,8 +363,8 @@ bool is_data_suffix(std::string_view rest) {
   // checksums) or "XXXXXXXX.nupoints" with eight lowercase hex digits; likewise for .nulod.
   for (std::string_view ext : {kPointsExtension, kLodExtension}) {
     if (rest == ext.substr(1)) return true;
-    if (rest.size() == 8 + ext.size() && rest.substr(8) == ext &&
-        std::all_of(rest.begin(), rest.begin() + 8, [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) && !std::isupper(static_cast<unsigned char>(c)); }))
+    const auto lower_hex = [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); };
+    if (rest.size() == 8 + ext.size() && rest.substr(8) == ext && std::all_of(rest.begin(), rest.begin() + 8, lower_hex))
       return true;
   }
   return false;
@@ -378,8 +377,8 @@ SetFile classify(const std::string& name, const std::string& base, long& pid) {
   if (const std::size_t tmp = rest.rfind(".tmp."); tmp != std::string_view::npos) {
     const std::string_view digits = rest.substr(tmp + 5);
     const std::string_view target = rest.substr(0, tmp);
-    if (digits.empty() || digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
-      return SetFile::kOther;
+    const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+    if (digits.empty() || digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), digit)) return SetFile::kOther;
     if (target != kMetaExtension.substr(1) && !is_data_suffix(target)) return SetFile::kOther;
     pid = std::stol(std::string(digits));
     return SetFile::kTemporary;
