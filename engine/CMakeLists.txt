@@ -5,6 +5,7 @@
 add_library(nusselt_scene STATIC
   io/atomic_file.cpp
   io/byte_cursor.cpp
+  io/crc32.cpp
   io/npy_writer.cpp
   scene/builtin_scenes.cpp
   scene/cluster_tree.cpp

@@ -72,9 +72,9 @@ TriangleSoup remesh_through_level_set(const TriangleSoup& mesh, float voxel_size
   std::call_once(initialized, [] { openvdb::initialize(); });
   if (!(voxel_size > 0.0f)) throw std::invalid_argument("the voxel size must be positive");
   const double area = surface_area(mesh);
-  const double need = level_set_peak_bytes(area, voxel_size), have = available_memory_bytes();
   // Beyond 2^31 voxels of surface OpenVDB's Int32 indices into the extracted mesh overflow too.
   const double voxels = area / (double(voxel_size) * double(voxel_size));
+  const double need = level_set_peak_bytes(area, voxel_size), have = available_memory_bytes();
   if (need > have || voxels > 2e9) {
     const double smallest = std::sqrt(kPeakBytesPerSurfaceVoxel * area / std::min(have, 2e9 * kPeakBytesPerSurfaceVoxel));
     throw std::invalid_argument(fmt::format(

@@ -1,15 +1,13 @@
 // Writing the flattened tables as .npy files.
 #include "scene/flat_scene_files.h"
 
-#include <zlib.h>
-
-#include <map>
 #include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
+#include "io/crc32.h"
 #include "io/npy_writer.h"
 #include "scene/scene_error.h"
 
@@ -37,10 +35,7 @@ template <class T>
 std::string write_table(const std::filesystem::path& folder, const char* name, const std::vector<T>& items,
                         const char* descr) {
   const std::string bytes = io::npy_records(items.data(), items.size() * sizeof(T), items.size(), descr);
-  uLong crc = crc32(0L, Z_NULL, 0);
-  for (std::size_t at = 0; at < bytes.size(); at += 1u << 30)
-    crc = crc32(crc, reinterpret_cast<const Bytef*>(bytes.data() + at), uInt(std::min<std::size_t>(bytes.size() - at, 1u << 30)));
-  const std::string file = fmt::format("{}.{:08x}.npy", name, std::uint32_t(crc));
+  const std::string file = fmt::format("{}.{:08x}.npy", name, io::crc32_of(bytes));
   io::write_file_atomically(folder / file, bytes);
   return file;
 }

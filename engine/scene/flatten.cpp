@@ -177,8 +177,9 @@ class Flattener {
     if (median > 0.0 && rounding > kMaxRoundingPerEdge * median)
       throw SceneError(fmt::format(
           "instance '{}': its points lie up to {:.4g} m from the origin, where float32 rounds a position by up to "
-          "{:.2g} m, more than {} of its typical edge ({:.3g} m, the median shortest edge of its triangles): move the scene nearer the origin (translate its "
-          "root nodes so that what is viewed lies within about {:.3g} m of it)",
+          "{:.2g} m, more than {} of its typical edge ({:.3g} m, the median shortest edge of its triangles): move "
+          "the scene nearer the origin (translate its root nodes so that what is viewed lies within about {:.3g} m "
+          "of it)",
           name, farthest, rounding, kMaxRoundingPerEdge, median, kMaxRoundingPerEdge * median * std::ldexp(1.0, 24)));
   }
 

@@ -2,8 +2,6 @@
 #include "scene/mesh_format.h"
 #include "scene/scene_json.h"
 
-#include <zlib.h>
-
 #include <signal.h>
 
 #include <algorithm>
@@ -15,6 +13,7 @@
 
 #include "io/atomic_file.h"
 #include "io/byte_cursor.h"
+#include "io/crc32.h"
 #include "scene/scene_error.h"
 
 namespace nusselt::scene {
@@ -35,15 +34,7 @@ constexpr std::uint32_t kMaxMaterials = 65536;
 constexpr std::size_t kMaxMetaBytes = std::size_t(16) << 20;
 constexpr std::size_t kMaxDataBytes = std::size_t(8) << 30;
 
-std::uint32_t crc32_of(std::string_view bytes) {
-  uLong crc = crc32(0L, Z_NULL, 0);
-  // zlib takes uInt lengths: feed large buffers in pieces.
-  for (std::size_t at = 0; at < bytes.size(); at += 1u << 30) {
-    const std::size_t n = std::min<std::size_t>(bytes.size() - at, 1u << 30);
-    crc = crc32(crc, reinterpret_cast<const Bytef*>(bytes.data() + at), static_cast<uInt>(n));
-  }
-  return static_cast<std::uint32_t>(crc);
-}
+using io::crc32_of;
 
 void write_header(ByteWriter& w, const char (&magic)[8]) {
   w.raw(magic, 8);
@@ -111,8 +102,10 @@ MeshSetBytes encode_mesh_set(const Mesh& mesh, const std::string& base_name) {
   meta.string(mesh.name);
   meta.string(mesh.source);
   const std::uint32_t points_crc = crc32_of(out.points), lod_crc = crc32_of(out.lod);
-  meta.string(mesh_data_file_name(base_name, points_crc, kPointsExtension));
-  meta.string(mesh_data_file_name(base_name, lod_crc, kLodExtension));
+  out.points_file = mesh_data_file_name(base_name, points_crc, kPointsExtension);
+  out.lod_file = mesh_data_file_name(base_name, lod_crc, kLodExtension);
+  meta.string(out.points_file);
+  meta.string(out.lod_file);
   meta.u64(out.points.size());
   meta.u32(points_crc);
   meta.u64(out.lod.size());
@@ -418,15 +411,14 @@ void write_mesh_set(const Mesh& mesh, const std::filesystem::path& meta_path) {
     throw SceneError(fmt::format("{}: a mesh set's metadata file must end in {}", meta_path.string(), kMetaExtension));
   const std::string base = meta_path.stem().string();
   const MeshSetBytes bytes = encode_mesh_set(mesh, base);
-  const MeshMeta meta = decode_mesh_meta(bytes.meta, meta_path.string());
   const std::filesystem::path folder = meta_path.parent_path();
   remove_stale_files(folder, base, nullptr);  // what a killed writer left
   // The data files have names of their own (their checksums), so writing them leaves the
   // previous set whole; the metadata's rename is the one step that switches to the new set.
-  io::write_file_atomically(folder / meta.points_file, bytes.points);
-  io::write_file_atomically(folder / meta.lod_file, bytes.lod);
+  io::write_file_atomically(folder / bytes.points_file, bytes.points);
+  io::write_file_atomically(folder / bytes.lod_file, bytes.lod);
   io::write_file_atomically(meta_path, bytes.meta);
-  const std::set<std::string> keep = {meta.points_file, meta.lod_file};
+  const std::set<std::string> keep = {bytes.points_file, bytes.lod_file};
   remove_stale_files(folder, base, &keep);
 }
 

@@ -27,9 +27,10 @@ inline constexpr std::string_view kPointsExtension = ".nupoints";
 inline constexpr std::string_view kLodExtension = ".nulod";
 inline constexpr std::string_view kMetaExtension = ".numeta";
 
-// The three files' bytes.
+// The three files' bytes, and the names the metadata gives the other two.
 struct MeshSetBytes {
   std::string meta, points, lod;
+  std::string points_file, lod_file;
 };
 
 // What the metadata file says about the set (decoded before the other two are read).
