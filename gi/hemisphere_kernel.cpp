@@ -86,16 +86,20 @@ float lod_scale(const KernelConfig& config) {
   return float(std::min<int>(config.resolution, NU_LOD_FINEST_CUT_RES)) / 32.0f / config.lod_pixels;
 }
 
-void HemisphereKernel::run_indirect(const KernelBuffers& buffers, const gl::Buffer& dispatch, GLintptr groups_offset,
-                                    GLintptr count_offset, const glm::vec3& background, float origin_offset) const {
-  if (count_offset % 4 != 0) throw std::invalid_argument("the view count must be a uint of the dispatch buffer");
+void HemisphereKernel::run_indirect(const KernelBuffers& buffers, const gl::Buffer& counts, GLintptr count_offset,
+                                    const gl::Buffer& slices, std::uint32_t slice_count, const glm::vec3& background,
+                                    float origin_offset) const {
+  if (count_offset % 4 != 0) throw std::invalid_argument("the view count must be a uint of the counts buffer");
   bind(buffers, background, origin_offset);
   bind_scratch(NU_KERNEL_GROUPS);
-  dispatch.bind_storage(15);
-  glUniform1ui(view_base_, 0);
+  counts.bind_storage(15);
   glUniform1i(view_count_slot_, GLint(count_offset / 4));
-  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, dispatch.id());
-  glDispatchComputeIndirect(groups_offset);
+  glUniform1ui(view_count_, NU_KERNEL_SLICE_VIEWS);
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, slices.id());
+  for (std::uint32_t s = 0; s < slice_count; ++s) {
+    glUniform1ui(view_base_, s * NU_KERNEL_SLICE_VIEWS);
+    glDispatchComputeIndirect(GLintptr(s) * 3 * sizeof(std::uint32_t));
+  }
   glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
 }
@@ -105,11 +109,12 @@ void HemisphereKernel::run(const KernelBuffers& b, std::uint32_t first, std::uin
   if (chunk == 0) throw std::invalid_argument("chunk must be at least one view");
   bind(b, background, origin_offset);
   const std::uint32_t groups = std::min({chunk, count, NU_KERNEL_GROUPS});
+  const std::uint32_t per_dispatch = std::min(chunk, groups * NU_MAX_VIEWS_PER_GROUP);
   bind_scratch(groups);
   cut_table_.bind_storage(15);  // unread (u_view_count_slot < 0), but bound
   glUniform1i(view_count_slot_, -1);
-  for (std::uint32_t done = 0; done < count; done += chunk) {
-    const std::uint32_t views = std::min(chunk, count - done);
+  for (std::uint32_t done = 0; done < count; done += per_dispatch) {
+    const std::uint32_t views = std::min(per_dispatch, count - done);
     glUniform1ui(view_base_, first + done);
     glUniform1ui(view_count_, views);
     glDispatchCompute(std::min(views, groups), 1, 1);

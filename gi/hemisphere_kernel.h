@@ -92,16 +92,19 @@ class HemisphereKernel {
   explicit HemisphereKernel(const KernelConfig& config);
 
   // Renders views [first, first + count) of `buffers.views`, `chunk` views per dispatch (at most
-  // NU_KERNEL_GROUPS workgroups, each looping over its share). Each chunk is flushed to the GPU
-  // before the next is recorded.
+  // NU_KERNEL_GROUPS workgroups, each looping over its share, and at most NU_MAX_VIEWS_PER_GROUP
+  // views per workgroup: a larger chunk is dispatched in parts). Each dispatch is flushed to the
+  // GPU before the next is recorded.
   void run(const KernelBuffers& buffers, std::uint32_t first, std::uint32_t count, std::uint32_t chunk,
            const glm::vec3& background, float origin_offset) const;
 
-  // Renders the views of `buffers.views` the GPU counted, in one dispatch: the uint at
-  // `count_offset` in `dispatch` is the number of views, the uvec3 at `groups_offset` the group
-  // count (glDispatchComputeIndirect), at most NU_KERNEL_GROUPS.
-  void run_indirect(const KernelBuffers& buffers, const gl::Buffer& dispatch, GLintptr groups_offset,
-                    GLintptr count_offset, const glm::vec3& background, float origin_offset) const;
+  // Renders the views of `buffers.views` the GPU counted: the uint at `count_offset` in `counts`
+  // is the number of views; slice s, views [s, s + 1) * NU_KERNEL_SLICE_VIEWS of them, is one
+  // indirect dispatch whose group count is the uvec3 at 12 s bytes in `slices` (at most
+  // NU_KERNEL_GROUPS, zero for a slice beyond the count). `slice_count` slices are dispatched.
+  void run_indirect(const KernelBuffers& buffers, const gl::Buffer& counts, GLintptr count_offset,
+                    const gl::Buffer& slices, std::uint32_t slice_count, const glm::vec3& background,
+                    float origin_offset) const;
 
   const KernelConfig& config() const { return config_; }
 

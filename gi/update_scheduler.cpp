@@ -72,6 +72,8 @@ UpdateScheduler::UpdateScheduler(const scene::FlatScene& scene, const SchedulerC
   states_ = gl::Buffer::table(states);
   marks_ = gl::Buffer::table(std::vector<glm::uvec2>(point_count_, glm::uvec2(0u, NU_PRIORITY_NONE)));
   counters_ = gl::Buffer(sizeof(CountersBlock));
+  slice_count_ = std::max<std::uint32_t>((point_count_ + NU_KERNEL_SLICE_VIEWS - 1) / NU_KERNEL_SLICE_VIEWS, 1);
+  slices_ = gl::Buffer(slice_count_ * 3 * sizeof(std::uint32_t));
   blocks_ = gl::Buffer(std::max<std::uint32_t>(block_count_, 1) * sizeof(glm::uvec4));
   queue_ = gl::Buffer::table(std::vector<std::uint32_t>(point_count_, 0u));
   lit_ = gl::Buffer::table(zero);
@@ -99,8 +101,9 @@ void UpdateScheduler::set_resolution(int resolution) {
 
 void UpdateScheduler::bind_tables() const {
   const gl::Buffer* bound[] = {&points_, &materials_, &point_lods_, &sources_, &levels_,     &states_,   &marks_,  &counters_,
-                               &blocks_, &queue_,     &lit_,        &fresh_,   &irradiance_, &radiance_, &display_};
-  for (GLuint i = 0; i < 15; ++i) bound[i]->bind_storage(i);
+                               &blocks_, &queue_,     &lit_,        &fresh_,   &irradiance_, &radiance_, &display_,
+                               &slices_};
+  for (GLuint i = 0; i < 16; ++i) bound[i]->bind_storage(i);
 }
 
 void UpdateScheduler::set_cluster_nodes(const std::vector<gpu::GpuClusterNode>& nodes) {
@@ -162,6 +165,7 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
 
   per_point(passes_->select);
   glUniform1ui(uniform(passes_->select, "u_budget"), in.budget);
+  glUniform1ui(uniform(passes_->select, "u_slice_count"), slice_count_);
   glDispatchCompute(1, 1, 1);
   glMemoryBarrier(kBarrier);
 
@@ -182,9 +186,8 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
                               &fresh_,      &scratch_radiance_, &view_stats_, &nudges_, &children_,
                               &levels_,     &root_buffer_, static_cast<std::uint32_t>(roots_.ranges.size()),
                               roots_.see_through, nullptr, &nodes_};
-  kernel_->run_indirect(buffers, counters_, offsetof(gpu::GpuScheduleCounters, kernel_groups_x),
-                        offsetof(gpu::GpuScheduleCounters, queued), scene_.background,
-                        config_.origin_offset);
+  kernel_->run_indirect(buffers, counters_, offsetof(gpu::GpuScheduleCounters, queued), slices_, slice_count_,
+                        scene_.background, config_.origin_offset);
   kernel_timer.end();
 
   resolve_timer.begin();

@@ -108,11 +108,13 @@ class UpdateScheduler {
   const scene::FlatScene& scene_;
   SchedulerConfig config_;
   std::uint32_t point_count_ = 0, block_count_ = 0, frame_ = 0, lights_changed_frame_ = 0;
+  // The kernel's slices of NU_KERNEL_SLICE_VIEWS views: enough for every point to be queued.
+  std::uint32_t slice_count_ = 0;
   std::unique_ptr<Passes> passes_;
   std::unique_ptr<HemisphereKernel> kernel_, capture_kernel_;
   LodRoots roots_;
   gl::Buffer points_, materials_, point_lods_, sources_, levels_, states_, marks_, counters_, blocks_, queue_, lit_,
-      fresh_, irradiance_, radiance_, display_;
+      fresh_, irradiance_, radiance_, display_, slices_;
   gl::Buffer triangles_, children_, root_buffer_, nodes_, nudges_, scratch_radiance_, view_stats_, capture_;
 };
 

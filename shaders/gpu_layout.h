@@ -61,6 +61,15 @@ using glm::vec4;
 // Workgroups one kernel dispatch runs at most: each renders views g, g + groups, ... so that the
 // scratch table holds NU_KERNEL_GROUPS views' records whatever the number of views.
 #define NU_KERNEL_GROUPS 1024u
+// Views one workgroup renders in one dispatch, at most; more views take more dispatches (the
+// solver's chunks, the scheduler's slices). llvmpipe (Mesa's gallivm) gives each invocation 65,535
+// loop iterations over its whole run, all loops together, and then leaves every loop at once, so
+// a workgroup that looped over many views would silently stop rendering them. A view takes 1,000
+// (valley, R = 8) to 5,500 (valley, R = 64) of them per invocation (measured by rendering views in
+// one workgroup until they stop: tests/python/test_recorded_cut.py), so four stay within a third.
+#define NU_MAX_VIEWS_PER_GROUP 4u
+// Views one dispatch renders at most: a scheduler slice.
+#define NU_KERNEL_SLICE_VIEWS (NU_KERNEL_GROUPS * NU_MAX_VIEWS_PER_GROUP)
 // GpuCutEntry.triangle: the triangle index, with this bit set for a see-through triangle.
 #define NU_CUT_SEE_THROUGH 0x80000000u
 // vec4 per disk pixel in the kernel's winner table (binding 16): the set-up of the triangle the
@@ -223,9 +232,9 @@ struct GpuPointState {
   uint lit_frame;  // frame of the last view rendered for it
   uint level;      // lighting level chosen this frame (0: coarsest of its instance)
 };
-// The scheduler's counters for one frame; the first six words are two indirect dispatches.
+// The scheduler's counters for one frame; the first three words are an indirect dispatch (the
+// kernel's are in a table of slices of their own, schedule_buffers.glsl).
 struct GpuScheduleCounters {
-  uint kernel_groups_x, kernel_groups_y, kernel_groups_z;  // hemisphere view groups: min(queued, NU_KERNEL_GROUPS)
   uint apply_groups_x, apply_groups_y, apply_groups_z;     // NU_SCHEDULE_GROUP views per group
   uint queued;            // views in this frame's queue
   uint threshold_bucket;  // priority class where the budget ran out
@@ -251,6 +260,6 @@ static_assert(sizeof(GpuCutEntry) == 8, "GpuCutEntry must match its std430 layou
 static_assert(sizeof(GpuPointSource) == 32, "GpuPointSource must match its std430 layout");
 static_assert(sizeof(GpuPointLod) == 16, "GpuPointLod must match its std430 layout");
 static_assert(sizeof(GpuPointState) == 16, "GpuPointState must match its std430 layout");
-static_assert(sizeof(GpuScheduleCounters) == 68, "GpuScheduleCounters must match its std430 layout");
+static_assert(sizeof(GpuScheduleCounters) == 56, "GpuScheduleCounters must match its std430 layout");
 }  // namespace nusselt::gpu
 #endif

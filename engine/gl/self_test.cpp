@@ -137,8 +137,7 @@ void check_layouts(SelfTestReport& report) {
                 {"lit_frame", offsetof(GpuPointState, lit_frame)},
                 {"level", offsetof(GpuPointState, level)}});
   check_struct(report, probe.id(), "counters", sizeof(GpuScheduleCounters),
-               {{"kernel_groups_x", offsetof(GpuScheduleCounters, kernel_groups_x)},
-                {"apply_groups_x", offsetof(GpuScheduleCounters, apply_groups_x)},
+               {{"apply_groups_x", offsetof(GpuScheduleCounters, apply_groups_x)},
                 {"queued", offsetof(GpuScheduleCounters, queued)},
                 {"visible_pending", offsetof(GpuScheduleCounters, visible_pending)},
                 {"changed_before", offsetof(GpuScheduleCounters, changed_before)},

@@ -48,14 +48,17 @@ class HemisphereKernel:
     variant its materials need, as the engine does: NU_TRANSMITTANCE only for see-through kinds."""
 
     def __init__(self, ctx: moderngl.Context, res: int = 32, coverage: str = "area",
-                 lod_pixels: float = DEFAULT_LOD_PIXELS, record_cut: bool = True):
+                 lod_pixels: float = DEFAULT_LOD_PIXELS, record_cut: bool = True,
+                 max_groups: int = CONSTANTS["NU_KERNEL_GROUPS"]):
         """`record_cut`: one walk per view, the later passes reading the record (gi::KernelConfig);
-        False: every pass walks again, the kernel's path for a cut too large to record."""
+        False: every pass walks again, the kernel's path for a cut too large to record.
+        `max_groups`: workgroups per dispatch at most (the engine's NU_KERNEL_GROUPS)."""
         self.ctx = ctx
         self.res = res
         self.coverage = coverage
         self.lod_pixels = lod_pixels
         self.cut_slots = CONSTANTS["NU_CUT_SLOTS_PER_THREAD"] if record_cut else 0
+        self.max_groups = max_groups
         self._variants: dict[bool, moderngl.ComputeShader] = {}
         self._cut_table: moderngl.Buffer | None = None
         self._winner_table: moderngl.Buffer | None = None
@@ -147,8 +150,10 @@ class HemisphereKernel:
             storage_buffer(self.ctx, table(np.ascontiguousarray(roots, dtype=np.uint32)), binding=11),
             storage_buffer(self.ctx, table(np.zeros(0, GPU_CLUSTER_NODE) if nodes is None else nodes), binding=13),
         ]
-        # The recorded cuts: one per workgroup, each looping over its share of a dispatch's views.
-        groups = max(1, min(chunk, len(views), CONSTANTS["NU_KERNEL_GROUPS"]))
+        # The recorded cuts: one per workgroup, each looping over its share of a dispatch's views,
+        # at most NU_MAX_VIEWS_PER_GROUP of them (gi::HemisphereKernel::run, gpu_layout.h).
+        groups = max(1, min(chunk, len(views), self.max_groups))
+        chunk = min(chunk, groups * CONSTANTS["NU_MAX_VIEWS_PER_GROUP"])
         cut_table = self.cut_table(groups)
         cut_table.bind_to_storage_buffer(14)
         cut_table.bind_to_storage_buffer(15)  # unread: the view count is a uniform here

@@ -144,7 +144,7 @@ layout(std430, binding = 14) coherent buffer Cuts { GpuCutEntry cut[]; };
 layout(std430, binding = 16) coherent buffer Winners { vec4 winner_table[]; };
 #if !NU_CAPTURE
 // With u_view_count_slot >= 0, the number of views is view_count_table[u_view_count_slot] (the
-// update scheduler's counters, written on the GPU), else u_view_count.
+// update scheduler's counters, written on the GPU) less u_view_base, else u_view_count.
 layout(std430, binding = 15) readonly buffer ViewCount { uint view_count_table[]; };
 #endif  // the capture variant renders one view of a direct dispatch (and stays within 16 storage blocks)
 #if NU_CAPTURE
@@ -153,7 +153,9 @@ layout(std430, binding = 12) writeonly buffer Capture { vec4 capture[]; };
 #endif
 
 uniform uint u_view_base;        // index into view_points of this dispatch's first view
-uniform uint u_view_count;       // views from there (workgroup g renders g, g + groups, ...)
+// Views from there (workgroup g renders g, g + groups, ..., at most NU_MAX_VIEWS_PER_GROUP: see
+// gpu_layout.h); with u_view_count_slot >= 0, at most that many.
+uniform uint u_view_count;
 uniform int u_view_count_slot;
 uniform uint u_cut_slots;        // record entries per invocation (0: never record, every pass walks)
 uniform uint u_root_count;
@@ -754,10 +756,14 @@ void render_view(uint view) {
 }
 
 void main() {
-#if NU_CAPTURE
   uint view_count = u_view_count;
-#else
-  uint view_count = u_view_count_slot >= 0 ? view_count_table[u_view_count_slot] : u_view_count;
+#if !NU_CAPTURE
+  // An indirect dispatch renders one slice of the views the GPU counted: from u_view_base, at
+  // most u_view_count of them.
+  if (u_view_count_slot >= 0) {
+    uint counted = view_count_table[u_view_count_slot];
+    view_count = min(counted - min(counted, u_view_base), u_view_count);
+  }
 #endif
   cut_base = gl_WorkGroupID.x * 2u * NU_VIEW_THREADS * u_cut_slots;  // the record, then a list (shade_recorded)
   disk_build_rows(gl_LocalInvocationID.x, NU_VIEW_THREADS);

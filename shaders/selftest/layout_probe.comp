@@ -32,8 +32,7 @@ void main() {
   sources[0].weight += vec3(sources[1].a + sources[1].b + sources[1].c + sources[1].direct + sources[1].level);
   point_lods[0].first_source += point_lods[1].first_level + point_lods[1].level_count + point_lods[1].flags;
   states[0].flags += states[1].wait + states[1].lit_frame + states[1].level;
-  counters[0].kernel_groups_x += counters[1].kernel_groups_y + counters[1].kernel_groups_z + counters[1].apply_groups_x +
-                                 counters[1].apply_groups_y + counters[1].apply_groups_z + counters[1].queued +
+  counters[0].apply_groups_x += counters[1].apply_groups_y + counters[1].apply_groups_z + counters[1].queued +
                                  counters[1].threshold_bucket + counters[1].threshold_take + counters[1].needed +
                                  counters[1].waiting + counters[1].overdue + counters[1].visible +
                                  counters[1].visible_pending + counters[1].changed + counters[1].changed_before +

@@ -8,6 +8,6 @@ layout(local_size_x = 1) in;
 void main() {
   uint changed = counters.changed;
   uint peak = counters.peak_irradiance;
-  counters = GpuScheduleCounters(0u, 1u, 1u, 0u, 1u, 1u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, changed, peak);
+  counters = GpuScheduleCounters(0u, 1u, 1u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, changed, peak);
   for (uint k = 0u; k < NU_PRIORITY_BUCKETS + NU_STALENESS_BINS; ++k) histogram[k] = 0u;
 }

@@ -25,6 +25,9 @@ layout(std430, binding = 11) buffer Fresh { vec4 fresh[]; }; // E the kernel wro
 layout(std430, binding = 12) buffer Irradiance { vec4 irradiance[]; };  // resolved E
 layout(std430, binding = 13) buffer Radiance { vec4 radiance[]; };      // resolved L: the kernel's input
 layout(std430, binding = 14) buffer Display { vec4 display[]; };        // L blended in over time
+// Not per point: the kernel's indirect dispatches, one group count (x, 1, 1) per slice of
+// NU_KERNEL_SLICE_VIEWS queued views (see NU_MAX_VIEWS_PER_GROUP in gpu_layout.h).
+layout(std430, binding = 15) buffer KernelSlices { uint kernel_slices[]; };
 
 uniform uint u_point_count;
 

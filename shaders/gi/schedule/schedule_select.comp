@@ -1,12 +1,13 @@
 #version 430
 // Scheduler pass 5 (one invocation): where the budget runs out. Classes are taken from the highest
 // down; the overdue class always, the class where the budget ends (the threshold) only for its
-// first points in point order. Writes the two indirect dispatches of the frame.
+// first points in point order. Writes the frame's indirect dispatches.
 #include "gi/schedule/schedule_buffers.glsl"
 
 layout(local_size_x = 1) in;
 
-uniform uint u_budget;  // views per frame
+uniform uint u_budget;       // views per frame
+uniform uint u_slice_count;  // entries of kernel_slices
 
 void main() {
   uint taken = histogram[NU_PRIORITY_OVERDUE];
@@ -24,6 +25,14 @@ void main() {
   counters.queued = taken;
   counters.threshold_bucket = threshold;
   counters.threshold_take = take;
-  counters.kernel_groups_x = min(taken, NU_KERNEL_GROUPS);  // each loops over views (the kernel reads queued)
+  // The kernel's slices: each dispatch's workgroups loop over at most NU_MAX_VIEWS_PER_GROUP
+  // views of its slice (the kernel reads queued); slices beyond the queue dispatch nothing.
+  for (uint s = 0u; s < u_slice_count; ++s) {
+    uint first = s * NU_KERNEL_SLICE_VIEWS;
+    uint views = taken > first ? min(taken - first, NU_KERNEL_SLICE_VIEWS) : 0u;
+    kernel_slices[3u * s] = min(views, NU_KERNEL_GROUPS);
+    kernel_slices[3u * s + 1u] = 1u;
+    kernel_slices[3u * s + 2u] = 1u;
+  }
   counters.apply_groups_x = (taken + NU_SCHEDULE_GROUP - 1u) / NU_SCHEDULE_GROUP;
 }

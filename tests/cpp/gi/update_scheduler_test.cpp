@@ -119,6 +119,52 @@ TEST_F(Scheduler, WithABudgetForEveryPointItIsTheJacobiIteration) {
   }
 }
 
+// More views than one slice holds: the kernel's dispatches are slices of NU_KERNEL_SLICE_VIEWS
+// views, so that no workgroup loops over more than NU_MAX_VIEWS_PER_GROUP views (llvmpipe leaves
+// every loop of an invocation after 65,535 iterations in all; see gpu_layout.h); a frame that
+// takes every point is still the Jacobi pass, bit for bit, the last slice partly filled.
+TEST_F(Scheduler, AFrameOfSeveralSlicesIsTheJacobiIteration) {
+  scene::Scene s;
+  s.name = "slices";
+  scene::Material floor, lamp;
+  floor.id = "floor";
+  floor.albedo = glm::vec3(0.5f);
+  lamp.id = "lamp";
+  lamp.emission = glm::vec3(1.0f);
+  s.materials = {floor, lamp};
+  s.add_instance(s.add_generated_mesh("floor", "quad",
+                                      scene::ParamSet{{"p0", glm::vec3(-2, 0, 2)}, {"p1", glm::vec3(2, 0, 2)},
+                                                      {"p2", glm::vec3(2, 0, -2)}, {"p3", glm::vec3(-2, 0, -2)},
+                                                      {"subdivisions", 64.0}, {"material", std::string("floor")}}));
+  s.add_instance(s.add_generated_mesh("lamp", "disk",
+                                      scene::ParamSet{{"centre", glm::vec3(0, 1, 0)}, {"normal", glm::vec3(0, -1, 0)},
+                                                      {"radius", 0.5}, {"segments", 16.0}, {"rings", 1.0},
+                                                      {"material", std::string("lamp")}}));
+  s.cameras.push_back(scene::Camera{"above", glm::vec3(0, 3, 3), glm::vec3(0), {0, 1, 0}, 60.0f});
+  const scene::FlatScene flat = scene::flatten(s);
+  const auto n = static_cast<std::uint32_t>(flat.points.size());
+  SchedulerConfig config;
+  config.resolution = 8;
+  config.blend_time_s = 0;
+  config.tolerance = 0;
+  UpdateScheduler scheduler(flat, config);
+  const FrameStats stats = scheduler.update(looking_from(s.cameras.at(0), n));
+  EXPECT_EQ(stats.queued, n);  // every point has albedo
+  EXPECT_GT(stats.queued, NU_KERNEL_SLICE_VIEWS);
+  SolveOptions options;
+  options.kernel.resolution = 8;
+  options.bounces = 0;
+  const Solution solution = solve_irradiance(flat, options);
+  const std::vector<glm::vec4> e = scheduler.read_irradiance();
+  std::vector<glm::vec4> expected(n);
+  for (std::uint32_t i = 0; i < n; ++i) expected[i] = glm::vec4(solution.irradiance[i], 0);
+  EXPECT_TRUE(same_bits(e, expected));
+  // Every floor point sees the lamp: every slice's views were rendered.
+  std::uint32_t lit_floor = 0;
+  for (std::uint32_t i = 0; i < n; ++i) lit_floor += flat.points[i].normal.y > 0.5f && e[i].x > 0.0f ? 1 : 0;
+  EXPECT_EQ(lit_floor, 65u * 65u);
+}
+
 // A small budget and a staleness bound: every frame renders at most the budget plus the overdue
 // points, no point waits the bound or longer, and every needed point is lit within the bound.
 TEST_F(Scheduler, KeepsTheBudgetAndTheStalenessBound) {
