@@ -19,11 +19,11 @@ Material diffuse(const std::string& id, const glm::vec3& albedo, const glm::vec3
 
 // A quad's corners in the order that makes its front face `towards` (a point in front of it).
 ParamSet quad_facing(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec3 p3, const glm::vec3& towards, int subdivisions,
-                     const std::string& material) {
+                     const std::string& material, int levels = 1) {
   const glm::vec3 normal = glm::cross(p2 - p0, p3 - p1);
   if (glm::dot(normal, towards - 0.25f * (p0 + p1 + p2 + p3)) < 0) std::swap(p1, p3);
   return ParamSet{{"p0", p0}, {"p1", p1}, {"p2", p2}, {"p3", p3},
-                  {"subdivisions", double(subdivisions)}, {"material", material}};
+                  {"subdivisions", double(subdivisions)}, {"levels", double(levels)}, {"material", material}};
 }
 
 // ---- Cornell box ----------------------------------------------------------------------------
@@ -52,10 +52,15 @@ Scene make_cornell() {
       // 0.5 mm below the ceiling, so that it never shares a depth with it.
       {"light", {mm(343, 548.3f, 227), mm(343, 548.3f, 332), mm(213, 548.3f, 332), mm(213, 548.3f, 227)}, "light", 4},
   };
+  // The walls and blocks have coarser levels (their cells halved down to one per face, exact in
+  // shape, coarser in lighting: see make_quad); the light keeps its 4 x 4 cells, because the kernel
+  // resolves an emitter's partial occlusion per triangle: with the light coarse, B = 0 at R = 32
+  // was 4.6 % off instead of 3.35 % (BENCHMARKS.md).
   for (const Face& f : room) {
-    const glm::vec3 towards = std::string_view(f.name) == "light" ? mm(278, 0, 280) : inside;
-    s.add_instance(s.add_generated_mesh(f.name, "quad", quad_facing(f.p[0], f.p[1], f.p[2], f.p[3], towards,
-                                                                    f.subdivisions, f.material)));
+    const bool light = std::string_view(f.name) == "light";
+    s.add_instance(s.add_generated_mesh(f.name, "quad", quad_facing(f.p[0], f.p[1], f.p[2], f.p[3],
+                                                                    light ? mm(278, 0, 280) : inside,
+                                                                    f.subdivisions, f.material, light ? 1 : 5)));
   }
   struct Block {
     const char* name;
@@ -74,13 +79,13 @@ Scene make_cornell() {
     const std::string base(b.name);
     s.add_instance(s.add_generated_mesh(base + "_top", "quad",
                                         quad_facing(b.corners[0] + up, b.corners[1] + up, b.corners[2] + up,
-                                                    b.corners[3] + up, centre + up, 4, "white")));
+                                                    b.corners[3] + up, centre + up, 4, "white", 3)));
     for (int k = 0; k < 4; ++k) {
       const glm::vec3 a = b.corners[k], c = b.corners[(k + 1) % 4];
       const glm::vec3 face_centre = 0.5f * (a + c) + 0.5f * up;
       const glm::vec3 outside = face_centre + (face_centre - centre);
       s.add_instance(s.add_generated_mesh(fmt::format("{}_side{}", base, k), "quad",
-                                          quad_facing(a, c, c + up, a + up, outside, 4, "white")));
+                                          quad_facing(a, c, c + up, a + up, outside, 4, "white", 3)));
     }
   }
   s.cameras.push_back(Camera{"front", mm(278, 273, -800), mm(278, 273, 0), {0, 1, 0}, 39.3f});

@@ -85,7 +85,9 @@ class Flattener {
       }
       level_first = next_first;
     }
-    set_refinement_distances(inst);
+    std::vector<float> shading(mesh.levels.size());
+    for (std::size_t l = 0; l < mesh.levels.size(); ++l) shading[l] = mesh.levels[l].shading_error * scale;
+    set_refinement_distances(inst, shading);
     out_.instances.push_back(std::move(inst));
   }
 
@@ -101,7 +103,7 @@ class Flattener {
   // sky over it). A view then refines only where the surface around the triangle is that far
   // off: on the valley's terrain the median triangle of a level is 2 to 6 times closer to its
   // children than the level's worst.
-  void set_refinement_distances(const FlatInstance& inst) {
+  void set_refinement_distances(const FlatInstance& inst, const std::vector<float>& shading_error) {
     const std::uint32_t finest = inst.first_level + inst.level_count - 1;
     std::vector<std::uint32_t> stack;
     std::vector<float> own;
@@ -139,7 +141,8 @@ class Flattener {
         if (range.count == 0) continue;
         const gpu::GpuTriangle& tri = out_.triangles[t];
         const float error = std::max({own[t - level.first_triangle], at_corner[tri.a - inst.first_point],
-                                      at_corner[tri.b - inst.first_point], at_corner[tri.c - inst.first_point]});
+                                      at_corner[tri.b - inst.first_point], at_corner[tri.c - inst.first_point],
+                                      shading_error[l - inst.first_level]});
         range.distance_threshold = std::min(range.distance_threshold, distance_threshold_for(error));
       }
     }

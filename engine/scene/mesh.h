@@ -51,6 +51,10 @@ struct LodLevel {
   std::vector<ChildRange> children;  // one per triangle; empty on the finest level
   float distance_threshold = 0.0f;   // metres; refine closer than this (0 on the finest level)
   float geometric_error = 0.0f;      // metres
+  // Metres: the lighting detail a level drops, as a length that refines like a geometric error
+  // (a flat patch's coarse levels are exact in shape: their cells' size sets where they refine);
+  // a triangle refines by the larger of the two. 0 where the generator does not set it.
+  float shading_error = 0.0f;
 };
 
 struct Mesh {

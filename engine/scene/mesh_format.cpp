@@ -26,7 +26,7 @@ constexpr char kPointsMagic[8] = {'N', 'U', 'S', 'P', 'N', 'T', '\r', '\n'};
 constexpr char kLodMagic[8] = {'N', 'U', 'S', 'L', 'O', 'D', '\r', '\n'};
 constexpr char kMetaMagic[8] = {'N', 'U', 'S', 'M', 'E', 'T', '\r', '\n'};
 constexpr std::uint32_t kPointRecordBytes = 40;  // position, normal, colour (3 x vec3), material
-constexpr std::uint32_t kLevelRecordBytes = 16;
+constexpr std::uint32_t kLevelRecordBytes = 20;
 constexpr std::uint32_t kTriangleRecordBytes = 16;
 constexpr std::uint32_t kChildRecordBytes = 8;
 constexpr std::size_t kMaxString = 4096;
@@ -90,6 +90,7 @@ MeshSetBytes encode_mesh_set(const Mesh& mesh, const std::string& base_name) {
     lod.u32(0);  // flags, reserved
     lod.f32(level.distance_threshold);
     lod.f32(level.geometric_error);
+    lod.f32(level.shading_error);
   }
   for (const LodLevel& level : mesh.levels)
     for (const MeshTriangle& t : level.triangles) lod.u32(t.v[0]), lod.u32(t.v[1]), lod.u32(t.v[2]), lod.u32(t.material);
@@ -247,9 +248,11 @@ std::vector<LodLevel> decode_mesh_lod(std::string_view bytes, std::uint32_t poin
     if (in.u32(what + " flags") != 0) in.fail(what + " flags", "reserved, must be 0");
     levels[l].distance_threshold = in.f32(what + " distance threshold");
     levels[l].geometric_error = in.f32(what + " geometric error");
+    levels[l].shading_error = in.f32(what + " shading error");
     if (!std::isfinite(levels[l].distance_threshold) || levels[l].distance_threshold < 0 ||
-        !std::isfinite(levels[l].geometric_error) || levels[l].geometric_error < 0)
-      in.fail(what, "distance threshold and geometric error must be finite and >= 0");
+        !std::isfinite(levels[l].geometric_error) || levels[l].geometric_error < 0 ||
+        !std::isfinite(levels[l].shading_error) || levels[l].shading_error < 0)
+      in.fail(what, "distance threshold, geometric and shading error must be finite and >= 0");
     payload += std::uint64_t(counts[l]) * kTriangleRecordBytes;
     if (l + 1 < level_count) payload += std::uint64_t(counts[l]) * kChildRecordBytes;
   }
@@ -328,6 +331,7 @@ Mesh decode_data(const MeshMeta& meta, const MeshSetBytes& bytes, const std::str
     for (LodLevel& level : mesh.levels) {
       level.distance_threshold *= meta.metres_per_unit;
       level.geometric_error *= meta.metres_per_unit;
+      level.shading_error *= meta.metres_per_unit;
     }
     for (const glm::vec3& p : mesh.points.positions)
       if (!finite(p)) throw SceneError(fmt::format("{}: positions overflow when scaled to metres", label));

@@ -16,6 +16,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kBig = 1e7;  // bound on coordinates generators accept (10,000 km)
+// A flat patch's coarse cell refines where its diagonal spans more than 1 / this many pixels of
+// an R = 32 view (add_patch_levels).
+constexpr float kPatchShadingError = 0.5f;
 
 // ---- Deterministic randomness ----------------------------------------------------------------
 // splitmix64's finalizer: a well-mixed 64-bit hash of an integer.
@@ -64,6 +67,22 @@ void frame(const glm::vec3& n, glm::vec3& t, glm::vec3& b) {
   b = glm::cross(n, t);
 }
 
+// Triangles of a grid of cells with a fixed diagonal: cell (i, j) spans x in [i, i+1], z in
+// [j, j+1] (in units of the level's step) and holds two triangles, 0 below and 1 above the
+// diagonal from (i, j) to (i+1, j+1). Splitting a cell at its edge midpoints maps each triangle
+// onto exactly four triangles of the finer grid, which gives the LOD links.
+struct GridTriangle {
+  int i, j, which;
+};
+void grid_children(const GridTriangle& t, GridTriangle out[4]) {
+  const int i = 2 * t.i, j = 2 * t.j;
+  if (t.which == 0) {
+    out[0] = {i, j, 0}, out[1] = {i + 1, j + 1, 0}, out[2] = {i + 1, j, 0}, out[3] = {i + 1, j, 1};
+  } else {
+    out[0] = {i, j, 1}, out[1] = {i + 1, j + 1, 1}, out[2] = {i, j + 1, 0}, out[3] = {i, j + 1, 1};
+  }
+}
+
 // A bilinear patch p(u, v) over corners p0..p3 (counter-clockwise from the front), n x n cells.
 void add_patch(Mesh& mesh, LodLevel& level, const glm::vec3 (&p)[4], int n, std::uint32_t material) {
   glm::vec3 normal = glm::cross(p[2] - p[0], p[3] - p[1]);
@@ -85,6 +104,56 @@ void add_patch(Mesh& mesh, LodLevel& level, const glm::vec3 (&p)[4], int n, std:
       add_triangle(level, at(i, j), at(i + 1, j), at(i + 1, j + 1), material);
       add_triangle(level, at(i, j), at(i + 1, j + 1), at(i, j + 1), material);
     }
+}
+
+// The most levels an n x n patch can have: its cells per side halve from level to level while
+// they stay whole, so n = c * 2^k with c odd gives k + 1 (at most NU_MAX_LOD_LEVELS), the coarsest
+// of c x c cells.
+int patch_levels(int n) {
+  int levels = 1;
+  while (n % 2 == 0 && levels < int(NU_MAX_LOD_LEVELS)) n /= 2, ++levels;
+  return levels;
+}
+
+// A flat patch (add_patch's points and triangulation) with `levels` nested levels, coarsest
+// first: a coarse cell holds 2 x 2 finer cells, and each of its triangles exactly four finer
+// ones (grid_children), so the levels link like the terrain's. They are all exact in geometry;
+// what a coarse triangle loses is lighting detail: it shows the radiance interpolated from its
+// corners where the finer points between them have their own. Its level's shading error is the
+// cell's diagonal times kPatchShadingError, so that it refines where a cell would span more than
+// about 1 / kPatchShadingError pixels (measured on bench_accuracy: BENCHMARKS.md).
+void add_patch_levels(Mesh& mesh, const glm::vec3 (&p)[4], int n, int levels, std::uint32_t material) {
+  LodLevel finest;
+  add_patch(mesh, finest, p, n, material);  // the points, and the finest cell diagonal's direction
+  const std::uint32_t base = finest.triangles.front().v[0];
+  auto at = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (n + 1) + i); };
+  const int coarse = n >> (levels - 1);
+  std::vector<GridTriangle> current;
+  for (int j = 0; j < coarse; ++j)
+    for (int i = 0; i < coarse; ++i) current.push_back({i, j, 0}), current.push_back({i, j, 1});
+  mesh.levels.assign(std::size_t(levels), LodLevel{});
+  const float diagonal = glm::length(p[2] - p[0]) / float(n);  // of a finest cell (a bilinear patch's largest)
+  for (int l = 0; l < levels; ++l) {
+    const int step = 1 << (levels - 1 - l);
+    LodLevel& level = mesh.levels[std::size_t(l)];
+    for (const GridTriangle& t : current) {
+      const int i0 = t.i * step, j0 = t.j * step, i1 = i0 + step, j1 = j0 + step;
+      if (t.which == 0) add_triangle(level, at(i0, j0), at(i1, j0), at(i1, j1), material);
+      else add_triangle(level, at(i0, j0), at(i1, j1), at(i0, j1), material);
+    }
+    if (l + 1 == levels) break;
+    level.shading_error = kPatchShadingError * diagonal * float(step);
+    level.distance_threshold = distance_threshold_for(level.shading_error);
+    std::vector<GridTriangle> next;
+    next.reserve(current.size() * 4);
+    for (const GridTriangle& t : current) {
+      GridTriangle kids[4];
+      grid_children(t, kids);
+      level.children.push_back(ChildRange{static_cast<std::uint32_t>(next.size()), 4});
+      next.insert(next.end(), kids, kids + 4);
+    }
+    current = std::move(next);
+  }
 }
 
 // A latitude-longitude ellipsoid (a sphere when radii are equal) with `levels` LOD levels, the
@@ -217,9 +286,14 @@ Mesh make_quad(const ParamSet& params, std::size_t max_triangles) {
                           checked_point(params, "p2", {0.5f, 0, -0.5f}),
                           checked_point(params, "p3", {-0.5f, 0, -0.5f})};
   const int n = params.integer("subdivisions", 1, 1, 1024);
-  check_budget(2.0 * n * n, max_triangles);
   const std::uint32_t material = add_material(mesh, params, "default");
-  add_patch(mesh, mesh.levels[0], p, n, material);
+  const int levels = params.integer("levels", 1, 1, int(NU_MAX_LOD_LEVELS));
+  if (levels > patch_levels(n))
+    throw ParamError("levels", fmt::format("{} levels halve the cells {} times, so subdivisions must be divisible by {}; "
+                                           "{} allows at most {}",
+                                           levels, levels - 1, 1 << (levels - 1), n, patch_levels(n)));
+  check_budget(2.0 * n * n * 4.0 / 3.0, max_triangles);
+  add_patch_levels(mesh, p, n, levels, material);
   return mesh;
 }
 
@@ -329,22 +403,6 @@ struct Terrain {
     return amplitude * 2.0 * h / total + valley_depth * (across * across - 1.0 / 3.0);
   }
 };
-
-// Triangles of a grid of cells with a fixed diagonal: cell (i, j) spans x in [i, i+1], z in
-// [j, j+1] (in units of the level's step) and holds two triangles, 0 below and 1 above the
-// diagonal from (i, j) to (i+1, j+1). Splitting a cell at its edge midpoints maps each triangle
-// onto exactly four triangles of the finer grid, which gives the LOD links.
-struct GridTriangle {
-  int i, j, which;
-};
-void grid_children(const GridTriangle& t, GridTriangle out[4]) {
-  const int i = 2 * t.i, j = 2 * t.j;
-  if (t.which == 0) {
-    out[0] = {i, j, 0}, out[1] = {i + 1, j + 1, 0}, out[2] = {i + 1, j, 0}, out[3] = {i + 1, j, 1};
-  } else {
-    out[0] = {i, j, 1}, out[1] = {i + 1, j + 1, 1}, out[2] = {i, j + 1, 0}, out[3] = {i, j + 1, 1};
-  }
-}
 
 Mesh make_heightfield(const ParamSet& params, std::size_t max_triangles) {
   const Terrain terrain(params);
@@ -583,7 +641,7 @@ Mesh make_clouds(const ParamSet& params, std::size_t max_triangles) {
 
 const std::vector<Generator>& generators() {
   static const std::vector<Generator> all{
-      {"quad", "p0..p3 (corners, counter-clockwise from the front), subdivisions=1, material", make_quad},
+      {"quad", "p0..p3 (corners, counter-clockwise from the front), subdivisions=1, levels=1, material; each coarser level has half the cells per side", make_quad},
       {"disk", "centre, normal=[0,1,0], radius=1, segments=32, rings=4, material", make_disk},
       {"box", "min, max, subdivisions=1, inward=false, material", make_box},
       {"sphere",

@@ -1,5 +1,6 @@
 // Flattening: world-space points and normals through nested TRS transforms, mirrored
 // transforms keep the front counter-clockwise, material resolution by id, LOD tables.
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -245,6 +246,68 @@ TEST(Generators, TerrainLevelsShareItsPointsAndNestExactly) {
       for (std::uint32_t k = r.first; k < r.first + r.count; ++k)
         for (std::uint32_t v : m.levels[l + 1].triangles[k].v) ASSERT_TRUE(inside(xz(v))) << "level " << l << " triangle " << t;
     }
+}
+
+// A quad with levels: every level covers the patch exactly (the same area, the same plane), a
+// coarse cell's two triangles hold exactly the four finer triangles each that lie inside them,
+// the finest level is the plain patch's triangles (in parent order), and a level's shading
+// error is its cell's diagonal times the generator's factor, halving level by level; flattened,
+// every coarse triangle refines at that error's distance (its geometric error is 0).
+TEST(Generators, QuadLevelsNestExactlyAndRefineByTheirCellSize) {
+  const ParamSet params{{"p0", glm::vec3(0, 0, 2)}, {"p1", glm::vec3(2, 0, 2)}, {"p2", glm::vec3(2, 0, 0)},
+                        {"p3", glm::vec3(0, 0, 0)}, {"subdivisions", 12.0}, {"levels", 3.0}, {"material", std::string("g")}};
+  const Mesh m = generate("quad", params);
+  ASSERT_EQ(validate(m), "");
+  ASSERT_EQ(m.levels.size(), 3u);
+  const Mesh plain = generate("quad", ParamSet{{"p0", glm::vec3(0, 0, 2)}, {"p1", glm::vec3(2, 0, 2)},
+                                               {"p2", glm::vec3(2, 0, 0)}, {"p3", glm::vec3(0, 0, 0)},
+                                               {"subdivisions", 12.0}, {"material", std::string("g")}});
+  ASSERT_EQ(plain.levels.size(), 1u);
+  EXPECT_TRUE(test::same_bytes(plain.points.positions, m.points.positions));
+  auto sorted = [](std::vector<MeshTriangle> t) {
+    std::sort(t.begin(), t.end(), [](const MeshTriangle& a, const MeshTriangle& b) { return a.v < b.v; });
+    return t;
+  };
+  EXPECT_EQ(sorted(plain.levels[0].triangles), sorted(m.finest().triangles));
+  auto area = [&](const MeshTriangle& t) {
+    const glm::dvec3 a(m.points.positions[t.v[0]]), b(m.points.positions[t.v[1]]), c(m.points.positions[t.v[2]]);
+    return 0.5 * glm::cross(b - a, c - a).y;  // > 0: the patch faces +y (counter-clockwise from above)
+  };
+  for (std::size_t l = 0; l < 3; ++l) {
+    const std::size_t cells = std::size_t(12 >> (2 - l));
+    EXPECT_EQ(m.levels[l].triangles.size(), 2 * cells * cells) << "level " << l;
+    EXPECT_EQ(m.levels[l].geometric_error, 0.0f);
+    double total = 0;
+    for (const MeshTriangle& t : m.levels[l].triangles) total += area(t);
+    EXPECT_NEAR(total, 4.0, 1e-5) << "level " << l;
+    if (l + 1 == 3) break;
+    const float diagonal = std::sqrt(8.0f) / float(cells);
+    EXPECT_NEAR(m.levels[l].shading_error, 0.5f * diagonal, 1e-6f) << "level " << l;
+    EXPECT_EQ(m.levels[l].distance_threshold, distance_threshold_for(m.levels[l].shading_error));
+    for (std::size_t t = 0; t < m.levels[l].triangles.size(); ++t) {
+      const ChildRange r = m.levels[l].children[t];
+      ASSERT_EQ(r.count, 4u);
+      double children = 0;
+      for (std::uint32_t k = r.first; k < r.first + r.count; ++k) children += area(m.levels[l + 1].triangles[k]);
+      EXPECT_NEAR(children, area(m.levels[l].triangles[t]), 1e-6) << "level " << l << " triangle " << t;
+    }
+  }
+  EXPECT_EQ(m.levels.back().shading_error, 0.0f);
+  // Flattened, each coarse triangle refines at its level's shading distance.
+  Scene s;
+  s.materials = {diffuse("g", 0.5f)};
+  s.add_instance(s.add_generated_mesh("patch", "quad", params));
+  const FlatScene flat = flatten(s);
+  for (std::uint32_t l = 0; l < 2; ++l) {
+    const gpu::GpuLodLevel& level = flat.levels[l];
+    for (std::uint32_t t = level.first_triangle; t < level.first_triangle + level.triangle_count; ++t)
+      EXPECT_FLOAT_EQ(flat.children[t].distance_threshold, m.levels[l].distance_threshold);
+  }
+  // Levels the subdivisions cannot halve into are refused, saying why.
+  ParamSet too_many = params;
+  too_many.set("levels", 4.0);
+  EXPECT_THAT([&] { generate("quad", too_many); },
+              ::testing::ThrowsMessage<ParamError>(::testing::HasSubstr("subdivisions must be divisible by 8; 12 allows at most 3")));
 }
 
 // A latitude-longitude sphere with levels: each coarser level halves segments and rings, every

@@ -50,6 +50,7 @@ inline void expect_same_mesh(const scene::Mesh& a, const scene::Mesh& b) {
     EXPECT_EQ(a.levels[l].children, b.levels[l].children) << "level " << l;
     EXPECT_EQ(a.levels[l].distance_threshold, b.levels[l].distance_threshold);
     EXPECT_EQ(a.levels[l].geometric_error, b.levels[l].geometric_error);
+    EXPECT_EQ(a.levels[l].shading_error, b.levels[l].shading_error);
   }
 }
 
