@@ -369,17 +369,18 @@ def case_emission(r: Runner, fast: bool):
 
 def case_overflow(r: Runner, fast: bool):
     """Views whose cut overflows the LOD list: inside an emitting sphere of five levels, asking for
-    100 times the refinement (--lod-pixels 0.01) fills every view's list. The walk keeps the
+    100 times the refinement (--lod-pixels 0.01) fills every R = 64 view's list (192 entries; at
+    R = 16 the walk's merged child ranges fit since 2026-12-17). The walk keeps the
     refinements nearest the view; what it cannot refine is drawn a level coarser, whose chords
     leave gaps of about their geometric error: E = pi within 0.3 %."""
     sphere = {"name": "shell", "generator": "sphere",
               "params": {"radius": 1.0, "segments": 256.0, "rings": 128.0, "levels": 5.0, "inward": True,
                          "material": "shell"}}
     sc = scene([material("shell", emission=1.0)], [sphere])
-    saved, r.res = r.res, 16
+    saved, r.res = r.res, 64
     for probe, normal, label in [((0.0, 0.0, 1.0), (0.0, 0.0, -1.0), "equator"),
                                  ((0.0, -1.0, 0.0), (0.0, 1.0, 0.0), "south pole")][: 1 if fast else 2]:
-        row = r.irradiance(Row("LOD list overflow", f"R = 16, --lod-pixels 0.01, the rendered point nearest the {label}",
+        row = r.irradiance(Row("LOD list overflow", f"R = 64, --lod-pixels 0.01, the rendered point nearest the {label}",
                                math.pi),
                            sc, probe, normal=normal, extra=("--lod-pixels", "0.01"), stride=97, tolerance=3e-3,
                            probe_radius=0.1)

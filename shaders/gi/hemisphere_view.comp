@@ -32,6 +32,9 @@
 // every other triangle is drawn. Positions in the next list follow the items' order (a ballot of
 // the invocations that emit, each counting the bits below its own; never an atomic counter), so
 // the cut, the thread that draws each triangle and therefore every sum are the same on every run.
+// A range that begins where the range of the item before it ends (neighbouring triangles' children
+// are neighbours) joins that item's entry: the list holds fewer entries for the same items in the
+// same order.
 // When a round's refinements do not fit in the list, the round is decided again with its
 // refinement distances halved until they do (the nearest triangles keep theirs); the parents left
 // are drawn and counted as overflows. Roots at the finest levels turn LOD off.
@@ -206,7 +209,9 @@ shared uint lod_refused;  // nonzero: a refinement of the round found the next l
 // refinement distance (atomicOr from every invocation).
 shared uint lod_refines[2];
 shared uint emit_scan[NU_VIEW_THREADS];
-shared uint emit_ballot[2][NU_VIEW_THREADS / 32u];  // a bit per invocation that emits, per step parity
+shared uint emit_ballot[2][NU_VIEW_THREADS / 32u];  // a bit per invocation that starts an entry, per step parity
+shared uint join_ballot[2][NU_VIEW_THREADS / 32u];  // a bit per invocation whose range joins the one before
+shared uint step_level[NU_VIEW_THREADS];  // the level of each invocation's range in the step (ballot_step)
 shared uint list_counts;  // the recorded cut's list: sub-pixel entries | see-through entries << 16
 
 // Loads triangle `index` into view space and sets it up; false when it cannot cover a pixel.

@@ -90,22 +90,57 @@ WalkItem walk_item(uint k, uint total, uint source, uint entries, bool count_cul
   return item;
 }
 
-// One step's ballot: each invocation that emits sets its bit in the step's word array, and each
-// learns how many invocations below it emit (x) and how many emit in all (y): list slots in item
-// order with one barrier. Every invocation must call it, then end_step.
-uvec2 ballot_step(bool emit, uint step) {
+// Ranges of at most this many items may be merged with the range before them (so that a merged
+// entry of a step's NU_VIEW_THREADS items stays within the entry's 16-bit count).
+#define NU_LOD_MERGE_MAX_COUNT 1023u
+
+// One step's slots in the next list. The invocations that hand on a range (`emit`) learn where it
+// goes, in item order and the same on every run: a range that starts where the range of the item
+// before it in the step ends, of the same level, joins that item's entry instead of taking one
+// of its own (the children of neighbouring triangles are neighbours: a round's entries shrink by
+// up to the step's length, and the items they enumerate stay the same, in the same order). Each
+// invocation that starts an entry sets its bit in a ballot; x: the slot of this item's entry
+// counted from the list's fill (for a start the starts below it, for a joining item its start's),
+// y: the entries the step adds. Every invocation must call it, then end_step.
+uvec2 ballot_step(bool emit, uvec2 child, uint step) {
   uint thread = gl_LocalInvocationID.x;
   uint ballot = step & 1u;
-  if (emit) atomicOr(emit_ballot[ballot][thread / 32u], 1u << (thread % 32u));
+  uint count = child.y >> 16;
+  // This item's range end for the next invocation to join (none: ~0).
+  emit_scan[thread] = emit && count <= NU_LOD_MERGE_MAX_COUNT ? child.x + count : 0xffffffffu;
+  step_level[thread] = child.y & 0xffffu;
   barrier();
-  uint before = 0u, emitted = 0u;
+  bool joins = emit && count <= NU_LOD_MERGE_MAX_COUNT && thread > 0u && emit_scan[thread - 1u] == child.x &&
+               step_level[thread - 1u] == (child.y & 0xffffu);
+  bool starts = emit && !joins;
+  if (starts) atomicOr(emit_ballot[ballot][thread / 32u], 1u << (thread % 32u));
+  if (joins) atomicOr(join_ballot[ballot][thread / 32u], 1u << (thread % 32u));
+  barrier();
+  uint upto = 0u, entries = 0u;  // starts at or below this invocation; starts in all
   for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) {
     uint word = emit_ballot[ballot][w];
-    emitted += bitCount(word);
-    if (w < thread / 32u) before += bitCount(word);
-    else if (w == thread / 32u) before += bitCount(word & ((1u << (thread % 32u)) - 1u));
+    entries += bitCount(word);
+    if (w < thread / 32u) upto += bitCount(word);
+    else if (w == thread / 32u) upto += bitCount(word & ((2u << (thread % 32u)) - 1u));  // bits 0 .. thread % 32
   }
-  return uvec2(before, emitted);
+  return uvec2(emit ? upto - 1u : 0u, entries);
+}
+
+// The entry a start writes: its range extended over the items that join it, those right after
+// it in the step that set their bit in the join ballot (read after ballot_step's barrier; bit
+// operations, not a loop: llvmpipe allows each invocation 65,535 loop iterations in all).
+uvec2 merged_entry(uvec2 child, uint step) {
+  uint thread = gl_LocalInvocationID.x;
+  uint ballot = step & 1u;
+  // The first item after this one that does not join: the end of the run.
+  uint after = thread + 1u, stop = NU_VIEW_THREADS;
+  uint w0 = join_ballot[ballot][0], w1 = join_ballot[ballot][1];  // NU_VIEW_THREADS = 64: two words
+  uint gaps0 = after < 32u ? ~w0 & ~((1u << after) - 1u) : 0u;  // non-joining items >= after, word 0
+  uint gaps1 = after >= NU_VIEW_THREADS ? 0u : ~w1 & (after <= 32u ? 0xffffffffu : ~((1u << (after - 32u)) - 1u));
+  if (gaps0 != 0u) stop = uint(findLSB(gaps0));
+  else if (gaps1 != 0u) stop = 32u + uint(findLSB(gaps1));
+  uint last = stop - 1u;
+  return last == thread ? child : uvec2(child.x, ((emit_scan[last] - child.x) << 16) | (child.y & 0xffffu));
 }
 
 // Closes a step: the list `target` grows by `emitted` (up to its capacity) and the next step's
@@ -114,7 +149,7 @@ void end_step(inout uint step, uint target, uint emitted) {
   barrier();
   if (gl_LocalInvocationID.x == 0u) {
     lod_filled[target] = min(lod_filled[target] + emitted, NU_LOD_LIST_CAPACITY);
-    for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) emit_ballot[(step & 1u) ^ 1u][w] = 0u;
+    for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) emit_ballot[(step & 1u) ^ 1u][w] = join_ballot[(step & 1u) ^ 1u][w] = 0u;
   }
   barrier();
   ++step;
@@ -147,7 +182,7 @@ void walk(int pass, inout vec3 sum, inout float weight) {
   if (thread == 0u) {
     lod_refines[0] = 0u;
     lod_refused = 0u;
-    for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) emit_ballot[0][w] = 0u;
+    for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) emit_ballot[0][w] = join_ballot[0][w] = 0u;
   }
   barrier();
   for (uint round = 0u; round <= NU_MAX_LOD_LEVELS + NU_MAX_CLUSTER_TREE_DEPTH && entries > 0u; ++round) {
@@ -203,10 +238,11 @@ void walk(int pass, inout vec3 sum, inout float weight) {
         uint k = base + thread;
         WalkItem item = walk_item(k, total, source, entries, pass == PASS_DEPTH && phase == WALK_FIRST);
         bool emit = hands_on(item, tighten);
-        uvec2 slots = ballot_step(emit, step);
+        uvec2 slots = ballot_step(emit, item.child, step);
         uint slot = lod_filled[target] + slots.x;
         bool queued = emit && slot < NU_LOD_LIST_CAPACITY;
-        if (queued && phase != WALK_COUNT) lod_list[target][slot] = item.child;
+        bool starts = (emit_ballot[step & 1u][thread / 32u] & (1u << (thread % 32u))) != 0u;
+        if (queued && starts && phase != WALK_COUNT) lod_list[target][slot] = merged_entry(item.child, step);
         // FIRST draws what refines at no distance; FINAL what would refine but was left out (one
         // call of draw(): each is a copy of the rasterizer in the compiled kernel).
         bool wanted = hands_on(item, 1.0), left_out = wanted && !queued;

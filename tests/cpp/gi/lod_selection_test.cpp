@@ -120,7 +120,8 @@ TEST_F(Lod, AFullListDrawsTheParentAndCountsTheOverflow) {
 
 // Inside an emitting sphere with levels every view sees pi, if the triangles around the view point
 // are refined: a coarser level's chords lie in front of the finest surface and show the view
-// their backs. Asking for 100 times the refinement fills every list; when the refused items were
+// their backs. Asking for 100 times the refinement at R = 64 (whose lists hold 192 entries; at
+// R = 16 the neighbours' merged child ranges fit since the walk joins them) fills every list; when the refused items were
 // the last in item order, the chords next to the view point were often among them and those views
 // came out black (0.3 % of pi). With the round decided again at tighter distances they keep
 // their refinement.
@@ -135,7 +136,7 @@ TEST_F(Lod, AnOverflowingListKeepsTheRefinementsNearestTheView) {
                                                       {"levels", 5.0}, {"inward", true},
                                                       {"material", std::string("shell")}}));
   SolveOptions options;
-  options.kernel.resolution = 16;
+  options.kernel.resolution = 64;
   options.kernel.lod_pixels = 0.01f;
   const scene::FlatScene flat = scene::flatten(s);
   for (std::uint32_t i = 0; i < flat.points.size(); i += 1500) options.views.push_back(i);
