@@ -115,16 +115,17 @@ int patch_levels(int n) {
   return levels;
 }
 
-// A flat patch (add_patch's points and triangulation) with `levels` nested levels, coarsest
-// first: a coarse cell holds 2 x 2 finer cells, and each of its triangles exactly four finer
-// ones (grid_children), so the levels link like the terrain's. They are all exact in geometry;
-// what a coarse triangle loses is lighting detail: it shows the radiance interpolated from its
-// corners where the finer points between them have their own. Its level's shading error is the
-// cell's diagonal times kPatchShadingError, so that it refines where a cell would span more than
-// about 1 / kPatchShadingError pixels (measured on bench_accuracy: BENCHMARKS.md).
+// A patch (add_patch's points and triangulation) with `levels` nested levels, coarsest first: a
+// coarse cell holds 2 x 2 finer cells, and each of its triangles exactly four finer ones
+// (grid_children), so the levels link like the terrain's. A flat patch's levels are all exact in
+// shape; what a coarse triangle loses is lighting detail: it shows the radiance interpolated from
+// its corners where the finer points between them have their own. Its level's shading error is
+// the cell's diagonal times kPatchShadingError, so that it refines where a cell would span more
+// than about 1 / kPatchShadingError pixels (measured on bench_accuracy: BENCHMARKS.md); a twisted
+// patch's levels also have a geometric error (measured), and refine by the larger.
 void add_patch_levels(Mesh& mesh, const glm::vec3 (&p)[4], int n, int levels, std::uint32_t material) {
   LodLevel finest;
-  add_patch(mesh, finest, p, n, material);  // the points, and the finest cell diagonal's direction
+  add_patch(mesh, finest, p, n, material);  // the points (and the plain triangulation, unused)
   const std::uint32_t base = finest.triangles.front().v[0];
   auto at = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (n + 1) + i); };
   const int coarse = n >> (levels - 1);
@@ -132,7 +133,8 @@ void add_patch_levels(Mesh& mesh, const glm::vec3 (&p)[4], int n, int levels, st
   for (int j = 0; j < coarse; ++j)
     for (int i = 0; i < coarse; ++i) current.push_back({i, j, 0}), current.push_back({i, j, 1});
   mesh.levels.assign(std::size_t(levels), LodLevel{});
-  const float diagonal = glm::length(p[2] - p[0]) / float(n);  // of a finest cell (a bilinear patch's largest)
+  // A finest cell's diagonal: the patch's longer diagonal over n (a parallelogram's cells are equal).
+  const float diagonal = std::max(glm::length(p[2] - p[0]), glm::length(p[3] - p[1])) / float(n);
   for (int l = 0; l < levels; ++l) {
     const int step = 1 << (levels - 1 - l);
     LodLevel& level = mesh.levels[std::size_t(l)];
@@ -143,7 +145,6 @@ void add_patch_levels(Mesh& mesh, const glm::vec3 (&p)[4], int n, int levels, st
     }
     if (l + 1 == levels) break;
     level.shading_error = kPatchShadingError * diagonal * float(step);
-    level.distance_threshold = distance_threshold_for(level.shading_error);
     std::vector<GridTriangle> next;
     next.reserve(current.size() * 4);
     for (const GridTriangle& t : current) {
@@ -154,6 +155,10 @@ void add_patch_levels(Mesh& mesh, const glm::vec3 (&p)[4], int n, int levels, st
     }
     current = std::move(next);
   }
+  measure_level_errors(mesh);  // 0 but for float rounding where the patch is flat
+  for (LodLevel& level : mesh.levels)
+    if (level.shading_error > 0)
+      level.distance_threshold = distance_threshold_for(std::max(level.geometric_error, level.shading_error));
 }
 
 // A latitude-longitude ellipsoid (a sphere when radii are equal) with `levels` LOD levels, the
@@ -292,7 +297,9 @@ Mesh make_quad(const ParamSet& params, std::size_t max_triangles) {
     throw ParamError("levels", fmt::format("{} levels halve the cells {} times, so subdivisions must be divisible by {}; "
                                            "{} allows at most {}",
                                            levels, levels - 1, 1 << (levels - 1), n, patch_levels(n)));
-  check_budget(2.0 * n * n * 4.0 / 3.0, max_triangles);
+  double triangles = 0;  // over all levels: 2 n^2 (1 + 1/4 + ...)
+  for (int l = 0; l < levels; ++l) triangles += 2.0 * n * n / double(1 << (2 * l));
+  check_budget(triangles, max_triangles);
   add_patch_levels(mesh, p, n, levels, material);
   return mesh;
 }

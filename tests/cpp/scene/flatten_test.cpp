@@ -276,14 +276,14 @@ TEST(Generators, QuadLevelsNestExactlyAndRefineByTheirCellSize) {
   for (std::size_t l = 0; l < 3; ++l) {
     const std::size_t cells = std::size_t(12 >> (2 - l));
     EXPECT_EQ(m.levels[l].triangles.size(), 2 * cells * cells) << "level " << l;
-    EXPECT_EQ(m.levels[l].geometric_error, 0.0f);
+    EXPECT_LT(m.levels[l].geometric_error, 1e-6f);  // flat: float rounding only
     double total = 0;
     for (const MeshTriangle& t : m.levels[l].triangles) total += area(t);
     EXPECT_NEAR(total, 4.0, 1e-5) << "level " << l;
     if (l + 1 == 3) break;
     const float diagonal = std::sqrt(8.0f) / float(cells);
     EXPECT_NEAR(m.levels[l].shading_error, 0.5f * diagonal, 1e-6f) << "level " << l;
-    EXPECT_EQ(m.levels[l].distance_threshold, distance_threshold_for(m.levels[l].shading_error));
+    EXPECT_FLOAT_EQ(m.levels[l].distance_threshold, distance_threshold_for(m.levels[l].shading_error));
     for (std::size_t t = 0; t < m.levels[l].triangles.size(); ++t) {
       const ChildRange r = m.levels[l].children[t];
       ASSERT_EQ(r.count, 4u);
@@ -302,6 +302,16 @@ TEST(Generators, QuadLevelsNestExactlyAndRefineByTheirCellSize) {
     const gpu::GpuLodLevel& level = flat.levels[l];
     for (std::uint32_t t = level.first_triangle; t < level.first_triangle + level.triangle_count; ++t)
       EXPECT_FLOAT_EQ(flat.children[t].distance_threshold, m.levels[l].distance_threshold);
+  }
+  // A twisted patch's coarse levels are not exact in shape: they refine by the larger error.
+  const Mesh twisted = generate("quad", ParamSet{{"p0", glm::vec3(0, 0, 2)}, {"p1", glm::vec3(2, 0, 2)},
+                                                 {"p2", glm::vec3(2, 1, 0)}, {"p3", glm::vec3(0, 0, 0)},
+                                                 {"subdivisions", 12.0}, {"levels", 3.0}, {"material", std::string("g")}});
+  ASSERT_EQ(validate(twisted), "");
+  for (std::size_t l = 0; l < 2; ++l) {
+    EXPECT_GT(twisted.levels[l].geometric_error, 1e-3f) << "level " << l;
+    EXPECT_EQ(twisted.levels[l].distance_threshold,
+              distance_threshold_for(std::max(twisted.levels[l].geometric_error, twisted.levels[l].shading_error)));
   }
   // Levels the subdivisions cannot halve into are refused, saying why.
   ParamSet too_many = params;
