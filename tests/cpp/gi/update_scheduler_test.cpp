@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
+#include <variant>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -15,6 +17,7 @@
 #include "gl_test_context.h"
 #include "scene/builtin_scenes.h"
 #include "scene/flatten.h"
+#include "scene/procedural.h"
 #include "scene/scene_json.h"
 
 namespace nusselt::gi {
@@ -88,8 +91,23 @@ class Scheduler : public ::testing::Test {
 // Every point of the Cornell box (one level) relit every frame, nothing blended: frame f is the
 // Jacobi iteration's pass f - 1, to the bit (the same kernel reading the same radiance), however
 // the views are dealt to workgroups.
+// The Cornell box with every quad at one level: the scheduler lights a mesh with levels through
+// the points its chosen level needs (FarMeshesAreLitOnACoarseLevelAndInterpolated), the solver
+// every point, so the two agree point by point only where each mesh has one level.
+scene::Scene one_level_cornell() {
+  scene::Scene s = scene::make_builtin_scene("cornell");
+  for (scene::SceneMesh& m : s.meshes) {
+    auto& call = std::get<scene::GeneratorCall>(m.origin);
+    call.params.set("levels", 1.0);
+    auto mesh = std::make_shared<scene::Mesh>(scene::generate(call.generator, call.params));
+    mesh->name = m.name;
+    m.mesh = std::move(mesh);
+  }
+  return s;
+}
+
 TEST_F(Scheduler, WithABudgetForEveryPointItIsTheJacobiIteration) {
-  const scene::Scene s = scene::make_builtin_scene("cornell");
+  const scene::Scene s = one_level_cornell();
   const scene::FlatScene flat = scene::flatten(s);
   SchedulerConfig config;
   config.resolution = 16;
