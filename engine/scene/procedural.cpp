@@ -83,6 +83,42 @@ void grid_children(const GridTriangle& t, GridTriangle out[4]) {
   }
 }
 
+// The triangles and child links of `levels` nested grid levels into mesh.levels, coarsest first:
+// the coarsest has base x base cells, level l's cells span 2^(levels - 1 - l) finest cells, and
+// each level's triangles are grouped by parent, in parent order. corner(i, j) is the point at
+// finest-grid corner (i, j); triangle 0 of a cell is (i0, j0), (i1, j0), (i1, j1) in that order,
+// or reversed with `reversed`. The levels' errors and thresholds are the caller's.
+template <class Corner>
+void add_grid_levels(Mesh& mesh, int base, int levels, const Corner& corner, bool reversed, std::uint32_t material) {
+  std::vector<GridTriangle> current;
+  for (int j = 0; j < base; ++j)
+    for (int i = 0; i < base; ++i) current.push_back({i, j, 0}), current.push_back({i, j, 1});
+  mesh.levels.assign(std::size_t(levels), LodLevel{});
+  for (int l = 0; l < levels; ++l) {
+    const int step = 1 << (levels - 1 - l);
+    LodLevel& level = mesh.levels[std::size_t(l)];
+    level.triangles.reserve(current.size());
+    for (const GridTriangle& t : current) {
+      const int i0 = t.i * step, j0 = t.j * step, i1 = i0 + step, j1 = j0 + step;
+      const std::uint32_t a = corner(i0, j0), b = t.which == 0 ? corner(i1, j0) : corner(i1, j1),
+                          c = t.which == 0 ? corner(i1, j1) : corner(i0, j1);
+      if (reversed) add_triangle(level, a, c, b, material);
+      else add_triangle(level, a, b, c, material);
+    }
+    if (l + 1 == levels) break;
+    std::vector<GridTriangle> next;
+    next.reserve(current.size() * 4);
+    level.children.reserve(current.size());
+    for (const GridTriangle& t : current) {
+      GridTriangle kids[4];
+      grid_children(t, kids);
+      level.children.push_back(ChildRange{static_cast<std::uint32_t>(next.size()), 4});
+      next.insert(next.end(), kids, kids + 4);
+    }
+    current = std::move(next);
+  }
+}
+
 // A bilinear patch p(u, v) over corners p0..p3 (counter-clockwise from the front), n x n cells.
 void add_patch(Mesh& mesh, LodLevel& level, const glm::vec3 (&p)[4], int n, std::uint32_t material) {
   glm::vec3 normal = glm::cross(p[2] - p[0], p[3] - p[1]);
@@ -128,33 +164,11 @@ void add_patch_levels(Mesh& mesh, const glm::vec3 (&p)[4], int n, int levels, st
   add_patch(mesh, finest, p, n, material);  // the points (and the plain triangulation, unused)
   const std::uint32_t base = finest.triangles.front().v[0];
   auto at = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (n + 1) + i); };
-  const int coarse = n >> (levels - 1);
-  std::vector<GridTriangle> current;
-  for (int j = 0; j < coarse; ++j)
-    for (int i = 0; i < coarse; ++i) current.push_back({i, j, 0}), current.push_back({i, j, 1});
-  mesh.levels.assign(std::size_t(levels), LodLevel{});
+  add_grid_levels(mesh, n >> (levels - 1), levels, at, false, material);
   // A finest cell's diagonal: the patch's longer diagonal over n (a parallelogram's cells are equal).
   const float diagonal = std::max(glm::length(p[2] - p[0]), glm::length(p[3] - p[1])) / float(n);
-  for (int l = 0; l < levels; ++l) {
-    const int step = 1 << (levels - 1 - l);
-    LodLevel& level = mesh.levels[std::size_t(l)];
-    for (const GridTriangle& t : current) {
-      const int i0 = t.i * step, j0 = t.j * step, i1 = i0 + step, j1 = j0 + step;
-      if (t.which == 0) add_triangle(level, at(i0, j0), at(i1, j0), at(i1, j1), material);
-      else add_triangle(level, at(i0, j0), at(i1, j1), at(i0, j1), material);
-    }
-    if (l + 1 == levels) break;
-    level.shading_error = kPatchShadingError * diagonal * float(step);
-    std::vector<GridTriangle> next;
-    next.reserve(current.size() * 4);
-    for (const GridTriangle& t : current) {
-      GridTriangle kids[4];
-      grid_children(t, kids);
-      level.children.push_back(ChildRange{static_cast<std::uint32_t>(next.size()), 4});
-      next.insert(next.end(), kids, kids + 4);
-    }
-    current = std::move(next);
-  }
+  for (int l = 0; l + 1 < levels; ++l)
+    mesh.levels[std::size_t(l)].shading_error = kPatchShadingError * diagonal * float(1 << (levels - 1 - l));
   measure_level_errors(mesh);  // 0 but for float rounding where the patch is flat
   for (LodLevel& level : mesh.levels)
     if (level.shading_error > 0)
@@ -440,20 +454,11 @@ Mesh make_heightfield(const ParamSet& params, std::size_t max_triangles) {
     }
   auto index = [&](int i, int j) { return static_cast<std::uint32_t>(j * (fine + 1) + i); };
 
-  // Levels, coarsest first; each level's triangles are grouped by parent, in parent order.
-  std::vector<GridTriangle> current;
-  for (int j = 0; j < base; ++j)
-    for (int i = 0; i < base; ++i) current.push_back({i, j, 0}), current.push_back({i, j, 1});
-  mesh.levels.resize(levels);
+  // Levels, coarsest first (counter-clockwise seen from +y: the grid's order reversed).
+  add_grid_levels(mesh, base, levels, index, true, material);
   for (int l = 0; l < levels; ++l) {
     const int step = 1 << (levels - 1 - l);  // in finest cells
-    LodLevel& level = mesh.levels[l];
-    level.triangles.reserve(current.size());
-    for (const GridTriangle& t : current) {
-      const int i0 = t.i * step, j0 = t.j * step, i1 = i0 + step, j1 = j0 + step;
-      if (t.which == 0) add_triangle(level, index(i0, j0), index(i1, j1), index(i1, j0), material);
-      else add_triangle(level, index(i0, j0), index(i0, j1), index(i1, j1), material);
-    }
+    LodLevel& level = mesh.levels[std::size_t(l)];
     // Geometric error: the largest vertical distance of a finest-grid point from this level's
     // surface (an upper bound on the true distance).
     double error = 0;
@@ -469,17 +474,6 @@ Mesh make_heightfield(const ParamSet& params, std::size_t max_triangles) {
         }
     level.geometric_error = float(error);
     level.distance_threshold = distance_threshold_for(level.geometric_error);
-    if (l + 1 == levels) break;
-    std::vector<GridTriangle> next;
-    next.reserve(current.size() * 4);
-    level.children.reserve(current.size());
-    for (const GridTriangle& t : current) {
-      GridTriangle kids[4];
-      grid_children(t, kids);
-      level.children.push_back(ChildRange{static_cast<std::uint32_t>(next.size()), 4});
-      next.insert(next.end(), kids, kids + 4);
-    }
-    current = std::move(next);
   }
   mesh.levels.back().distance_threshold = 0;
   return mesh;
