@@ -23,6 +23,7 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
        {"NU_COVERAGE", config.coverage == Coverage::Area ? "NU_COVERAGE_AREA" : "NU_COVERAGE_POINT"},
        {"NU_TRANSMITTANCE", config.transmittance ? "1" : "0"},
        {"NU_CAPTURE", config.capture ? "1" : "0"},
+       {"NU_SHARP_EMITTERS", config.sharp_emitters ? "1" : "0"},
        {"NU_PROFILE_STAGE", std::to_string(config.profile_stage)}});
   cut_slots_ = config.record_cut ? NU_CUT_SLOTS_PER_THREAD : 0;
   view_base_ = glGetUniformLocation(program_.id(), "u_view_base");
@@ -58,10 +59,13 @@ void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background,
 void HemisphereKernel::bind_scratch(std::uint32_t groups) const {
   if (groups > scratch_groups_ || cut_table_.id() == 0) {
     const std::size_t shares = std::max<std::uint32_t>(groups, 1);
-    // Per workgroup: the record, then as many entries for the shade pass's list.
-    cut_table_ = gl::Buffer(shares * 2 * NU_VIEW_THREADS * std::max<std::uint32_t>(cut_slots_, 1) *
+    // Per workgroup: the record, then as many entries for the shade pass's list, then the sharp
+    // emitters' occluder list (shaders/gi/sharp_emitters.glsl).
+    cut_table_ = gl::Buffer(shares * (2 * NU_VIEW_THREADS * std::max<std::uint32_t>(cut_slots_, 1) + NU_SHARP_OCCLUDERS) *
                             sizeof(gpu::GpuCutEntry));
-    winner_table_ = gl::Buffer(shares * disk_pixels(config_.resolution) * NU_WINNER_VEC4S * sizeof(glm::vec4));
+    // Per workgroup: the pixels' winners, then the sharp emitters' occluders (their set-ups).
+    winner_table_ = gl::Buffer(shares * (disk_pixels(config_.resolution) + NU_SHARP_OCCLUDERS) * NU_WINNER_VEC4S *
+                               sizeof(glm::vec4));
     scratch_groups_ = std::uint32_t(shares);
   }
   cut_table_.bind_storage(14);

@@ -72,6 +72,16 @@ using glm::vec4;
 #define NU_KERNEL_SLICE_VIEWS (NU_KERNEL_GROUPS * NU_MAX_VIEWS_PER_GROUP)
 // GpuCutEntry.triangle: the triangle index, with this bit set for a see-through triangle.
 #define NU_CUT_SEE_THROUGH 0x80000000u
+// Opaque triangles per view that may hide an emitter shaded below the pixel lattice (those that
+// touch its pixels; shaders/gi/sharp_emitters.glsl), at most: two entries each after a view's
+// record and list in the scratch table (binding 14).
+#define NU_SHARP_OCCLUDERS 256u
+// Samples of the emitters shaded below the pixel lattice per view, at most, and occluder tests per
+// invocation, at most (the samples shrink as the occluders grow): each invocation tests its share
+// of the samples against every occluder, and llvmpipe allows an invocation 65,535 loop
+// iterations in all (NU_MAX_VIEWS_PER_GROUP), so a view keeps within an eighth of it.
+#define NU_SHARP_SAMPLES_PER_VIEW 16384u
+#define NU_SHARP_TESTS_PER_INVOCATION 8192u
 // vec4 per disk pixel in the kernel's winner table (binding 16): the set-up of the triangle the
 // pixel shows.
 #define NU_WINNER_VEC4S 4u
@@ -190,6 +200,10 @@ struct GpuCutEntry {
   // Opaque triangles, area-weighted: projected solid angle over the pixel centres covered, or its
   // negative when none is covered (the sign bit says so, also for 0: the id pass skips those).
   float weight;
+  // Opaque triangles: the pixels its bound touches, a pixel wider on every side than the centres
+  // it can cover (columns lo, rows lo, columns hi, rows hi; 8 bits each), for the sharp emitters'
+  // occluder list (shaders/gi/sharp_emitters.glsl).
+  uint pixels;
 };
 
 // One node of the view hierarchy (engine/scene/cluster_tree.h): a cluster (a range of triangles of
@@ -256,7 +270,7 @@ static_assert(sizeof(GpuLodLevel) == 16, "GpuLodLevel must match its std430 layo
 static_assert(sizeof(GpuChildRange) == 12, "GpuChildRange must match its std430 layout");
 static_assert(sizeof(GpuViewStats) == 20, "GpuViewStats must match its std430 layout");
 static_assert(sizeof(GpuClusterNode) == 48, "GpuClusterNode must match its std430 layout");
-static_assert(sizeof(GpuCutEntry) == 8, "GpuCutEntry must match its std430 layout");
+static_assert(sizeof(GpuCutEntry) == 12, "GpuCutEntry must match its std430 layout");
 static_assert(sizeof(GpuPointSource) == 32, "GpuPointSource must match its std430 layout");
 static_assert(sizeof(GpuPointLod) == 16, "GpuPointLod must match its std430 layout");
 static_assert(sizeof(GpuPointState) == 16, "GpuPointState must match its std430 layout");

@@ -21,7 +21,7 @@ struct IrradianceArgs {
   int res = 32, bounces = 0;
   double tolerance = 0.0, time = 0.0, lod_pixels = gi::kDefaultLodPixels;
   std::uint32_t chunk = 1024, stride = 1;
-  bool float64 = false, no_lod = false, profile = false;
+  bool float64 = false, no_lod = false, profile = false, sharp_emitters = false;
 };
 
 // What each pass of the kernel costs on these views: one emitters-only pass per stage of
@@ -60,6 +60,7 @@ void run(const IrradianceArgs& a) {
   options.chunk = a.chunk;
   options.lod = !a.no_lod;
   options.kernel.lod_pixels = static_cast<float>(a.lod_pixels);
+  options.kernel.sharp_emitters = a.sharp_emitters;
   if (a.stride > 1)
     for (std::uint32_t i = 0; i < flat.points.size(); i += a.stride) options.views.push_back(i);
   const gi::Solution solution = gi::solve_irradiance(flat, options);
@@ -103,6 +104,8 @@ void add_irradiance_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--backend", a->backend, "GL backend (egl, osmesa, glfw); default NUSSELT_GL_BACKEND or egl");
   cmd->add_flag("--float64", a->float64, "Write .npy as float64 (default float32)");
   cmd->add_flag("--no-lod", a->no_lod, "Every view draws the finest levels (no LOD selection)");
+  cmd->add_flag("--sharp-emitters", a->sharp_emitters,
+                "Shade emitters from samples below the pixel lattice (exact partial occlusion at R <= 32; slower)");
   cmd->add_flag("--profile", a->profile,
                 "Also time each pass of the kernel on the same views (emitters only, every variant twice)");
   cmd->add_option("--lod-pixels", a->lod_pixels,

@@ -154,7 +154,9 @@ void check_layouts(SelfTestReport& report) {
                 {"reserved", offsetof(GpuClusterNode, reserved)}});
   using gpu::GpuCutEntry;
   check_struct(report, probe.id(), "cut", sizeof(GpuCutEntry),
-               {{"triangle", offsetof(GpuCutEntry, triangle)}, {"weight", offsetof(GpuCutEntry, weight)}});
+               {{"triangle", offsetof(GpuCutEntry, triangle)},
+                {"weight", offsetof(GpuCutEntry, weight)},
+                {"pixels", offsetof(GpuCutEntry, pixels)}});
 }
 
 }  // namespace

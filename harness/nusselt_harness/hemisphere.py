@@ -49,9 +49,11 @@ class HemisphereKernel:
 
     def __init__(self, ctx: moderngl.Context, res: int = 32, coverage: str = "area",
                  lod_pixels: float = DEFAULT_LOD_PIXELS, record_cut: bool = True,
-                 max_groups: int = CONSTANTS["NU_KERNEL_GROUPS"]):
+                 max_groups: int = CONSTANTS["NU_KERNEL_GROUPS"], sharp_emitters: bool = False):
         """`record_cut`: one walk per view, the later passes reading the record (gi::KernelConfig);
         False: every pass walks again, the kernel's path for a cut too large to record.
+        `sharp_emitters`: emitters shaded from samples below the pixel lattice (NU_SHARP_EMITTERS,
+        gi::KernelConfig::sharp_emitters; shaders/gi/sharp_emitters.glsl).
         `max_groups`: workgroups per dispatch at most (the engine's NU_KERNEL_GROUPS)."""
         self.ctx = ctx
         self.res = res
@@ -59,6 +61,7 @@ class HemisphereKernel:
         self.lod_pixels = lod_pixels
         self.cut_slots = CONSTANTS["NU_CUT_SLOTS_PER_THREAD"] if record_cut else 0
         self.max_groups = max_groups
+        self.sharp_emitters = sharp_emitters
         self._variants: dict[bool, moderngl.ComputeShader] = {}
         self._cut_table: moderngl.Buffer | None = None
         self._winner_table: moderngl.Buffer | None = None
@@ -69,21 +72,24 @@ class HemisphereKernel:
             self._variants[transmittance] = compile_compute(
                 self.ctx, "gi/hemisphere_view.comp",
                 {"NU_VIEW_RES": str(self.res), "NU_COVERAGE": COVERAGE_MODES[self.coverage],
-                 "NU_TRANSMITTANCE": str(int(transmittance))})
+                 "NU_TRANSMITTANCE": str(int(transmittance)), "NU_SHARP_EMITTERS": str(int(self.sharp_emitters))})
         return self._variants[transmittance]
 
     def cut_table(self, groups: int) -> moderngl.Buffer:
         """The scratch table of recorded cuts for `groups` workgroups (the record, then as many
-        entries for the shade pass's list, each): kept and grown like gi::HemisphereKernel's, never
-        cleared (the kernel writes every entry before it reads it)."""
-        size = groups * 2 * CONSTANTS["NU_VIEW_THREADS"] * max(1, self.cut_slots) * GPU_CUT_ENTRY.itemsize
+        entries for the shade pass's list, then one per occluder of the sharp emitters, each):
+        kept and grown like gi::HemisphereKernel's, never cleared (the kernel writes every entry
+        before it reads it)."""
+        entries = 2 * CONSTANTS["NU_VIEW_THREADS"] * max(1, self.cut_slots) + CONSTANTS["NU_SHARP_OCCLUDERS"]
+        size = groups * entries * GPU_CUT_ENTRY.itemsize
         self._cut_table = _grown(self.ctx, self._cut_table, size)
         return self._cut_table
 
     def winner_table(self, groups: int) -> moderngl.Buffer:
         """The scratch table of the pixels' winners (binding 16: NU_WINNER_VEC4S vec4 per workgroup
-        and disk pixel), kept and grown the same way."""
-        size = groups * CONSTANTS[f"NU_DISK_PIXELS_{self.res}"] * CONSTANTS["NU_WINNER_VEC4S"] * 16
+        and disk pixel, then as many per occluder of the sharp emitters), kept and grown the same way."""
+        rows = CONSTANTS[f"NU_DISK_PIXELS_{self.res}"] + CONSTANTS["NU_SHARP_OCCLUDERS"]
+        size = groups * rows * CONSTANTS["NU_WINNER_VEC4S"] * 16
         self._winner_table = _grown(self.ctx, self._winner_table, size)
         return self._winner_table
 

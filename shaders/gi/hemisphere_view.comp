@@ -90,6 +90,9 @@
 #ifndef NU_CAPTURE
 #define NU_CAPTURE 0
 #endif
+#ifndef NU_SHARP_EMITTERS
+#define NU_SHARP_EMITTERS 0
+#endif
 // For profiling only (`nusselt irradiance --profile`): how far the view gets, so that the time of
 // each pass is the difference between two stages. 0 walks the cut without drawing, 1 adds the
 // depth pass, 2 the id pass, 3 the optical-depth pass, 4 (the default) is the whole kernel. Below
@@ -118,6 +121,20 @@
 #else
 #define NU_LOD_LIST_CAPACITY (NU_LOD_QUEUE_CAPACITY / 2u)
 #endif
+// Sharp emitters (gi/sharp_emitters.glsl), area-weighted only: at most this many per view (what
+// shared memory leaves beside the pixels; none at R = 64, whose pixel lattice is fine enough).
+#if NU_SHARP_EMITTERS && NU_COVERAGE == NU_COVERAGE_AREA && NU_VIEW_RES <= 16
+#define NU_SHARP_CAPACITY 128u
+#elif NU_SHARP_EMITTERS && NU_COVERAGE == NU_COVERAGE_AREA && NU_VIEW_RES == 32
+#define NU_SHARP_CAPACITY 64u
+#else
+#define NU_SHARP_CAPACITY 0u
+#endif
+#define NU_SHARP_PER_THREAD ((NU_SHARP_CAPACITY + NU_VIEW_THREADS - 1u) / NU_VIEW_THREADS)
+// Samples per side of a triangle, at least and at most: a sun smaller than a pixel has a few dozen
+// triangles, and its visible share must change smoothly as its rings pass behind an edge.
+#define NU_SHARP_MIN_SIDE 4.0
+#define NU_SHARP_MAX_SIDE 32.0
 // Halvings of the refinement distances a round that overflows its list may try (gi/lod_walk.glsl).
 #define NU_LOD_TIGHTENINGS 32u
 
@@ -139,11 +156,13 @@ layout(std430, binding = 10) readonly buffer Levels { GpuLodLevel levels[]; };
 // NU_NODE_LEVEL: a range of nodes of the view hierarchy (binding 13), else of triangles.
 layout(std430, binding = 11) readonly buffer Roots { uvec2 roots[]; };
 layout(std430, binding = 13) readonly buffer Nodes { GpuClusterNode nodes[]; };
-// Scratch: per workgroup, 2 * NU_VIEW_THREADS * u_cut_slots entries: the record of its view's cut
-// (see "One walk per view" in the header; entry n of invocation i at n * NU_VIEW_THREADS + i), then
-// the shade pass's list of record slots (shade_recorded).
+// Scratch: per workgroup, 2 * NU_VIEW_THREADS * u_cut_slots + NU_SHARP_OCCLUDERS entries: the record of
+// its view's cut (see "One walk per view" in the header; entry n of invocation i at
+// n * NU_VIEW_THREADS + i), the shade pass's list of record slots (shade_recorded), and the sharp
+// emitters' occluder list (gi/sharp_emitters.glsl).
 layout(std430, binding = 14) coherent buffer Cuts { GpuCutEntry cut[]; };
-// Scratch: per workgroup, NU_WINNER_VEC4S per disk pixel, the winner table (fill_winners).
+// Scratch: per workgroup, NU_WINNER_VEC4S per disk pixel, the winner table (fill_winners), then as
+// many per occluder of the sharp emitters (gi/sharp_emitters.glsl).
 layout(std430, binding = 16) coherent buffer Winners { vec4 winner_table[]; };
 #if !NU_CAPTURE
 // With u_view_count_slot >= 0, the number of views is view_count_table[u_view_count_slot] (the
@@ -242,7 +261,9 @@ struct PixelWinner {
 };
 
 // Where this workgroup's entry for disk pixel k starts: NU_WINNER_VEC4S vec4, normal and plane first.
-uint winner_slot(uint k) { return (gl_WorkGroupID.x * NU_DISK_PIXELS + k) * NU_WINNER_VEC4S; }
+uint winner_slot(uint k) {
+  return (gl_WorkGroupID.x * (NU_DISK_PIXELS + NU_SHARP_OCCLUDERS) + k) * NU_WINNER_VEC4S;
+}
 
 // Fills the winner table for the pixels that show a triangle; every invocation must call it.
 void fill_winners() {
@@ -484,11 +505,22 @@ void shade_sub_pixel(uint index, float area, inout vec3 sum, inout float weight)
   weight += area;
 }
 
-// Appends `entry` (a triangle index, | NU_CUT_SEE_THROUGH) of weight `weight` to this invocation's
-// share of the recorded cut, or marks the record as overflowed.
-void record(uint entry, float weight) {
+// The pixels a triangle of bound `bounds` touches, a pixel wider than the centres it can cover on
+// every side (a direction anywhere in a pixel), clamped to the view: columns lo, rows lo, columns
+// hi, rows hi, 8 bits each (GpuCutEntry.pixels).
+uint pack_pixel_box(vec4 bounds) {
+  uvec2 cols = pixel_range(bounds.x, bounds.z), rows = pixel_range(bounds.y, bounds.w);
+  int top = NU_VIEW_RES - 1;
+  uint x0 = uint(clamp(int(cols.x) - 1, 0, top)), y0 = uint(clamp(int(rows.x) - 1, 0, top));
+  uint x1 = uint(clamp(int(cols.y) + 1, 0, top)), y1 = uint(clamp(int(rows.y) + 1, 0, top));
+  return x0 | (y0 << 8) | (x1 << 16) | (y1 << 24);
+}
+
+// Appends `entry` (a triangle index, | NU_CUT_SEE_THROUGH) of weight `weight`, touching `pixels`,
+// to this invocation's share of the recorded cut, or marks the record as overflowed.
+void record(uint entry, float weight, uint pixels) {
   if (cut_count < u_cut_slots) {
-    cut[cut_base + cut_count * NU_VIEW_THREADS + gl_LocalInvocationID.x] = GpuCutEntry(entry, weight);
+    cut[cut_base + cut_count * NU_VIEW_THREADS + gl_LocalInvocationID.x] = GpuCutEntry(entry, weight, pixels);
     ++cut_count;
   } else {
     atomicOr(cut_full, 1u);
@@ -524,7 +556,7 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
     // fail in every later pass), as for most of an atmosphere shell's lower half.
     GpuTriangle tri = triangles[index];
     if (view_corner(tri.a).z > 0.0 || view_corner(tri.b).z > 0.0 || view_corner(tri.c).z > 0.0)
-      record(index | NU_CUT_SEE_THROUGH, 0.0);
+      record(index | NU_CUT_SEE_THROUGH, 0.0, 0u);
   }
   if (pass != PASS_SHADE && clear != (pass >= PASS_OPTICAL_DEPTH)) return;
 #endif
@@ -540,13 +572,15 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
   vec3 seen = vec3(0.0);
   rasterize(index, index, t, bounds, pass, 0.0, covered, unused_won, seen);
   sum += seen;  // point-sampled glow (PASS_GLOW); zero otherwise
-  if (pass == PASS_DEPTH && u_cut_slots > 0u) record(index, recorded_weight(index, covered));
+  if (pass == PASS_DEPTH && u_cut_slots > 0u) record(index, recorded_weight(index, covered), pack_pixel_box(bounds));
 }
 
 #include "gi/lod_walk.glsl"
 
 // The record slot of this invocation's entry n.
 uint cut_slot(uint n) { return n * NU_VIEW_THREADS + gl_LocalInvocationID.x; }
+
+#include "gi/sharp_emitters.glsl"
 
 // The id pass over recorded entry n: an opaque triangle that covers a pixel centre claims the
 // pixels it wins at their final depth with its slot.
@@ -568,6 +602,9 @@ void claim_recorded(uint n) {
 // neighbouring invocations run the same code (SIMD lanes, llvmpipe's as a GPU's, serialise the
 // branches they split over). Every invocation must call it.
 void build_triangle_list() {
+#if NU_SHARP_CAPACITY > 0
+  gather_sharp_emitters();
+#endif
   uint sub_pixel = 0u, clear = 0u;
   for (uint n = 0u; n < cut_count; ++n) {
     GpuCutEntry e = cut[cut_base + cut_slot(n)];
@@ -598,6 +635,9 @@ void shade_recorded(inout vec3 sum, inout float weight) {
   uint sub_pixel_total = list_counts & 0xffffu;
   uint clear_total = list_counts >> 16;
   uint list = cut_base + NU_VIEW_THREADS * u_cut_slots;
+#if NU_SHARP_CAPACITY > 0
+  shade_sharp_emitters(sum, weight);
+#endif
   for (uint i = thread; i < sub_pixel_total; i += NU_VIEW_THREADS) {
     GpuCutEntry e = cut[cut_base + cut[list + i].triangle];
     shade_sub_pixel(e.triangle, -e.weight, sum, weight);
@@ -770,7 +810,8 @@ void main() {
     view_count = min(counted - min(counted, u_view_base), u_view_count);
   }
 #endif
-  cut_base = gl_WorkGroupID.x * 2u * NU_VIEW_THREADS * u_cut_slots;  // the record, then a list (shade_recorded)
+  // The record, then a list (shade_recorded), then the occluder list (gi/sharp_emitters.glsl).
+  cut_base = gl_WorkGroupID.x * (2u * NU_VIEW_THREADS * u_cut_slots + NU_SHARP_OCCLUDERS);
   disk_build_rows(gl_LocalInvocationID.x, NU_VIEW_THREADS);
   for (uint v = gl_WorkGroupID.x; v < view_count; v += gl_NumWorkGroups.x) render_view(u_view_base + v);
 }

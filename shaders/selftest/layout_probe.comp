@@ -39,5 +39,5 @@ void main() {
                                  counters[1].peak_irradiance;
   nodes[0].centre += nodes[1].cone_axis * (nodes[1].radius + nodes[1].cone_cos);
   nodes[0].first += nodes[1].count_level + nodes[1].triangles + nodes[1].reserved;
-  cut[0].triangle += uint(cut[1].weight);
+  cut[0].triangle += uint(cut[1].weight) + cut[2].pixels;
 }

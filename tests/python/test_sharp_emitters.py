@@ -1,0 +1,113 @@
+"""Emitters seen below the pixel lattice (shaders/gi/sharp_emitters.glsl) against closed forms
+with partial occlusion.
+
+An emitting rectangle above the receiver with a black rectangle between them, both parallel to the
+receiver's plane: seen from the view origin the blocker's shadow on the emitter's plane is the
+blocker scaled about the origin, so the visible part is the emitter minus one rectangle, and
+Lambert's formula on rectangles gives E exactly. A small sun setting behind a straight edge: its
+visible share is the circular segment the edge's plane cuts from its disk.
+
+Tolerances. The kernel's visible share of an emitter triangle comes from one point in each of its
+n x n sub-triangles (n = 32 for these large ones, whatever R: the pixel lattice does not enter),
+placed by a hash. Only the sub-triangles a shadow edge crosses can be misjudged, each a
+Bernoulli trial of variance at most 1/4 of its weight squared: about 100 of the 1,024 for a
+rectangular shadow (three or four edges of about 32 sub-triangles each), a standard deviation of
+about 0.5 % of the triangle's share, 0.6 % of E here. 1.5 % is 2.5 of them. The sun is a 12 x 6 UV sphere whose outline is a
+polygon, not the circle of the closed form: its visible share against the segment's differs by up
+to about 2 % of the sun's light, and each 0.05 degree step's change from the circle's change by
+up to about 1 % (measured on this mesh with 4,096 samples per triangle); the kernel's 16 to 64
+samples per triangle add a few tenths of a percent: 1.5 % per step.
+"""
+import numpy as np
+import pytest
+
+from nusselt_harness import HemisphereKernel, Scene
+from nusselt_harness import scene as sc
+from nusselt_harness.hemisphere import DEFAULT_ORIGIN_OFFSET
+from nusselt_harness.reference import polygon_irradiance
+
+UP = np.array([0.0, 1.0, 0.0])
+SHARP_RESOLUTIONS = (8, 16, 32)  # the kernel shades emitters below the lattice up to R = 32
+
+
+@pytest.fixture(scope="module")
+def kernels(gl_session):
+    made = {res: HemisphereKernel(gl_session, res, "area", sharp_emitters=True) for res in SHARP_RESOLUTIONS}
+    yield made
+    for k in made.values():
+        k.release()
+
+
+def rectangle(x0, x1, z0, z1, height):
+    """An axis-aligned rectangle at `height` facing down (towards the receiver), two triangles."""
+    p = np.array([[x0, height, z0], [x0, height, z1], [x1, height, z1], [x1, height, z0]], dtype=float)
+    return p, np.tile(-UP, (4, 1)), np.array([[0, 2, 1], [0, 3, 2]])
+
+
+def receiver():
+    s = Scene()
+    s.add_mesh(*sc.grid((0, 0, 0), UP, 0.5, 2), s.material(albedo=0.5))
+    return s, 4  # the centre point of the 2 x 2 grid, at the origin
+
+
+def rect_irradiance(origin, x0, x1, z0, z1, height):
+    corners = np.array([[x0, height, z0], [x0, height, z1], [x1, height, z1], [x1, height, z0]])
+    return polygon_irradiance(origin, UP, corners, 1.0)
+
+
+# Emitter [-0.5, 0.5]^2 at height 2; blockers at height 1, each its own case: partly covering the
+# emitter from one side, from a corner, through the middle, and not at all.
+BLOCKERS = [(0.1, 0.6, -0.6, 0.6), (0.05, 0.5, 0.1, 0.5), (-0.1, 0.1, -0.6, 0.6), (-0.2, 0.15, -0.1, 0.2),
+            (0.7, 0.9, -0.1, 0.1)]
+
+
+@pytest.mark.parametrize("res", SHARP_RESOLUTIONS)
+@pytest.mark.parametrize("blocker", BLOCKERS)
+def test_an_emitter_behind_a_blocker_shows_exactly_its_visible_part(kernels, res, blocker):
+    origin = np.array([0.0, DEFAULT_ORIGIN_OFFSET, 0.0])
+    s, point = receiver()
+    s.add_mesh(*rectangle(-0.5, 0.5, -0.5, 0.5, 2.0), s.material(emission=1.0))
+    s.add_mesh(*rectangle(*blocker, 1.0), s.material(albedo=0.0))
+    # The blocker's shadow on the emitter's plane: scaled about the view origin.
+    scale = (2.0 - origin[1]) / (1.0 - origin[1])
+    x0, x1, z0, z1 = (np.array(blocker) * scale).tolist()
+    hidden = (max(x0, -0.5), min(x1, 0.5), max(z0, -0.5), min(z1, 0.5))
+    exact = rect_irradiance(origin, -0.5, 0.5, -0.5, 0.5, 2.0)
+    if hidden[0] < hidden[1] and hidden[2] < hidden[3]:
+        exact -= rect_irradiance(origin, *hidden, 2.0)
+    got = kernels[res].run(s, s.emission(), views=[point]).irradiance[point, 0]
+    assert got == pytest.approx(exact, rel=0.015), (res, blocker)
+
+
+def sun_behind_edge(kernel, elevations, angular_radius, blocked):
+    """E from a small sun (a 12 x 6 UV sphere, as the valley's) at `elevations` (radians, in the x-y plane) behind
+    a black roof at height 1 that covers x < 1 (its edge along z): each E, and the sun's
+    visible share by the closed form (its disk cut by the plane through the origin and the edge)."""
+    distance = 50.0
+    radius = distance * np.sin(angular_radius)
+    got, share = [], []
+    edge_normal = np.array([1.0, -1.0, 0.0]) / np.sqrt(2.0)  # the plane through the origin and x = 1, y = 1
+    for elevation in elevations:
+        direction = np.array([np.cos(elevation), np.sin(elevation), 0.0])
+        s, point = receiver()
+        s.add_mesh(*sc.uv_sphere(direction * distance, radius, 6, 12), s.material(emission=1000.0))
+        if blocked:
+            s.add_mesh(*rectangle(-20.0, 1.0, -20.0, 20.0, 1.0), s.material(albedo=0.0))
+        got.append(kernel.run(s, s.emission(), views=[point]).irradiance[point, 0])
+        t = np.clip(np.arcsin(np.dot(edge_normal, direction)) / angular_radius, -1.0, 1.0)
+        share.append(1.0 - (np.arccos(t) - t * np.sqrt(1.0 - t * t)) / np.pi)
+    return np.array(got), np.array(share)
+
+
+@pytest.mark.parametrize("res", SHARP_RESOLUTIONS)
+def test_a_sub_pixel_sun_sets_behind_an_edge_continuously(kernels, res):
+    angular_radius = np.arcsin(1.0 / 32.0)  # about a pixel across at R = 32, a quarter at R = 8
+    # The edge is at 45 degrees elevation; the sun crosses it in 0.05 degree steps.
+    elevations = np.radians(45.0 + np.arange(-2.5, 2.5001, 0.05))
+    free, _ = sun_behind_edge(kernels[res], elevations, angular_radius, blocked=False)
+    got, share = sun_behind_edge(kernels[res], elevations, angular_radius, blocked=True)
+    assert share[0] == 1.0 and share[-1] == 0.0  # from wholly seen to wholly hidden
+    ratio = got / free
+    assert np.abs(ratio - share).max() < 0.02, res
+    assert np.abs(np.diff(ratio) - np.diff(share)).max() < 0.015, res
+    assert got[-1] == 0.0 and ratio[0] == pytest.approx(1.0, abs=1e-6)
