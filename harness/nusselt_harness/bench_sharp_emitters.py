@@ -1,0 +1,68 @@
+"""Emitters shaded below the pixel lattice (NU_SHARP_EMITTERS) on and off: error and time per R.
+
+    .venv/bin/python -m nusselt_harness.bench_sharp_emitters   (run with harness/ on PYTHONPATH)
+
+Two measurements, both in one run on one context so that the times compare:
+- the partial-occlusion scenes of bench_kernel (a receiver under two emitting disks and a dozen
+  black blockers, the same 24 scenes), against a 256 x 256 float64 ray cast;
+- the Cornell box without bounces (direct light only, where emitter visibility is all there is),
+  against `nusselt reference --mode consistent` at 16,384 rays per point, every point a view;
+  the kernel's time per view through the harness (upload, dispatch, read-back).
+Prints Markdown for BENCHMARKS.md.
+"""
+from __future__ import annotations
+
+import argparse
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from . import bench_kernel
+from .bench_accuracy import flatten_with_engine, kernel_solve, run_reference, scores, timed
+from .gl import create_context
+from .hemisphere import HemisphereKernel
+from .layout import VIEW_RESOLUTIONS
+from .paths import REPO_ROOT
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
+    args = parser.parse_args(argv)
+    ctx = create_context()
+    print(f"Machine: {ctx.info['GL_RENDERER']}, {ctx.info['GL_VERSION']}.\n")
+
+    # The same scenes as bench_kernel's partial-occlusion table (its generator, its seeds).
+    rng = np.random.default_rng(20261213)
+    rng.integers(2**32)
+    occluded_rng = np.random.default_rng(rng.integers(2**32))
+    occluded = [bench_kernel.occluded_scene(occluded_rng) for _ in range(24)]
+    references = bench_kernel.occluded_references(occluded, 256)
+
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        flat = flatten_with_engine(args.bin, "cornell", tmp / "cornell_flat")
+        views = np.arange(len(flat.points), dtype=np.uint32)
+        _, table = run_reference(args.bin, "cornell", "consistent", 0, 16384, 1, tmp / "c.npy")
+        cornell_ref = table[views, 6:9]
+
+    print("| R | sharp emitters | partial occlusion: mean abs | max abs | Cornell B = 0: mean | ms per view |")
+    print("|---|---|---|---|---|---|")
+    for res in VIEW_RESOLUTIONS:
+        for sharp in (False, True):
+            kernel = HemisphereKernel(ctx, res, "area", sharp_emitters=sharp)
+            errors = np.abs(bench_kernel.occluded_errors(kernel, occluded, references)) * 100
+            kernel_solve(kernel, flat, views[:2], 0)  # compile and warm up
+            seconds, (e, _) = timed(lambda: kernel_solve(kernel, flat, views, 0))
+            cornell = scores(e, cornell_ref)["mean"] * 100
+            note = "on" if sharp else "off"
+            if sharp and res == 64:
+                note = "on (none at R = 64: shared memory)"
+            print(f"| {res} | {note} | {errors.mean():.2f} % | {errors.max():.2f} % | {cornell:.2f} % | "
+                  f"{seconds / len(views) * 1e3:.3f} |")
+            kernel.release()
+
+
+if __name__ == "__main__":
+    main()
