@@ -59,12 +59,13 @@ void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background,
 void HemisphereKernel::bind_scratch(std::uint32_t groups) const {
   if (groups > scratch_groups_ || cut_table_.id() == 0) {
     const std::size_t shares = std::max<std::uint32_t>(groups, 1);
-    // Per workgroup: the record, then as many entries for the shade pass's list, then the sharp
-    // emitters' occluder list (shaders/gi/sharp_emitters.glsl).
-    cut_table_ = gl::Buffer(shares * (2 * NU_VIEW_THREADS * std::max<std::uint32_t>(cut_slots_, 1) + NU_SHARP_OCCLUDERS) *
+    // Per workgroup: the record, then as many entries for the shade pass's list, then (the sharp
+    // variant) the emitters' occluder list (shaders/gi/sharp_emitters.glsl).
+    const std::size_t occluders = config_.sharp_emitters ? NU_SHARP_OCCLUDERS : 0;
+    cut_table_ = gl::Buffer(shares * (2 * NU_VIEW_THREADS * std::max<std::uint32_t>(cut_slots_, 1) + occluders) *
                             sizeof(gpu::GpuCutEntry));
-    // Per workgroup: the pixels' winners, then the sharp emitters' occluders (their set-ups).
-    winner_table_ = gl::Buffer(shares * (disk_pixels(config_.resolution) + NU_SHARP_OCCLUDERS) * NU_WINNER_VEC4S *
+    // Per workgroup: the pixels' winners, then the occluders' set-ups.
+    winner_table_ = gl::Buffer(shares * (disk_pixels(config_.resolution) + occluders) * NU_WINNER_VEC4S *
                                sizeof(glm::vec4));
     scratch_groups_ = std::uint32_t(shares);
   }

@@ -8,7 +8,9 @@ method renders the same points and is scored against two Monte Carlo references 
 `nusselt reference` (DESIGN-NOTES section 6): the consistent one (the kernel's own vertex-radiance
 model, so its error is the rasterizer's) and the physical one (path tracing, so its error is the
 whole method's). Methods:
-- the compute kernel, area-weighted and point-sampled, at R = 8 ... 64 (exact spherical raster);
+- the compute kernel, area-weighted and point-sampled, at R = 8 ... 64 (exact spherical raster),
+  and area-weighted with the emitters shaded below the pixel lattice (`--sharp-emitters`) up to
+  R = 32;
 - the source write-up's linear-edge projection through the GL pipeline, one view at a time
   (raster_baseline.py: straight chords instead of great-circle arcs, no clipping at the horizon);
 - a hemicube through the GL pipeline (hemicube.py: five perspective faces per view, per-pixel
@@ -120,6 +122,16 @@ def pareto(rows):
                                        and o is not r for o in rows)]
 
 
+KERNEL_LABELS = {"area": "kernel, area-weighted", "point": "kernel, point-sampled",
+                 "sharp": "kernel, area-weighted, sharp emitters"}
+
+
+def kernel_modes(res: int) -> tuple[str, ...]:
+    """The kernel variants measured at R = res: the sharp emitters (`--sharp-emitters`) exist up to
+    R = 32 (shaders/gi/sharp_emitters.glsl)."""
+    return ("area", "sharp", "point") if res <= 32 else ("area", "point")
+
+
 def benchmark(args, progress) -> tuple[list[Row], dict]:
     ctx = create_context()
     quick = args.quick
@@ -130,7 +142,8 @@ def benchmark(args, progress) -> tuple[list[Row], dict]:
     spp_ref = 1024 if quick else 16384
     mc_spp = (16, 64) if quick else (16, 64, 256, 1024, 4096)
     rows, extra = [], {"references": [], "renderer": ctx.info["GL_RENDERER"], "gl": ctx.info["GL_VERSION"]}
-    progress.total = sum(len(bounce_list) * (1 + 2 * len(resolutions) + 2 * (1 if scene == "valley" else len(resolutions))
+    kernel_runs = sum(len(kernel_modes(res)) for res in resolutions)
+    progress.total = sum(len(bounce_list) * (1 + kernel_runs + 2 * (1 if scene == "valley" else len(resolutions))
                                              + (2 if scene == "valley" else 0) + len(mc_spp))
                          for scene, _, bounce_list in plan)
     progress.refresh()
@@ -138,7 +151,8 @@ def benchmark(args, progress) -> tuple[list[Row], dict]:
 
     def kernel(res, mode):
         if (res, mode) not in kernels:
-            kernels[res, mode] = HemisphereKernel(ctx, res, mode)
+            kernels[res, mode] = (HemisphereKernel(ctx, res, "area", sharp_emitters=True) if mode == "sharp"
+                                  else HemisphereKernel(ctx, res, mode))
         return kernels[res, mode]
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -166,13 +180,12 @@ def benchmark(args, progress) -> tuple[list[Row], dict]:
                     scene_rows.append(row)
 
                 for res in resolutions:
-                    for mode in ("area", "point"):
+                    for mode in kernel_modes(res):
                         progress.set_description(f"{scene} B={bounces}: kernel {mode} R={res}")
                         k = kernel(res, mode)
                         kernel_solve(k, flat, views[:2], 0)  # warm up
                         seconds, (e, tris) = timed(lambda: kernel_solve(k, flat, views, bounces))
-                        add(f"kernel, {mode}-weighted" if mode == "area" else "kernel, point-sampled", f"R = {res}",
-                            seconds, tris, e)
+                        add(KERNEL_LABELS[mode], f"R = {res}", seconds, tris, e)
                         progress.update()
                     if scene != "valley" or res == 32:
                         for label, make in (("write-up's linear-edge projection, GL pipeline", RasterBaseline),

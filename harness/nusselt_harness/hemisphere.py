@@ -62,6 +62,7 @@ class HemisphereKernel:
         self.cut_slots = CONSTANTS["NU_CUT_SLOTS_PER_THREAD"] if record_cut else 0
         self.max_groups = max_groups
         self.sharp_emitters = sharp_emitters
+        self.occluder_rows = CONSTANTS["NU_SHARP_OCCLUDERS"] if sharp_emitters else 0  # NU_SHARP_OCCLUDER_ROWS
         self._variants: dict[bool, moderngl.ComputeShader] = {}
         self._cut_table: moderngl.Buffer | None = None
         self._winner_table: moderngl.Buffer | None = None
@@ -77,18 +78,18 @@ class HemisphereKernel:
 
     def cut_table(self, groups: int) -> moderngl.Buffer:
         """The scratch table of recorded cuts for `groups` workgroups (the record, then as many
-        entries for the shade pass's list, then one per occluder of the sharp emitters, each):
+        entries for the shade pass's list, then, with sharp emitters, one per occluder, each):
         kept and grown like gi::HemisphereKernel's, never cleared (the kernel writes every entry
         before it reads it)."""
-        entries = 2 * CONSTANTS["NU_VIEW_THREADS"] * max(1, self.cut_slots) + CONSTANTS["NU_SHARP_OCCLUDERS"]
+        entries = 2 * CONSTANTS["NU_VIEW_THREADS"] * max(1, self.cut_slots) + self.occluder_rows
         size = groups * entries * GPU_CUT_ENTRY.itemsize
         self._cut_table = _grown(self.ctx, self._cut_table, size)
         return self._cut_table
 
     def winner_table(self, groups: int) -> moderngl.Buffer:
         """The scratch table of the pixels' winners (binding 16: NU_WINNER_VEC4S vec4 per workgroup
-        and disk pixel, then as many per occluder of the sharp emitters), kept and grown the same way."""
-        rows = CONSTANTS[f"NU_DISK_PIXELS_{self.res}"] + CONSTANTS["NU_SHARP_OCCLUDERS"]
+        and disk pixel, then, with sharp emitters, as many per occluder), kept and grown the same way."""
+        rows = CONSTANTS[f"NU_DISK_PIXELS_{self.res}"] + self.occluder_rows
         size = groups * rows * CONSTANTS["NU_WINNER_VEC4S"] * 16
         self._winner_table = _grown(self.ctx, self._winner_table, size)
         return self._winner_table

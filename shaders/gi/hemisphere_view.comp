@@ -73,8 +73,14 @@
 // one layer, an order-independent share of the absorbed light for several. A card is opaque and
 // shows its back face at its transmission times its vertex radiance.
 //
+// Sharp emitters (NU_SHARP_EMITTERS = 1, `nusselt irradiance --sharp-emitters`; area-weighted, R up
+// to 32): the opaque emitting triangles of a recorded cut are shaded from samples inside them,
+// tested exactly against the triangles that may stand in front, instead of from the pixels they
+// win: their partial occlusion no longer depends on R (gi/sharp_emitters.glsl).
+//
 // Defines: NU_VIEW_RES (8, 16, 32, 64; default 32), NU_COVERAGE (default NU_COVERAGE_AREA),
-// NU_PROFILE_STAGE (see below), NU_TRANSMITTANCE (0 or 1; default 0), NU_CAPTURE (0 or 1; default 0: 1 also writes every pixel's
+// NU_PROFILE_STAGE (see below), NU_TRANSMITTANCE (0 or 1; default 0), NU_SHARP_EMITTERS (0 or 1;
+// default 0), NU_CAPTURE (0 or 1; default 0: 1 also writes every pixel's
 // radiance, what the view shows, to binding 12 for display; the sums are unchanged).
 #include "gpu_layout.h"
 
@@ -122,15 +128,26 @@
 #define NU_LOD_LIST_CAPACITY (NU_LOD_QUEUE_CAPACITY / 2u)
 #endif
 // Sharp emitters (gi/sharp_emitters.glsl), area-weighted only: at most this many per view (what
-// shared memory leaves beside the pixels; none at R = 64, whose pixel lattice is fine enough).
-#if NU_SHARP_EMITTERS && NU_COVERAGE == NU_COVERAGE_AREA && NU_VIEW_RES <= 16
-#define NU_SHARP_CAPACITY 128u
-#elif NU_SHARP_EMITTERS && NU_COVERAGE == NU_COVERAGE_AREA && NU_VIEW_RES == 32
-#define NU_SHARP_CAPACITY 64u
+// shared memory leaves beside the pixels and the LOD lists; none at R = 64, whose pixels leave none).
+// (NU_SHARP_ON: the variant has them. Preprocessor conditions take no `u` suffix in glslang.)
+#if NU_SHARP_EMITTERS && NU_COVERAGE == NU_COVERAGE_AREA && NU_VIEW_RES <= 32
+#define NU_SHARP_ON 1
 #else
-#define NU_SHARP_CAPACITY 0u
+#define NU_SHARP_ON 0
+#endif
+#if NU_VIEW_RES <= 16
+#define NU_SHARP_CAPACITY 128u
+#else
+#define NU_SHARP_CAPACITY 64u
 #endif
 #define NU_SHARP_PER_THREAD ((NU_SHARP_CAPACITY + NU_VIEW_THREADS - 1u) / NU_VIEW_THREADS)
+// Rows of the scratch tables a workgroup keeps for the sharp emitters' occluders (the host
+// allocates them only for this variant: gi::HemisphereKernel::bind_scratch).
+#if NU_SHARP_EMITTERS
+#define NU_SHARP_OCCLUDER_ROWS NU_SHARP_OCCLUDERS
+#else
+#define NU_SHARP_OCCLUDER_ROWS 0u
+#endif
 // Samples per side of a triangle, at least and at most: a sun smaller than a pixel has a few dozen
 // triangles, and its visible share must change smoothly as its rings pass behind an edge.
 #define NU_SHARP_MIN_SIDE 4.0
@@ -156,7 +173,7 @@ layout(std430, binding = 10) readonly buffer Levels { GpuLodLevel levels[]; };
 // NU_NODE_LEVEL: a range of nodes of the view hierarchy (binding 13), else of triangles.
 layout(std430, binding = 11) readonly buffer Roots { uvec2 roots[]; };
 layout(std430, binding = 13) readonly buffer Nodes { GpuClusterNode nodes[]; };
-// Scratch: per workgroup, 2 * NU_VIEW_THREADS * u_cut_slots + NU_SHARP_OCCLUDERS entries: the record of
+// Scratch: per workgroup, 2 * NU_VIEW_THREADS * u_cut_slots + NU_SHARP_OCCLUDER_ROWS entries: the record of
 // its view's cut (see "One walk per view" in the header; entry n of invocation i at
 // n * NU_VIEW_THREADS + i), the shade pass's list of record slots (shade_recorded), and the sharp
 // emitters' occluder list (gi/sharp_emitters.glsl).
@@ -262,7 +279,7 @@ struct PixelWinner {
 
 // Where this workgroup's entry for disk pixel k starts: NU_WINNER_VEC4S vec4, normal and plane first.
 uint winner_slot(uint k) {
-  return (gl_WorkGroupID.x * (NU_DISK_PIXELS + NU_SHARP_OCCLUDERS) + k) * NU_WINNER_VEC4S;
+  return (gl_WorkGroupID.x * (NU_DISK_PIXELS + NU_SHARP_OCCLUDER_ROWS) + k) * NU_WINNER_VEC4S;
 }
 
 // Fills the winner table for the pixels that show a triangle; every invocation must call it.
@@ -602,7 +619,7 @@ void claim_recorded(uint n) {
 // neighbouring invocations run the same code (SIMD lanes, llvmpipe's as a GPU's, serialise the
 // branches they split over). Every invocation must call it.
 void build_triangle_list() {
-#if NU_SHARP_CAPACITY > 0
+#if NU_SHARP_ON
   gather_sharp_emitters();
 #endif
   uint sub_pixel = 0u, clear = 0u;
@@ -635,7 +652,7 @@ void shade_recorded(inout vec3 sum, inout float weight) {
   uint sub_pixel_total = list_counts & 0xffffu;
   uint clear_total = list_counts >> 16;
   uint list = cut_base + NU_VIEW_THREADS * u_cut_slots;
-#if NU_SHARP_CAPACITY > 0
+#if NU_SHARP_ON
   shade_sharp_emitters(sum, weight);
 #endif
   for (uint i = thread; i < sub_pixel_total; i += NU_VIEW_THREADS) {
@@ -811,7 +828,7 @@ void main() {
   }
 #endif
   // The record, then a list (shade_recorded), then the occluder list (gi/sharp_emitters.glsl).
-  cut_base = gl_WorkGroupID.x * (2u * NU_VIEW_THREADS * u_cut_slots + NU_SHARP_OCCLUDERS);
+  cut_base = gl_WorkGroupID.x * (2u * NU_VIEW_THREADS * u_cut_slots + NU_SHARP_OCCLUDER_ROWS);
   disk_build_rows(gl_LocalInvocationID.x, NU_VIEW_THREADS);
   for (uint v = gl_WorkGroupID.x; v < view_count; v += gl_NumWorkGroups.x) render_view(u_view_base + v);
 }

@@ -21,7 +21,7 @@
 // Only views with a recorded cut take this path (a view that walks again shades as before).
 // Included by the kernel after build_triangle_list's helpers (workgroup_inclusive_scan).
 
-#if NU_SHARP_CAPACITY > 0
+#if NU_SHARP_ON
 shared uint sharp_slot[NU_SHARP_CAPACITY];     // record slot of each sharp emitter
 shared uint sharp_first[NU_SHARP_CAPACITY + 1u];  // its first sample in the view's sequence
 shared float sharp_area[NU_SHARP_CAPACITY];    // a_E, in pixels
@@ -283,15 +283,18 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
   }
   barrier();
 
-  // The samples, dealt out over the workgroup as one sequence; sums kept per emitter as long as
-  // an invocation's samples stay in it.
+  // The samples, dealt out over the workgroup as one sequence in contiguous shares (so that an
+  // invocation sets up few emitters); sums kept per emitter as long as its samples stay in it.
+  uint share = (total + NU_VIEW_THREADS - 1u) / NU_VIEW_THREADS;
+  uint g0 = min(thread * share, total), g1 = min(g0 + share, total);
+  uint e = g0 < g1 ? sharp_emitter_of(g0, count) : 0u;
   uint current = NU_NO_TRIANGLE, material = 0u, n = 0u, emitter_index = 0u;
   uint all = 0u, seen = 0u, lit = 0u, lit_u = 0u, lit_v = 0u;
   vec3 a = vec3(0.0), b = vec3(0.0), c = vec3(0.0), unit_normal = vec3(0.0);
   float mean_weight = 1.0;
   SphericalTriangle t;
-  for (uint g = thread; g < total; g += NU_VIEW_THREADS) {
-    uint e = sharp_emitter_of(g, count);
+  for (uint g = g0; g < g1; ++g) {
+    while (e + 1u < count && sharp_first[e + 1u] <= g) ++e;  // the next emitter (skipping empty ones)
     if (e != current) {
       if (current != NU_NO_TRIANGLE) add_sharp_sums(current, all, seen, lit, lit_u, lit_v);
       all = seen = lit = lit_u = lit_v = 0u;

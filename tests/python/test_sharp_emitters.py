@@ -111,3 +111,24 @@ def test_a_sub_pixel_sun_sets_behind_an_edge_continuously(kernels, res):
     assert np.abs(ratio - share).max() < 0.02, res
     assert np.abs(np.diff(ratio) - np.diff(share)).max() < 0.015, res
     assert got[-1] == 0.0 and ratio[0] == pytest.approx(1.0, abs=1e-6)
+
+
+def test_sharp_views_are_bit_identical_whatever_the_dispatch(gl_session):
+    """Integer sums of the samples, whichever invocation takes which: the same bits on a second
+    run and with every view of the dispatch in one workgroup (NU_MAX_VIEWS_PER_GROUP at a time)."""
+    rng = np.random.default_rng(7)
+    s, _ = receiver()
+    s.add_mesh(*rectangle(-0.5, 0.5, -0.5, 0.5, 2.0), s.material(emission=1.0))
+    for _ in range(6):
+        x, z = rng.uniform(-0.6, 0.4, 2)
+        s.add_mesh(*rectangle(x, x + 0.3, z, z + 0.2, rng.uniform(0.5, 1.5)), s.material(albedo=0.0))
+    views = list(range(9))  # the receiver's points
+    for res in SHARP_RESOLUTIONS:
+        wide = HemisphereKernel(gl_session, res, "area", sharp_emitters=True)
+        narrow = HemisphereKernel(gl_session, res, "area", sharp_emitters=True, max_groups=1)
+        first = wide.run(s, s.emission(), views=views).irradiance
+        assert np.array_equal(first, wide.run(s, s.emission(), views=views).irradiance)
+        assert np.array_equal(first, narrow.run(s, s.emission(), views=views).irradiance)
+        assert (first[views, 0] > 0).all()
+        wide.release()
+        narrow.release()
