@@ -14,9 +14,9 @@ Bernoulli trial of variance at most 1/4 of its weight squared: about 100 of the 
 rectangular shadow (three or four edges of about 32 sub-triangles each), a standard deviation of
 about 0.5 % of the triangle's share, 0.6 % of E here. 1.5 % is 2.5 of them. The sun is a 12 x 6 UV sphere whose outline is a
 polygon, not the circle of the closed form: its visible share against the segment's differs by up
-to about 2 % of the sun's light, and each 0.05 degree step's change from the circle's change by
-up to about 1 % (measured on this mesh with 4,096 samples per triangle); the kernel's 16 to 64
-samples per triangle add a few tenths of a percent: 1.5 % per step.
+to about 2 % of the sun's light (it measured 1.9 % at most), and each 0.05 degree step's change
+from the circle's change: measured 1.27 % at most at R = 8, 16 and 32 (the outline and the 16
+samples per triangle together; the two were not separated), hence 1.5 % per step.
 """
 import numpy as np
 import pytest
