@@ -148,9 +148,12 @@
 #else
 #define NU_SHARP_OCCLUDER_ROWS 0u
 #endif
-// Samples per side of a triangle, at least and at most: a sun smaller than a pixel has a few dozen
-// triangles, and its visible share must change smoothly as its rings pass behind an edge.
+// Samples per side of a triangle, at least and at most, and at least for one that an occluder may
+// hide (within the budget): a sun smaller than a pixel has a few dozen triangles, and its visible
+// share must change smoothly as its rings pass behind an edge (8 x 8 keeps each 0.05 degree step
+// within 0.55 % of the exact change, 4 x 4 within 1.2 %: tests/python/test_sharp_emitters.py).
 #define NU_SHARP_MIN_SIDE 4.0
+#define NU_SHARP_MIN_TESTED_SIDE 8.0
 #define NU_SHARP_MAX_SIDE 32.0
 // Halvings of the refinement distances a round that overflows its list may try (gi/lod_walk.glsl).
 #define NU_LOD_TIGHTENINGS 32u

@@ -9,12 +9,14 @@
 // its direction d exactly (coverage and depth) against the occluder list: every opaque triangle
 // of the record whose pixels meet those of the view's sharp emitters, but those of the lamp's own
 // material (a sun's triangles do not hide each other) and, for a flat lamp, those on or behind
-// its plane (the ceiling around it). Each sample weighs its share of E's projected solid angle,
-// d.z |n . d| / |p|^2 per unit of planar area at its point p; E adds its exact projected solid
-// angle a_E times the visible share of the weights, and its radiance interpolated at the visible
-// part's weighted mean barycentrics (exact for linear vertex radiance). Unoccluded, the share is
-// 1 exactly: E adds a_E as every opaque triangle did. The weights are summed as integers (fixed
-// point, atomicAdd), so the result does not depend on which invocation takes which sample: the
+// its plane (the ceiling around it); of that list, only the occluders that can reach the
+// emitter's bounding cone (occluders_of), and none when one of them hides it whole. Each sample
+// weighs its share of E's projected solid angle, d.z |n . d| / |p|^2 per unit of planar area at
+// its point p; E adds its exact projected solid angle a_E times the visible share of the weights,
+// and its radiance interpolated at the visible part's weighted mean barycentrics (exact for
+// linear vertex radiance). Unoccluded, the share is 1 exactly: E adds a_E as every opaque
+// triangle did. The weights are summed as integers (fixed point, atomicAdd), so the result does
+// not depend on which invocation takes which sample: the
 // samples of all sharp emitters of the view are dealt out over the workgroup as one sequence.
 // Emitters beyond NU_SHARP_CAPACITY per view (in record order) are shaded per pixel as before;
 // occluders beyond NU_SHARP_OCCLUDERS are left out (the view then sees an emitter through them).
@@ -26,6 +28,7 @@ shared uint sharp_slot[NU_SHARP_CAPACITY];     // record slot of each sharp emit
 shared uint sharp_first[NU_SHARP_CAPACITY + 1u];  // its first sample in the view's sequence
 shared float sharp_area[NU_SHARP_CAPACITY];    // a_E, in pixels
 shared uint sharp_side[NU_SHARP_CAPACITY];     // n: its n x n samples
+shared uint sharp_tests[NU_SHARP_CAPACITY];    // the occluders its samples test (occluders_of)
 // Fixed-point sums over its samples: every weight above the horizon, the visible ones, the
 // visible ones times the transmittance in front, and that times the first two barycentrics.
 shared uint sharp_all[NU_SHARP_CAPACITY];
@@ -55,6 +58,9 @@ bool before_lamp(vec3 p) {
   return side * -lamp_plane.w > 0.0 && abs(side) > 1e-4 * length(p);
 }
 shared uint occluder_count;
+// The most occluders any one emitter's samples test, and how many emitters test some.
+shared uint widest_tests;
+shared uint tested_emitters;
 uint occluder_entry(uint c) { return cut_base + 2u * NU_VIEW_THREADS * u_cut_slots + c; }
 
 // Sample weights are fixed point, NU_SHARP_WEIGHT_ONE for E's mean weight, at most
@@ -186,10 +192,45 @@ void gather_occluders() {
   barrier();
 }
 
-// Whether an occluder stands in front of an emitter of `material` along d (in pixel i, j), where
-// the emitter is at distance `own`.
-bool sample_hidden(uint material, vec3 d, float own, uint i, uint j) {
-  for (uint c = 0u; c < occluder_count; ++c) {
+// Which occluders can hide a part of emitter (a, b, c) of `material`, from the bounding cone of its
+// spherical triangle (axis and angular radius r): not one whose cone lies wholly outside an edge
+// plane of the occluder's (the plane's unit normal more than sin r from the axis on the outside).
+// The occluders that can are a range of the list, packed `first | end << 16` (0: none, and the
+// samples need no tests); NU_SHARP_HIDDEN when one occluder hides all of it (the cone wholly
+// inside its edges, every corner beyond its plane), and the emitter needs no samples at all.
+// Either way the samples would have found the same: this saves their tests, not their outcome (a
+// margin keeps rounding from deciding).
+#define NU_SHARP_HIDDEN 0xffffffffu
+uint occluders_of(vec3 a, vec3 b, vec3 c, uint material) {
+  vec3 ua = normalize(a), ub = normalize(b), uc = normalize(c);
+  vec3 axis = normalize(ua + ub + uc);
+  float cos_r = min(min(dot(axis, ua), dot(axis, ub)), dot(axis, uc));
+  if (!(cos_r > 0.5)) return occluder_count > 0u ? occluder_count << 16 : 0u;  // wider than 60 degrees: all
+  float margin = sqrt(1.0 - cos_r * cos_r) + 1e-5;
+  uint first = occluder_count, end = 0u;
+  for (uint k = 0u; k < occluder_count; ++k) {
+    if (cut[occluder_entry(k)].triangle == material) continue;  // a triangle of the same lamp
+    uint setup = occluder_setup(k);
+    vec3 side = vec3(dot(normalize(winner_table[setup + 1u].xyz), axis),
+                     dot(normalize(winner_table[setup + 2u].xyz), axis),
+                     dot(normalize(winner_table[setup + 3u].xyz), axis));
+    if (any(lessThan(side, vec3(-margin)))) continue;  // wholly outside one of its edges
+    if (all(greaterThan(side, vec3(margin)))) {
+      vec4 plane = winner_table[setup];
+      float tolerance = 1e-5 * length(plane.xyz);
+      vec3 beyond = sign(plane.w) * (vec3(dot(plane.xyz, a), dot(plane.xyz, b), dot(plane.xyz, c)) - plane.w);
+      if (all(greaterThan(beyond, tolerance * vec3(length(a), length(b), length(c))))) return NU_SHARP_HIDDEN;
+    }
+    first = min(first, k);
+    end = k + 1u;
+  }
+  return first < end ? first | (end << 16) : 0u;
+}
+
+// Whether an occluder of `tests` (occluders_of) stands in front of an emitter of `material` along
+// d (in pixel i, j), where the emitter is at distance `own`.
+bool sample_hidden(uint tests, uint material, vec3 d, float own, uint i, uint j) {
+  for (uint c = tests & 0xffffu; c < (tests >> 16); ++c) {
     GpuCutEntry o = cut[occluder_entry(c)];
     if (!box_holds(o.pixels, i, j) || o.triangle == material) continue;  // a triangle of the same lamp
     uint setup = occluder_setup(c);
@@ -253,6 +294,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
     sharp_lit_u[e] = 0u;
     sharp_lit_v[e] = 0u;
   }
+  if (thread == 0u) widest_tests = tested_emitters = 0u;
   barrier();  // the plane
   for (uint e = lo; e < hi; ++e) {
     GpuTriangle tri = triangles[cut[cut_base + sharp_slot[e]].triangle];
@@ -263,15 +305,32 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
   }
   barrier();
   gather_occluders();
+  for (uint e = lo; e < hi; ++e) {
+    GpuTriangle tri = triangles[cut[cut_base + sharp_slot[e]].triangle];
+    uint tests = occluders_of(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c), tri.material);
+    sharp_tests[e] = tests;
+    if (tests == NU_SHARP_HIDDEN || tests == 0u) continue;
+    atomicMax(widest_tests, (tests >> 16) - (tests & 0xffffu));
+    atomicAdd(tested_emitters, 1u);
+  }
+  barrier();
 
-  // Sample counts: one per side of a pixel of an R = 256 view, the same at
-  // every R, within a budget of occluder tests per invocation (at most NU_SHARP_MAX_SIDE^2 each).
-  uint budget = min(NU_SHARP_SAMPLES_PER_VIEW, NU_SHARP_TESTS_PER_INVOCATION * NU_VIEW_THREADS / max(occluder_count, 1u));
+  // Sample counts: one per side of a pixel of an R = 256 view, the same at every R, within a
+  // budget of occluder tests per invocation (at most NU_SHARP_MAX_SIDE^2 each). An emitter that
+  // some occluder may hide takes at least NU_SHARP_MIN_TESTED_SIDE (where the budget allows): its
+  // share is decided by the samples its shadow's edges cross. One that nothing can hide takes
+  // fewer (its samples only weigh see-through attenuation and its radiance), one wholly hidden none.
+  uint budget = min(NU_SHARP_SAMPLES_PER_VIEW, NU_SHARP_TESTS_PER_INVOCATION * NU_VIEW_THREADS / max(widest_tests, 1u));
   float largest = clamp(floor(sqrt(float(budget) / float(max(count, 1u)))), NU_SHARP_MIN_SIDE, NU_SHARP_MAX_SIDE);
+  float least_tested = min(NU_SHARP_MIN_TESTED_SIDE, largest);
   uint samples = 0u;
   for (uint e = lo; e < hi; ++e) {
     float area = sharp_area[e];
-    uint n = area > 0.0 ? uint(clamp(ceil(sqrt(area) * (256.0 / float(NU_VIEW_RES))), NU_SHARP_MIN_SIDE, largest)) : 0u;
+    uint tests = sharp_tests[e];
+    float least = tests == 0u ? NU_SHARP_MIN_SIDE : least_tested;
+    uint n = area > 0.0 && tests != NU_SHARP_HIDDEN
+                 ? uint(clamp(ceil(sqrt(area) * (256.0 / float(NU_VIEW_RES))), least, largest))
+                 : 0u;
     sharp_side[e] = n;
     samples += n * n;
   }
@@ -288,7 +347,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
   uint share = (total + NU_VIEW_THREADS - 1u) / NU_VIEW_THREADS;
   uint g0 = min(thread * share, total), g1 = min(g0 + share, total);
   uint e = g0 < g1 ? sharp_emitter_of(g0, count) : 0u;
-  uint current = NU_NO_TRIANGLE, material = 0u, n = 0u, emitter_index = 0u;
+  uint current = NU_NO_TRIANGLE, material = 0u, n = 0u, emitter_index = 0u, tests = 0u;
   uint all = 0u, seen = 0u, lit = 0u, lit_u = 0u, lit_v = 0u;
   vec3 a = vec3(0.0), b = vec3(0.0), c = vec3(0.0), unit_normal = vec3(0.0);
   float mean_weight = 1.0;
@@ -312,6 +371,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
       // The mean projected solid angle per unit of planar area (sr per m^2 in view space).
       mean_weight = sharp_area[e] * (3.14159265358979 / float(NU_DISK_PIXELS)) / planar;
       n = sharp_side[e];
+      tests = sharp_tests[e];
     }
     vec3 beta = sub_triangle_point(g - sharp_first[e], n, emitter_index);
     vec3 p = beta.x * a + beta.y * b + beta.z * c;
@@ -322,7 +382,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
     all += q;
     vec2 at = clamp((d.xy + 1.0) * (0.5 * float(NU_VIEW_RES)), 0.0, float(NU_VIEW_RES - 1));  // in pixels
     uint i = uint(at.x), j = uint(at.y);
-    if (sample_hidden(material, d, spherical_triangle_depth(t, d), i, j)) continue;
+    if (sample_hidden(tests, material, d, spherical_triangle_depth(t, d), i, j)) continue;
     seen += q;
     uint through = uint(float(q) * pixel_transmittance(disk_pixel_at(int(i), int(j))) + 0.5);
     lit += through;
@@ -345,7 +405,9 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
     // No sample above the horizon (a sliver there): as if unoccluded.
     float share = 1.0, through = 1.0;
     vec3 mean = vec3(1.0 / 3.0);
-    if (sharp_all[e] > 0u) {
+    if (sharp_tests[e] == NU_SHARP_HIDDEN) {
+      share = through = 0.0;
+    } else if (sharp_all[e] > 0u) {
       share = float(sharp_seen[e]) / float(sharp_all[e]);
       through = float(sharp_lit[e]) / float(sharp_all[e]);
       if (sharp_lit[e] > 0u) {
