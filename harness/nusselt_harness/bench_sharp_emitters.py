@@ -4,7 +4,9 @@
 
 Two measurements, both in one run on one context so that the times compare:
 - the partial-occlusion scenes of bench_kernel (a receiver under two emitting disks and a dozen
-  black blockers, the same 24 scenes), against a 256 x 256 float64 ray cast;
+  black blockers, the same 24 scenes), against a 256 x 256 float64 ray cast; and the same scenes
+  lit as bounce light is: the disks' radiance given as the pass's input, their material not
+  emitting (what the variant leaves to the pixel lattice);
 - the Cornell box without bounces (direct light only, where emitter visibility is all there is),
   against `nusselt reference --mode consistent` at 16,384 rays per point, every point a view;
   the kernel's time per view through the harness (upload, dispatch, read-back).
@@ -13,6 +15,7 @@ Prints Markdown for BENCHMARKS.md.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import tempfile
 from pathlib import Path
 
@@ -24,6 +27,17 @@ from .gl import create_context
 from .hemisphere import HemisphereKernel
 from .layout import VIEW_RESOLUTIONS
 from .paths import REPO_ROOT
+
+
+def bounce_errors(kernel, scenes, references):
+    """bench_kernel.occluded_errors with the disks as reflectors of the same radiance: the
+    radiance of the pass's input, no emitting material (so the view shades them per pixel)."""
+    got = []
+    for s, point in scenes:
+        radiance = s.emission()
+        dark = dataclasses.replace(s, materials=[dataclasses.replace(m, emission=(0.0, 0.0, 0.0)) for m in s.materials])
+        got.append(kernel.run(dark, radiance, views=[point]).irradiance[point, 0])
+    return (np.array(got) - references) / references
 
 
 def main(argv=None):
@@ -47,19 +61,21 @@ def main(argv=None):
         _, table = run_reference(args.bin, "cornell", "consistent", 0, 16384, 1, tmp / "c.npy")
         cornell_ref = table[views, 6:9]
 
-    print("| R | sharp emitters | partial occlusion: mean abs | max abs | Cornell B = 0: mean | ms per view |")
-    print("|---|---|---|---|---|---|")
+    print("| R | sharp emitters | partial occlusion: mean abs | max abs | the same as bounce light: mean abs | "
+          "Cornell B = 0: mean | ms per view |")
+    print("|---|---|---|---|---|---|---|")
     for res in VIEW_RESOLUTIONS:
         for sharp in (False, True):
             kernel = HemisphereKernel(ctx, res, "area", sharp_emitters=sharp)
             errors = np.abs(bench_kernel.occluded_errors(kernel, occluded, references)) * 100
+            bounce = np.abs(bounce_errors(kernel, occluded, references)) * 100
             kernel_solve(kernel, flat, views[:2], 0)  # compile and warm up
             seconds, (e, _) = timed(lambda: kernel_solve(kernel, flat, views, 0))
             cornell = scores(e, cornell_ref)["mean"] * 100
             note = "on" if sharp else "off"
             if sharp and res == 64:
                 note = "on (none at R = 64: shared memory)"
-            print(f"| {res} | {note} | {errors.mean():.2f} % | {errors.max():.2f} % | {cornell:.2f} % | "
+            print(f"| {res} | {note} | {errors.mean():.2f} % | {errors.max():.2f} % | {bounce.mean():.2f} % | {cornell:.2f} % | "
                   f"{seconds / len(views) * 1e3:.3f} |")
             kernel.release()
 
