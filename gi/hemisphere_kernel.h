@@ -40,7 +40,7 @@ struct KernelConfig {
   // NU_SHARP_EMITTERS: opaque emitters are shaded from samples below the pixel lattice, their
   // partial occlusion exact to a fraction of a percent at every R up to 32
   // (shaders/gi/sharp_emitters.glsl); off, from the pixels they win. Off by default while it
-  // costs 1.5-2x a view (BENCHMARKS.md).
+  // costs 1.1-1.45x a view (BENCHMARKS.md).
   bool sharp_emitters = false;
   // NU_PROFILE_STAGE, for timing each pass (0 walk only ... 4 the whole kernel, the default);
   // below 4 the output is not the irradiance.

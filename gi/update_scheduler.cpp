@@ -94,6 +94,7 @@ UpdateScheduler::~UpdateScheduler() = default;
 
 void UpdateScheduler::set_resolution(int resolution) {
   KernelConfig kernel{resolution, config_.coverage, uses_transmittance(scene_), false};
+  kernel.sharp_emitters = config_.sharp_emitters;
   kernel_ = std::make_unique<HemisphereKernel>(kernel);
   capture_kernel_.reset();
   config_.resolution = resolution;

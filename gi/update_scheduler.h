@@ -47,6 +47,7 @@ struct SchedulerConfig {
   float tolerance = 1e-3f;        // relative irradiance change that counts as an input change
   float origin_offset = kDefaultOriginOffset;
   bool lod = true;                // the kernel's own LOD selection per view
+  bool sharp_emitters = false;    // KernelConfig::sharp_emitters: emitters shaded below the pixel lattice
 };
 
 struct FrameInput {

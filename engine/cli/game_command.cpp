@@ -21,7 +21,7 @@ namespace {
 
 struct GameArgs {
   std::string scene = "valley", out, exposure = "auto", coverage = "area", screenshot, backend;
-  bool headless = false, points = false, no_warm_start = false, no_overlay = false;
+  bool headless = false, points = false, no_warm_start = false, no_overlay = false, sharp_emitters = false;
   int frames = 0, width = 640, height = 360, resolution = 16, step_frame = -1;
   std::uint32_t budget = 256, max_wait = 120;
   double frame_time = 1.0 / 30.0, time = 0, time_speed = 10, blend = 0.25, lod_scale = 1, step = 0;
@@ -36,6 +36,7 @@ void run(const GameArgs& a) {
   options.scheduler.max_wait = a.max_wait;
   options.scheduler.blend_time_s = float(a.blend);
   options.scheduler.lod_scale = float(a.lod_scale);
+  options.scheduler.sharp_emitters = a.sharp_emitters;
   options.budget = a.budget;
   options.width = a.width;
   options.height = a.height;
@@ -110,6 +111,8 @@ void add_game_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--max-wait", a->max_wait, "Staleness bound: frames a needed point may wait")->check(whole_in(1, 65535));
   cmd->add_option("--blend", a->blend, "Seconds for new lighting to blend in (1 - 1/e of the way); 0: at once")
       ->check(finite_in(0.0, 60.0));
+  cmd->add_flag("--sharp-emitters", a->sharp_emitters,
+                "Shade emitters from samples below the pixel lattice (exact partial occlusion at R <= 32; slower)");
   cmd->add_option("--lod-scale", a->lod_scale, "Multiplies the distances at which lighting moves to finer levels")
       ->check(finite_in(1e-3, 1e3));
   cmd->add_option("--time", a->time, "Scene time of the first frame, seconds (places the sun)");

@@ -106,16 +106,19 @@ scene::Scene one_level_cornell() {
   return s;
 }
 
-TEST_F(Scheduler, WithABudgetForEveryPointItIsTheJacobiIteration) {
+// Frames 1 .. `frames` of the one-level Cornell box against the solver's passes 0 .. frames - 1,
+// to the bit, with the kernel variant `sharp_emitters` in both.
+void expect_the_jacobi_iteration(int frames, bool sharp_emitters) {
   const scene::Scene s = one_level_cornell();
   const scene::FlatScene flat = scene::flatten(s);
   SchedulerConfig config;
   config.resolution = 16;
   config.blend_time_s = 0;
   config.tolerance = 0;
+  config.sharp_emitters = sharp_emitters;
   UpdateScheduler scheduler(flat, config);
   const auto n = static_cast<std::uint32_t>(flat.points.size());
-  for (int frame = 1; frame <= 3; ++frame) {
+  for (int frame = 1; frame <= frames; ++frame) {
     const FrameStats stats = scheduler.update(looking_from(s.cameras.at(0), n));
     std::uint32_t receivers = 0;
     for (const auto& p : flat.points) receivers += glm::length(flat.materials[p.material].albedo) > 0 ? 1 : 0;
@@ -126,6 +129,7 @@ TEST_F(Scheduler, WithABudgetForEveryPointItIsTheJacobiIteration) {
     EXPECT_GT(stats.queued, NU_KERNEL_GROUPS);
     SolveOptions options;
     options.kernel.resolution = 16;
+    options.kernel.sharp_emitters = sharp_emitters;
     options.bounces = frame - 1;
     const Solution solution = solve_irradiance(flat, options);
     const std::vector<glm::vec4> e = scheduler.read_irradiance();
@@ -134,8 +138,21 @@ TEST_F(Scheduler, WithABudgetForEveryPointItIsTheJacobiIteration) {
       expected[i] = glm::length(flat.materials[flat.points[i].material].albedo) > 0 ? glm::vec4(solution.irradiance[i], 0)
                                                                                       : glm::vec4(0);
     EXPECT_TRUE(same_bits(e, expected)) << "frame " << frame;
+    if (sharp_emitters && frame == 1) {  // and the variant is not the default one under another name
+      options.kernel.sharp_emitters = false;
+      const Solution pixels = solve_irradiance(flat, options);
+      std::vector<glm::vec4> lattice(n, glm::vec4(0));
+      for (std::uint32_t i = 0; i < n; ++i)
+        if (glm::length(flat.materials[flat.points[i].material].albedo) > 0) lattice[i] = glm::vec4(pixels.irradiance[i], 0);
+      EXPECT_FALSE(same_bits(e, lattice));
+    }
   }
 }
+
+TEST_F(Scheduler, WithABudgetForEveryPointItIsTheJacobiIteration) { expect_the_jacobi_iteration(3, false); }
+
+// The game's --sharp-emitters: the scheduler's kernel takes the variant the solver takes.
+TEST_F(Scheduler, WithSharpEmittersItIsTheirJacobiIteration) { expect_the_jacobi_iteration(1, true); }
 
 // More views than one slice holds: the kernel's dispatches are slices of NU_KERNEL_SLICE_VIEWS
 // views, so that no workgroup loops over more than NU_MAX_VIEWS_PER_GROUP views (llvmpipe leaves
