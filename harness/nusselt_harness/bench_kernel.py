@@ -3,7 +3,7 @@
     .venv/bin/python -m nusselt_harness.bench_kernel [--quick]   (run from harness/ or with it on PYTHONPATH)
 
 Both coverage modes of the kernel (NU_COVERAGE: point-sampled and area-weighted) side by side,
-next to the source write-up's first version ("raster": the same views rendered one at a time
+the accuracy tables also with emitters shaded below the pixel lattice ("sharp", R <= 32), next to the source write-up's first version ("raster": the same views rendered one at a time
 through the ordinary GL pipeline, shaders/baseline/, harness/nusselt_harness/raster_baseline.py).
 Accuracy: irradiance from emitting polygons against Lambert's closed form (exact for the polygon
 the kernel sees), for a coaxial disk (the worst case for a pixel lattice: the silhouette is
@@ -31,10 +31,24 @@ from .scene import Scene
 
 UP = np.array([0.0, 1.0, 0.0])
 MODES = ("raster", "point", "area")
+# The accuracy tables add the area-weighted kernel with emitters shaded below the pixel lattice
+# (NU_SHARP_EMITTERS), which exists up to R = 32.
+ACCURACY_MODES = MODES + ("sharp",)
+SHARP_RESOLUTIONS = tuple(r for r in VIEW_RESOLUTIONS if r <= 32)
+
+
+def accuracy_cases():
+    for mode in ACCURACY_MODES:
+        for res in SHARP_RESOLUTIONS if mode == "sharp" else VIEW_RESOLUTIONS:
+            yield mode, res
 
 
 def make_kernel(ctx, res, mode):
-    return BaselineAsKernel(ctx, res) if mode == "raster" else HemisphereKernel(ctx, res, mode)
+    if mode == "raster":
+        return BaselineAsKernel(ctx, res)
+    if mode == "sharp":
+        return HemisphereKernel(ctx, res, "area", sharp_emitters=True)
+    return HemisphereKernel(ctx, res, mode)
 
 
 def receiver_scene():
@@ -144,14 +158,13 @@ def main():
     print("| method | R | disk mean abs | disk max abs | quads mean abs | quads max abs | quads mean (bias) |")
     print("|---|---|---|---|---|---|---|")
     quad_seed = rng.integers(2**32)
-    for mode in MODES:
-        for res in VIEW_RESOLUTIONS:
-            kernel = make_kernel(ctx, res, mode)
-            disk = np.abs(coaxial_errors(kernel, sin_thetas)) * 100
-            quad = random_quad_errors(kernel, np.random.default_rng(quad_seed), quads) * 100
-            print(f"| {mode} | {res} | {disk.mean():.4f} | {disk.max():.4f} | {np.abs(quad).mean():.4f} | "
-                  f"{np.abs(quad).max():.4f} | {quad.mean():+.4f} |")
-            kernel.release()
+    for mode, res in accuracy_cases():
+        kernel = make_kernel(ctx, res, mode)
+        disk = np.abs(coaxial_errors(kernel, sin_thetas)) * 100
+        quad = random_quad_errors(kernel, np.random.default_rng(quad_seed), quads) * 100
+        print(f"| {mode} | {res} | {disk.mean():.4f} | {disk.max():.4f} | {np.abs(quad).mean():.4f} | "
+              f"{np.abs(quad).max():.4f} | {quad.mean():+.4f} |")
+        kernel.release()
 
     print("\n### Partial occlusion (relative error of E against a 256 x 256 float64 ray cast, in %)\n")
     occluded_count = 4 if args.quick else 24
@@ -162,12 +175,11 @@ def main():
           "between; the reference casts 51,468 float64 rays (its own error about 0.1 %).\n")
     print("| method | R | mean abs | max abs | mean (bias) |")
     print("|---|---|---|---|---|")
-    for mode in MODES:
-        for res in VIEW_RESOLUTIONS:
-            kernel = make_kernel(ctx, res, mode)
-            err = occluded_errors(kernel, occluded, references) * 100
-            print(f"| {mode} | {res} | {np.abs(err).mean():.2f} | {np.abs(err).max():.2f} | {err.mean():+.2f} |")
-            kernel.release()
+    for mode, res in accuracy_cases():
+        kernel = make_kernel(ctx, res, mode)
+        err = occluded_errors(kernel, occluded, references) * 100
+        print(f"| {mode} | {res} | {np.abs(err).mean():.2f} | {np.abs(err).max():.2f} | {err.mean():+.2f} |")
+        kernel.release()
 
     print("\n### Small moving emitter (the sun problem, DESIGN-NOTES section 4)\n")
     steps = 30 if args.quick else 120
@@ -177,12 +189,11 @@ def main():
           "between consecutive steps.\n")
     print("| method | R | min E/E_exact | max E/E_exact | largest step |")
     print("|---|---|---|---|---|")
-    for mode in MODES:
-        for res in VIEW_RESOLUTIONS:
-            kernel = make_kernel(ctx, res, mode)
-            ratios, jump = moving_sun(kernel, steps, np.arcsin(1.0 / 32))
-            print(f"| {mode} | {res} | {ratios.min():.3f} | {ratios.max():.3f} | {jump:.3f} |")
-            kernel.release()
+    for mode, res in accuracy_cases():
+        kernel = make_kernel(ctx, res, mode)
+        ratios, jump = moving_sun(kernel, steps, np.arcsin(1.0 / 32))
+        print(f"| {mode} | {res} | {ratios.min():.3f} | {ratios.max():.3f} | {jump:.3f} |")
+        kernel.release()
 
     print("\n### Speed (views per second, whole dispatch including upload and read-back)\n")
     header = " | ".join(f"box {tris} tris" for _, tris in boxes)
