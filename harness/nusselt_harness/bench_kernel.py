@@ -2,9 +2,10 @@
 
     .venv/bin/python -m nusselt_harness.bench_kernel [--quick]   (run from harness/ or with it on PYTHONPATH)
 
-Both coverage modes of the kernel (NU_COVERAGE: point-sampled and area-weighted) side by side,
-the accuracy tables also with emitters shaded below the pixel lattice ("sharp", R <= 32), next to the source write-up's first version ("raster": the same views rendered one at a time
-through the ordinary GL pipeline, shaders/baseline/, harness/nusselt_harness/raster_baseline.py).
+Both coverage modes of the kernel (NU_COVERAGE: point-sampled and area-weighted) side by side
+(the accuracy tables also with emitters shaded below the pixel lattice, "sharp", R <= 32), next
+to the source write-up's first version ("raster": the same views rendered one at a time through
+the ordinary GL pipeline, shaders/baseline/, harness/nusselt_harness/raster_baseline.py).
 Accuracy: irradiance from emitting polygons against Lambert's closed form (exact for the polygon
 the kernel sees), for a coaxial disk (the worst case for a pixel lattice: the silhouette is
 symmetric, so lattice errors add up in all eight octants) and for randomly placed quads; a

@@ -16,8 +16,8 @@
 // and its radiance interpolated at the visible part's weighted mean barycentrics (exact for
 // linear vertex radiance). Unoccluded, the share is 1 exactly: E adds a_E as every opaque
 // triangle did. The weights are summed as integers (fixed point, atomicAdd), so the result does
-// not depend on which invocation takes which sample: the
-// samples of all sharp emitters of the view are dealt out over the workgroup as one sequence.
+// not depend on which invocation takes which sample: the samples of all sharp emitters of the
+// view are dealt out over the workgroup as one sequence.
 // Emitters beyond NU_SHARP_CAPACITY per view (in record order) are shaded per pixel as before;
 // occluders beyond NU_SHARP_OCCLUDERS are left out (the view then sees an emitter through them).
 // Only views with a recorded cut take this path (a view that walks again shades as before).
@@ -58,9 +58,8 @@ bool before_lamp(vec3 p) {
   return side * -lamp_plane.w > 0.0 && abs(side) > 1e-4 * length(p);
 }
 shared uint occluder_count;
-// The most occluders any one emitter's samples test, and how many emitters test some.
+// The most occluders any one emitter's samples test (for the budget of tests).
 shared uint widest_tests;
-shared uint tested_emitters;
 uint occluder_entry(uint c) { return cut_base + 2u * NU_VIEW_THREADS * u_cut_slots + c; }
 
 // Sample weights are fixed point, NU_SHARP_WEIGHT_ONE for E's mean weight, at most
@@ -294,7 +293,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
     sharp_lit_u[e] = 0u;
     sharp_lit_v[e] = 0u;
   }
-  if (thread == 0u) widest_tests = tested_emitters = 0u;
+  if (thread == 0u) widest_tests = 0u;
   barrier();  // the plane
   for (uint e = lo; e < hi; ++e) {
     GpuTriangle tri = triangles[cut[cut_base + sharp_slot[e]].triangle];
@@ -309,9 +308,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
     GpuTriangle tri = triangles[cut[cut_base + sharp_slot[e]].triangle];
     uint tests = occluders_of(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c), tri.material);
     sharp_tests[e] = tests;
-    if (tests == NU_SHARP_HIDDEN || tests == 0u) continue;
-    atomicMax(widest_tests, (tests >> 16) - (tests & 0xffffu));
-    atomicAdd(tested_emitters, 1u);
+    if (tests != NU_SHARP_HIDDEN) atomicMax(widest_tests, (tests >> 16) - (tests & 0xffffu));
   }
   barrier();
 
