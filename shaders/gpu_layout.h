@@ -73,13 +73,15 @@ using glm::vec4;
 // GpuCutEntry.triangle: the triangle index, with this bit set for a see-through triangle.
 #define NU_CUT_SEE_THROUGH 0x80000000u
 // Opaque triangles per view that may hide an emitter shaded below the pixel lattice (those that
-// touch its pixels; shaders/gi/sharp_emitters.glsl), at most: two entries each after a view's
-// record and list in the scratch table (binding 14).
+// touch its pixels; shaders/gi/sharp_emitters.glsl), at most: an entry each after a view's record
+// and list in the scratch table (binding 14), and a set-up each after its pixels' in the winner
+// table (binding 16).
 #define NU_SHARP_OCCLUDERS 256u
 // Samples of the emitters shaded below the pixel lattice per view, at most, and occluder tests per
-// invocation, at most (the samples shrink as the occluders grow): each invocation tests its share
-// of the samples against every occluder, and llvmpipe allows an invocation 65,535 loop
-// iterations in all (NU_MAX_VIEWS_PER_GROUP), so a view keeps within an eighth of it.
+// invocation, at most (the samples shrink as the occluders an emitter may meet grow): each
+// invocation tests its share of the samples against the occluders that reach their emitter, and
+// llvmpipe allows an invocation 65,535 loop iterations in all (NU_MAX_VIEWS_PER_GROUP), so a view
+// keeps within an eighth of it.
 #define NU_SHARP_SAMPLES_PER_VIEW 16384u
 #define NU_SHARP_TESTS_PER_INVOCATION 8192u
 // vec4 per disk pixel in the kernel's winner table (binding 16): the set-up of the triangle the

@@ -38,7 +38,8 @@ import numpy as np
 
 from .flat_scene import flatten_with_engine
 from .gl import create_context
-from .hemisphere import HemisphereKernel
+from .bench_kernel import make_kernel
+from .hemisphere import SHARP_EMITTER_RESOLUTIONS
 from .paths import REPO_ROOT
 from .hemicube import Hemicube
 from .raster_baseline import RasterBaseline
@@ -127,9 +128,9 @@ KERNEL_LABELS = {"area": "kernel, area-weighted", "point": "kernel, point-sample
 
 
 def kernel_modes(res: int) -> tuple[str, ...]:
-    """The kernel variants measured at R = res: the sharp emitters (`--sharp-emitters`) exist up to
-    R = 32 (shaders/gi/sharp_emitters.glsl)."""
-    return ("area", "sharp", "point") if res <= 32 else ("area", "point")
+    """The kernel variants measured at R = res (bench_kernel.make_kernel's names): the sharp
+    emitters (`--sharp-emitters`) exist at SHARP_EMITTER_RESOLUTIONS."""
+    return ("area", "sharp", "point") if res in SHARP_EMITTER_RESOLUTIONS else ("area", "point")
 
 
 def benchmark(args, progress) -> tuple[list[Row], dict]:
@@ -151,8 +152,7 @@ def benchmark(args, progress) -> tuple[list[Row], dict]:
 
     def kernel(res, mode):
         if (res, mode) not in kernels:
-            kernels[res, mode] = (HemisphereKernel(ctx, res, "area", sharp_emitters=True) if mode == "sharp"
-                                  else HemisphereKernel(ctx, res, mode))
+            kernels[res, mode] = make_kernel(ctx, res, mode)
         return kernels[res, mode]
 
     with tempfile.TemporaryDirectory() as tmp:

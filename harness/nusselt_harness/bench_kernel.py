@@ -23,7 +23,7 @@ import numpy as np
 
 from . import scene as sc
 from .gl import create_context
-from .hemisphere import HemisphereKernel
+from .hemisphere import SHARP_EMITTER_RESOLUTIONS, HemisphereKernel
 from .layout import VIEW_RESOLUTIONS
 from .raster_baseline import BaselineAsKernel
 from .hemisphere import DEFAULT_ORIGIN_OFFSET
@@ -35,12 +35,11 @@ MODES = ("raster", "point", "area")
 # The accuracy tables add the area-weighted kernel with emitters shaded below the pixel lattice
 # (NU_SHARP_EMITTERS), which exists up to R = 32.
 ACCURACY_MODES = MODES + ("sharp",)
-SHARP_RESOLUTIONS = tuple(r for r in VIEW_RESOLUTIONS if r <= 32)
 
 
 def accuracy_cases():
     for mode in ACCURACY_MODES:
-        for res in SHARP_RESOLUTIONS if mode == "sharp" else VIEW_RESOLUTIONS:
+        for res in SHARP_EMITTER_RESOLUTIONS if mode == "sharp" else VIEW_RESOLUTIONS:
             yield mode, res
 
 

@@ -24,7 +24,7 @@ import numpy as np
 from . import bench_kernel
 from .bench_accuracy import flatten_with_engine, kernel_solve, run_reference, scores, timed
 from .gl import create_context
-from .hemisphere import HemisphereKernel
+from .hemisphere import SHARP_EMITTER_RESOLUTIONS, HemisphereKernel
 from .layout import VIEW_RESOLUTIONS
 from .paths import REPO_ROOT
 
@@ -73,7 +73,7 @@ def main(argv=None):
             seconds, (e, _) = timed(lambda: kernel_solve(kernel, flat, views, 0))
             cornell = scores(e, cornell_ref)["mean"] * 100
             note = "on" if sharp else "off"
-            if sharp and res == 64:
+            if sharp and res not in SHARP_EMITTER_RESOLUTIONS:
                 note = "on (none at R = 64: shared memory)"
             print(f"| {res} | {note} | {errors.mean():.2f} % | {errors.max():.2f} % | {bounce.mean():.2f} % | {cornell:.2f} % | "
                   f"{seconds / len(views) * 1e3:.3f} |")

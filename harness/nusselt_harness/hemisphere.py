@@ -9,13 +9,17 @@ import numpy as np
 
 from .buffers import read_array, storage_buffer
 from .gl import compile_compute
-from .layout import CONSTANTS, GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_CUT_ENTRY, GPU_LOD_LEVEL, GPU_VIEW_STATS
+from .layout import (CONSTANTS, GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_CUT_ENTRY, GPU_LOD_LEVEL, GPU_VIEW_STATS,
+                     VIEW_RESOLUTIONS)
 from .scene import Scene
 
 # Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).
 DEFAULT_ORIGIN_OFFSET = 1e-5
 # Refinement tolerance in pixels of the view's resolution (gi::kDefaultLodPixels).
 DEFAULT_LOD_PIXELS = 1.0
+# The resolutions at which `sharp_emitters` shades emitters below the pixel lattice (NU_SHARP_ON in
+# shaders/gi/hemisphere_view.comp: at R = 64 the pixels leave no shared memory for it).
+SHARP_EMITTER_RESOLUTIONS = tuple(r for r in VIEW_RESOLUTIONS if r <= 32)
 
 
 @dataclass

@@ -55,14 +55,18 @@ def test_glslang_rejects_a_broken_shader(tmp_path):
 
 # Every variant of the hemisphere kernel a host can compile (gi/hemisphere_kernel.cpp and the
 # harness): resolution x coverage x see-through x capture, the profiling stages, and the sharp
-# emitters (area-weighted) at every resolution with and without see-through.
+# emitters (area-weighted; the game's scheduler and its captured view, `irradiance --profile`) at
+# every resolution with and without see-through and capture, and at every profiling stage.
 KERNEL_VARIANTS = [{"NU_VIEW_RES": str(res), "NU_COVERAGE": coverage, "NU_TRANSMITTANCE": str(see), "NU_CAPTURE": str(cap)}
                    for res in (8, 16, 32, 64) for coverage in ("NU_COVERAGE_AREA", "NU_COVERAGE_POINT")
                    for see in (0, 1) for cap in (0, 1)] + \
                   [{"NU_COVERAGE": coverage, "NU_TRANSMITTANCE": str(see), "NU_PROFILE_STAGE": str(stage)}
                    for coverage in ("NU_COVERAGE_AREA", "NU_COVERAGE_POINT") for see in (0, 1) for stage in range(4)] + \
                   [{"NU_VIEW_RES": str(res), "NU_COVERAGE": "NU_COVERAGE_AREA", "NU_TRANSMITTANCE": str(see),
-                    "NU_SHARP_EMITTERS": "1"} for res in (8, 16, 32, 64) for see in (0, 1)]
+                    "NU_CAPTURE": str(cap), "NU_SHARP_EMITTERS": "1"}
+                   for res in (8, 16, 32, 64) for see in (0, 1) for cap in (0, 1)] + \
+                  [{"NU_COVERAGE": "NU_COVERAGE_AREA", "NU_TRANSMITTANCE": str(see), "NU_PROFILE_STAGE": str(stage),
+                    "NU_SHARP_EMITTERS": "1"} for see in (0, 1) for stage in range(4)]
 
 
 @pytest.mark.parametrize("defines", KERNEL_VARIANTS, ids=lambda d: "-".join(d.values()))

@@ -27,16 +27,15 @@ import pytest
 
 from nusselt_harness import HemisphereKernel, Scene
 from nusselt_harness import scene as sc
-from nusselt_harness.hemisphere import DEFAULT_ORIGIN_OFFSET
+from nusselt_harness.hemisphere import DEFAULT_ORIGIN_OFFSET, SHARP_EMITTER_RESOLUTIONS
 from nusselt_harness.reference import polygon_irradiance
 
 UP = np.array([0.0, 1.0, 0.0])
-SHARP_RESOLUTIONS = (8, 16, 32)  # the kernel shades emitters below the lattice up to R = 32
 
 
 @pytest.fixture(scope="module")
 def kernels(gl_session):
-    made = {res: HemisphereKernel(gl_session, res, "area", sharp_emitters=True) for res in SHARP_RESOLUTIONS}
+    made = {res: HemisphereKernel(gl_session, res, "area", sharp_emitters=True) for res in SHARP_EMITTER_RESOLUTIONS}
     yield made
     for k in made.values():
         k.release()
@@ -65,7 +64,7 @@ BLOCKERS = [(0.1, 0.6, -0.6, 0.6), (0.05, 0.5, 0.1, 0.5), (-0.1, 0.1, -0.6, 0.6)
             (0.7, 0.9, -0.1, 0.1), (-0.3, 0.3, -0.3, 0.3)]
 
 
-@pytest.mark.parametrize("res", SHARP_RESOLUTIONS)
+@pytest.mark.parametrize("res", SHARP_EMITTER_RESOLUTIONS)
 @pytest.mark.parametrize("blocker", BLOCKERS)
 def test_an_emitter_behind_a_blocker_shows_exactly_its_visible_part(kernels, res, blocker):
     origin = np.array([0.0, DEFAULT_ORIGIN_OFFSET, 0.0])
@@ -156,7 +155,7 @@ def sun_setting():
     return elevations, angular_radius, exact
 
 
-@pytest.mark.parametrize("res", SHARP_RESOLUTIONS)
+@pytest.mark.parametrize("res", SHARP_EMITTER_RESOLUTIONS)
 def test_a_sub_pixel_sun_sets_behind_an_edge_continuously(kernels, res, sun_setting):
     elevations, angular_radius, exact = sun_setting
     free = sun_behind_edge(kernels[res], elevations, angular_radius, blocked=False)
@@ -167,7 +166,7 @@ def test_a_sub_pixel_sun_sets_behind_an_edge_continuously(kernels, res, sun_sett
     assert got[-1] == 0.0 and ratio[0] == pytest.approx(1.0, abs=1e-6)
 
 
-@pytest.mark.parametrize("res", SHARP_RESOLUTIONS)
+@pytest.mark.parametrize("res", SHARP_EMITTER_RESOLUTIONS)
 def test_a_baffle_hanging_from_the_lamps_ceiling_still_hides_it(kernels, res):
     """A flat lamp's occluder list leaves out what lies on or behind its plane (the ceiling round
     it), and must keep what merely touches it: a black wall from the ceiling down to height 1 at
@@ -196,7 +195,7 @@ def test_sharp_views_are_bit_identical_whatever_the_dispatch(gl_session):
         x, z = rng.uniform(-0.6, 0.4, 2)
         s.add_mesh(*rectangle(x, x + 0.3, z, z + 0.2, rng.uniform(0.5, 1.5)), s.material(albedo=0.0))
     views = list(range(9))  # the receiver's points
-    for res in SHARP_RESOLUTIONS:
+    for res in SHARP_EMITTER_RESOLUTIONS:
         wide = HemisphereKernel(gl_session, res, "area", sharp_emitters=True)
         narrow = HemisphereKernel(gl_session, res, "area", sharp_emitters=True, max_groups=1)
         first = wide.run(s, s.emission(), views=views).irradiance
