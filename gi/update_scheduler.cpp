@@ -34,7 +34,6 @@ constexpr GLbitfield kBarrier = GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRI
 struct UpdateScheduler::Passes {
   gl::ShaderProgram begin = gl::ShaderProgram::compute("gi/schedule/schedule_begin.comp");
   gl::ShaderProgram levels = gl::ShaderProgram::compute("gi/schedule/schedule_levels.comp");
-  gl::ShaderProgram needs = gl::ShaderProgram::compute("gi/schedule/schedule_needs.comp");
   gl::ShaderProgram priority = gl::ShaderProgram::compute("gi/schedule/schedule_priority.comp");
   gl::ShaderProgram select = gl::ShaderProgram::compute("gi/schedule/schedule_select.comp");
   gl::ShaderProgram count = gl::ShaderProgram::compute("gi/schedule/schedule_count.comp");
@@ -148,10 +147,6 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
   glUniformMatrix4fv(uniform(passes_->levels, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(in.view_projection));
   glUniform1f(uniform(passes_->levels, "u_lod_scale"), config_.lod_scale);
   glUniform1ui(uniform(passes_->levels, "u_lights_moved"), in.lights_moved ? 1u : 0u);
-  glDispatchCompute(groups, 1, 1);
-  glMemoryBarrier(kBarrier);
-
-  per_point(passes_->needs);
   glDispatchCompute(groups, 1, 1);
   glMemoryBarrier(kBarrier);
 

@@ -4,19 +4,19 @@
 // Every frame, on the GPU (shaders/gi/schedule/, one pass per file, in this order):
 //  1. begin: reset the counters and histograms.
 //  2. levels: each point's lighting level from its distance to the player camera (far meshes are
-//     lit on a coarser level, gi/lighting_lod.h), whether it is in the view frustum, and whether
-//     its inputs changed (the lights moved, or some view of the last frame changed its point).
-//  3. needs: whose views the chosen levels need (a point, or its source triangle's corners).
-//  4. priority: a class per needed, changed point from the frames it waited, the screen share of
+//     lit on a coarser level, gi/lighting_lod.h), whether it is in the view frustum, whether its
+//     inputs changed (the lights moved, or some view of the last frame changed its point), and
+//     whose views the chosen level needs (the point, or its source triangle's corners).
+//  3. priority: a class per needed, changed point from the frames it waited, the screen share of
 //     its lighting (its level's footprint over its squared distance), whether it is on screen and
 //     whether it was lit since the lights moved; a histogram of the classes.
-//  5. select: the class where the budget runs out; the overdue class (waited the staleness bound)
+//  4. select: the class where the budget runs out; the overdue class (waited the staleness bound)
 //     is always taken, so that no point waits longer than the bound.
-//  6-8. count, scan, emit: the queue of views in point order, by prefix sums (deterministic).
-//  9. the hemisphere kernel, dispatched indirectly on the queue.
-//  10. apply: the new irradiance becomes each rendered point's lit value; a change beyond the
+//  5-7. count, scan, emit: the queue of views in point order, by prefix sums (deterministic).
+//  Then the hemisphere kernel, dispatched indirectly on the queue.
+//  8. apply: the new irradiance becomes each rendered point's lit value; a change beyond the
 //     tolerance marks all inputs changed for the next frame (bounces propagate that way).
-//  11. resolve: each point's irradiance at its level, the radiance L = Le + albedo E / pi that
+//  9. resolve: each point's irradiance at its level, the radiance L = Le + albedo E / pi that
 //     the next frame's views see, and the displayed radiance blended towards it over time.
 // When nothing moves, after the last change has settled, the queue is empty: nothing is relit.
 #pragma once

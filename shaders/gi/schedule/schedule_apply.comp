@@ -1,5 +1,5 @@
 #version 430
-// Scheduler pass 9 (per queued view, after the kernel): the new irradiance becomes the point's lit
+// Scheduler pass 8 (per queued view, after the kernel): the new irradiance becomes the point's lit
 // value; the point is up to date. A change beyond the tolerance (relative to the point's own
 // irradiance, or to a hundredth of the scene's peak where that is larger) marks every point's
 // inputs changed for the next frame: any of them may see this one.

@@ -1,5 +1,5 @@
 #version 430
-// Scheduler pass 6 (per block of NU_SCHEDULE_GROUP points): how many points of the block are in a
+// Scheduler pass 5 (per block of NU_SCHEDULE_GROUP points): how many points of the block are in a
 // class above the threshold, and how many in it.
 #include "gi/schedule/schedule_buffers.glsl"
 

@@ -1,5 +1,5 @@
 #version 430
-// Scheduler pass 8 (per block): writes the queue in point order. A point is taken when its class
+// Scheduler pass 7 (per block): writes the queue in point order. A point is taken when its class
 // is above the threshold, or is the threshold and fewer than threshold_take points of it come
 // before; its slot is the number of taken points before it. Prefix sums, never atomics: the
 // queue is the same on every run.
@@ -10,6 +10,10 @@ layout(local_size_x = NU_SCHEDULE_GROUP) in;
 shared uvec2 scan[NU_SCHEDULE_GROUP];
 
 void main() {
+  // A block that takes no point writes nothing: the test is the workgroup's own, so the whole
+  // group leaves before the scan's barriers (with a small budget nearly every block does).
+  uvec4 block = blocks[gl_WorkGroupID.x];
+  if (block.x == 0u && (block.y == 0u || block.w >= counters.threshold_take)) return;
   uint t = gl_LocalInvocationID.x;
   uint p = point_index();
   uint bucket = p < u_point_count ? marks[p].y : NU_PRIORITY_NONE;
@@ -23,7 +27,6 @@ void main() {
     scan[t] += add;
     barrier();
   }
-  uvec4 block = blocks[gl_WorkGroupID.x];
   uvec2 before = block.zw + scan[t] - own;  // above and at the threshold, before this point
   bool taken = own.x == 1u || (own.y == 1u && before.y < take);
   if (taken) queue[before.x + min(before.y, take)] = p;

@@ -2,7 +2,10 @@
 // Scheduler pass 2 (per point): the lighting level from the distance to the player camera (the
 // coarsest level whose refinement distance, times u_lod_scale, the point is beyond), whether the
 // point is in the view frustum, and whether its inputs changed: the lights moved, or some view of
-// the last frame changed its point beyond the tolerance (every point may see that one).
+// the last frame changed its point beyond the tolerance (every point may see that one). Then it
+// marks whose views that level needs: the point itself at a level it is a vertex of, else the
+// three corners of its source triangle. atomicOr, so that the marks are the same whatever the
+// order; the last frame's resolve pass cleared them.
 #include "gi/schedule/schedule_buffers.glsl"
 
 layout(local_size_x = NU_SCHEDULE_GROUP) in;
@@ -32,5 +35,13 @@ void main() {
   state.flags = visible ? state.flags | NU_POINT_VISIBLE : state.flags & ~NU_POINT_VISIBLE;
   state.level = level;
   states[p] = state;
-  marks[p].x = 0u;
+
+  if ((lod.flags & NU_POINT_RECEIVER) == 0u) return;
+  uint mark = visible ? 3u : 1u;
+  GpuPointSource s = sources[lod.first_source + level];
+  atomicOr(marks[s.a].x, mark);
+  if (s.direct == 0u) {
+    atomicOr(marks[s.b].x, mark);
+    atomicOr(marks[s.c].x, mark);
+  }
 }

@@ -1,5 +1,5 @@
 #version 430
-// Scheduler pass 4 (per point): the priority class of every needed point whose inputs changed,
+// Scheduler pass 3 (per point): the priority class of every needed point whose inputs changed,
 // and the frame's counters and histograms (integer atomics: the same in any order).
 // Priority is staleness times the share of the screen the point's lighting covers: the frames
 // waited, times its footprint over its squared distance (a vertex of a level `step` levels above the

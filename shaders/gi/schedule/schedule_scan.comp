@@ -1,5 +1,5 @@
 #version 430
-// Scheduler pass 7 (one workgroup): exclusive prefix sums of the block counts, in chunks of
+// Scheduler pass 6 (one workgroup): exclusive prefix sums of the block counts, in chunks of
 // NU_SCHEDULE_GROUP blocks with a running carry.
 #include "gi/schedule/schedule_buffers.glsl"
 

@@ -1,5 +1,5 @@
 #version 430
-// Scheduler pass 5 (one invocation): where the budget runs out. Classes are taken from the highest
+// Scheduler pass 4 (one invocation): where the budget runs out. Classes are taken from the highest
 // down; the overdue class always, the class where the budget ends (the threshold) only for its
 // first points in point order. Writes the frame's indirect dispatches.
 #include "gi/schedule/schedule_buffers.glsl"
