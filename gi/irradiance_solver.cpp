@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <glm/vec4.hpp>
 
+#include "gi/radiance_refinement.h"
 #include "gl/gpu_timer.h"
 
 namespace nusselt::gi {
@@ -62,6 +63,10 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
   const HemisphereKernel kernel(config);
   const gl::Buffer points = gl::Buffer::from(scene.points);
   const gl::Buffer tris = gl::Buffer::table(scene.triangles);
+  // Flat patches refine by the radiance each pass reads (gi/radiance_refinement.h): their
+  // distances are rewritten before every pass.
+  const bool by_radiance = options.radiance_refinement && !scene.shaded_refinements.empty();
+  std::vector<gpu::GpuChildRange> refined = scene.children;
   const gl::Buffer children = gl::Buffer::table(scene.children);
   const gl::Buffer levels = gl::Buffer::table(scene.levels);
   const gl::Buffer root_buffer = gl::Buffer::table(roots);
@@ -87,6 +92,10 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
     const gl::Buffer& view_buffer = probes_only ? probe_views : all_views;
     const auto view_count = static_cast<std::uint32_t>(probes_only ? probes.size() : point_count);
     const int out = 1 - in;
+    if (by_radiance) {
+      refine_by_radiance(scene, previous, refined);
+      children.write_all(refined);
+    }
     const KernelBuffers buffers{&points,     &tris,  &materials, &radiance[in], &view_buffer, &irradiance, &radiance[out],
                                 &stats,      &nudges, &children, &levels,       &root_buffer, static_cast<std::uint32_t>(roots.size()),
                                 lod.see_through, nullptr, &nodes};

@@ -29,6 +29,9 @@ struct SolveOptions {
   std::uint32_t chunk = 1024;          // views per dispatch
   float origin_offset = kDefaultOriginOffset;
   bool lod = true;  // select triangles per view by LOD; false: every view draws the finest levels
+  // Flat patches refine by the radiance each pass reads (gi/radiance_refinement.h); false: by
+  // their levels' shading error alone, whatever the light.
+  bool radiance_refinement = true;
   // The points to report (empty: all): a probe of a few points in a large scene. The others get
   // no irradiance (zero) and their emission as radiance in the solution. With bounces, every
   // pass but the last still renders every point, since the light a probe receives is reflected

@@ -5,40 +5,9 @@
 
 #include <glm/geometric.hpp>
 
-namespace nusselt::gi {
+#include "scene/mesh.h"
 
-glm::vec3 closest_point_weights(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
-  // The Voronoi regions of the vertices, then of the edges, then the face (Ericson 5.1.5), with
-  // the weights instead of the point.
-  const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
-  const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
-  if (d1 <= 0.0f && d2 <= 0.0f) return {1, 0, 0};
-  const glm::vec3 bp = p - b;
-  const float d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
-  if (d3 >= 0.0f && d4 <= d3) return {0, 1, 0};
-  const float vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0f && d1 >= 0.0f && d3 <= 0.0f) {
-    const float v = d1 / (d1 - d3);
-    return {1 - v, v, 0};
-  }
-  const glm::vec3 cp = p - c;
-  const float d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
-  if (d6 >= 0.0f && d5 <= d6) return {0, 0, 1};
-  const float vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0f && d2 >= 0.0f && d6 <= 0.0f) {
-    const float w = d2 / (d2 - d6);
-    return {1 - w, 0, w};
-  }
-  const float va = d3 * d6 - d5 * d4;
-  if (va <= 0.0f && (d4 - d3) >= 0.0f && (d5 - d6) >= 0.0f) {
-    const float w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return {0, 1 - w, w};
-  }
-  const float sum = va + vb + vc;
-  if (!(sum > 0.0f)) return {1, 0, 0};  // degenerate: every region test failed on rounding
-  const float v = vb / sum, w = vc / sum;
-  return {1 - v - w, v, w};
-}
+namespace nusselt::gi {
 
 LightingLod build_lighting_lod(const scene::FlatScene& scene) {
   LightingLod out;
@@ -82,7 +51,7 @@ LightingLod build_lighting_lod(const scene::FlatScene& scene) {
             const gpu::GpuTriangle& tri = scene.triangles[t];
             const glm::vec3 a = scene.points[tri.a].position, b = scene.points[tri.b].position,
                             c = scene.points[tri.c].position;
-            const glm::vec3 w = closest_point_weights(x, a, b, c);
+            const glm::vec3 w = scene::closest_point_weights(x, a, b, c);
             const glm::vec3 q = w.x * a + w.y * b + w.z * c;
             const float d = glm::dot(q - x, q - x);
             if (d < best) {

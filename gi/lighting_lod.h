@@ -24,9 +24,4 @@ struct LightingLod {
 // (NU_POINT_RECEIVER) when its material reflects some.
 LightingLod build_lighting_lod(const scene::FlatScene& scene);
 
-// Barycentric weights of the point of triangle (a, b, c) closest to p: each in [0, 1], summing
-// to 1 (Ericson, Real-Time Collision Detection, 5.1.5). A degenerate triangle gives its nearest
-// vertex or edge point.
-glm::vec3 closest_point_weights(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
-
 }  // namespace nusselt::gi

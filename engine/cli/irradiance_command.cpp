@@ -21,7 +21,7 @@ struct IrradianceArgs {
   int res = 32, bounces = 0;
   double tolerance = 0.0, time = 0.0, lod_pixels = gi::kDefaultLodPixels;
   std::uint32_t chunk = 1024, stride = 1;
-  bool float64 = false, no_lod = false, profile = false, sharp_emitters = false;
+  bool float64 = false, no_lod = false, profile = false, sharp_emitters = false, static_patches = false;
 };
 
 // What each pass of the kernel costs on these views: one emitters-only pass per stage of
@@ -59,6 +59,7 @@ void run(const IrradianceArgs& a) {
   options.tolerance = a.tolerance;
   options.chunk = a.chunk;
   options.lod = !a.no_lod;
+  options.radiance_refinement = !a.static_patches;
   options.kernel.lod_pixels = static_cast<float>(a.lod_pixels);
   options.kernel.sharp_emitters = a.sharp_emitters;
   if (a.stride > 1)
@@ -104,6 +105,8 @@ void add_irradiance_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--backend", a->backend, "GL backend (egl, osmesa, glfw); default NUSSELT_GL_BACKEND or egl");
   cmd->add_flag("--float64", a->float64, "Write .npy as float64 (default float32)");
   cmd->add_flag("--no-lod", a->no_lod, "Every view draws the finest levels (no LOD selection)");
+  cmd->add_flag("--static-patches", a->static_patches,
+                "Flat patches refine by their levels' shading error alone, not by the radiance they show");
   cmd->add_flag("--sharp-emitters", a->sharp_emitters,
                 "Shade emitters from samples below the pixel lattice (exact partial occlusion at R <= 32; slower)");
   cmd->add_flag("--profile", a->profile,

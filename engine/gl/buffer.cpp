@@ -39,4 +39,11 @@ void Buffer::read(void* out, size_t bytes, size_t offset) const {
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
 }
 
+void Buffer::write(const void* data, size_t bytes, size_t offset) const {
+  if (offset + bytes > bytes_) throw std::out_of_range("Buffer::write past the end of the buffer");
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, id_);
+  glBufferSubData(GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+}
+
 }  // namespace nusselt::gl

@@ -32,6 +32,11 @@ class Buffer {
   size_t size() const { return bytes_; }
   void bind_storage(GLuint binding) const { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, id_); }
   void read(void* out, size_t bytes, size_t offset = 0) const;
+  void write(const void* data, size_t bytes, size_t offset = 0) const;
+  template <class T>
+  void write_all(const std::vector<T>& items) const {
+    write(items.data(), items.size() * sizeof(T));
+  }
   template <class T>
   std::vector<T> read_all() const {
     std::vector<T> items(bytes_ / sizeof(T));

@@ -26,8 +26,15 @@ constexpr const char* kNodeDescr =
     "[('centre', '<f4', (3,)), ('radius', '<f4'), ('cone_axis', '<f4', (3,)), ('cone_cos', '<f4'), ('first', '<u4'), "
     "('count_level', '<u4'), ('triangles', '<u4'), ('reserved', '<u4')]";
 
+constexpr const char* kShadedDescr =
+    "[('triangle', '<u4'), ('first_sample', '<u4'), ('sample_count', '<u4'), ('geometric_distance', '<f4'), "
+    "('shading_distance', '<f4')]";
+constexpr const char* kSampleDescr = "[('point', '<u4'), ('weights', '<f4', (3,))]";
+static_assert(sizeof(ShadedRefinement) == 20 && sizeof(ShadingSample) == 16);
+
 // The tables' names, in the order written.
-constexpr const char* kTables[] = {"points", "triangles", "children", "levels", "materials", "nudges", "nodes"};
+constexpr const char* kTables[] = {"points", "triangles", "children", "levels", "materials",
+                                   "nudges", "nodes",     "shaded",   "shading_samples"};
 
 // Writes one table as NAME.CRC.npy (CRC: the CRC-32 of its bytes, eight hex digits) and returns
 // that file name, so that a new set of tables never overwrites the one flat.json names now.
@@ -72,9 +79,12 @@ void write_flat_scene(const FlatScene& scene, const std::filesystem::path& folde
     tables["materials"] = write_table(folder, "materials", scene.materials, kMaterialDescr);
     tables["nudges"] = write_table(folder, "nudges", scene.view_nudges, kVec4Descr);
     tables["nodes"] = write_table(folder, "nodes", scene.cluster_tree.nodes, kNodeDescr);
+    tables["shaded"] = write_table(folder, "shaded", scene.shaded_refinements, kShadedDescr);
+    tables["shading_samples"] = write_table(folder, "shading_samples", scene.shading_samples, kSampleDescr);
     nlohmann::ordered_json meta;
     meta["tables"] = tables;
     meta["background"] = {scene.background.x, scene.background.y, scene.background.z};
+    meta["radiance_tolerance"] = kRadianceTolerance;
     meta["material_ids"] = scene.material_ids;
     meta["instances"] = nlohmann::ordered_json::array();
     for (const FlatInstance& i : scene.instances)

@@ -140,14 +140,44 @@ class Flattener {
         gpu::GpuChildRange& range = out_.children[t];
         if (range.count == 0) continue;
         const gpu::GpuTriangle& tri = out_.triangles[t];
-        const float error = std::max({own[t - level.first_triangle], at_corner[tri.a - inst.first_point],
-                                      at_corner[tri.b - inst.first_point], at_corner[tri.c - inst.first_point],
-                                      shading_error[l - inst.first_level]});
-        range.distance_threshold = std::min(range.distance_threshold, distance_threshold_for(error));
+        const float geometric = std::max({own[t - level.first_triangle], at_corner[tri.a - inst.first_point],
+                                          at_corner[tri.b - inst.first_point], at_corner[tri.c - inst.first_point]});
+        const float shading = shading_error[l - inst.first_level];
+        const float level_distance = range.distance_threshold;
+        range.distance_threshold = std::min(level_distance, distance_threshold_for(std::max(geometric, shading)));
+        if (shading > geometric)
+          add_shaded_refinement(t, std::min(level_distance, distance_threshold_for(geometric)),
+                                std::min(level_distance, distance_threshold_for(shading)));
       }
     }
   }
   glm::dvec3 position(std::uint32_t point) const { return glm::dvec3(out_.points[point].position); }
+
+  // A shaded triangle and the corners of every finest triangle below it (each point once, in
+  // index order) with their weights in it.
+  void add_shaded_refinement(std::uint32_t t, float geometric_distance, float shading_distance) {
+    std::vector<std::uint32_t> below, stack{t};
+    while (!stack.empty()) {
+      const std::uint32_t u = stack.back();
+      stack.pop_back();
+      const gpu::GpuChildRange& range = out_.children[u];
+      if (range.count == 0) {
+        const gpu::GpuTriangle& f = out_.triangles[u];
+        below.insert(below.end(), {f.a, f.b, f.c});
+        continue;
+      }
+      for (std::uint32_t k = 0; k < range.count; ++k) stack.push_back(range.first + k);
+    }
+    std::sort(below.begin(), below.end());
+    below.erase(std::unique(below.begin(), below.end()), below.end());
+    const gpu::GpuTriangle& tri = out_.triangles[t];
+    const glm::vec3 a = out_.points[tri.a].position, b = out_.points[tri.b].position, c = out_.points[tri.c].position;
+    const auto first = static_cast<std::uint32_t>(out_.shading_samples.size());
+    for (const std::uint32_t p : below)
+      out_.shading_samples.push_back({p, closest_point_weights(out_.points[p].position, a, b, c)});
+    out_.shaded_refinements.push_back({t, first, static_cast<std::uint32_t>(below.size()), geometric_distance,
+                                       shading_distance});
+  }
 
   // Far from the origin float32 cannot hold a mesh's shape: at x metres positions are rounded by
   // up to x * 2^-24, and once that is a sizeable part of the mesh's edges its triangles fold and

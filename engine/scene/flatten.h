@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include "gpu_layout.h"
@@ -40,6 +41,27 @@ struct MaterialExtra {
   std::shared_ptr<const Texture> texture;
 };
 
+// A coarse triangle whose refinement distance includes its level's shading error (flat patches,
+// scene/procedural.h), and the finest-level points below it, for refining it by the radiance it
+// shows (gi/radiance_refinement.h).
+struct ShadedRefinement {
+  std::uint32_t triangle;
+  std::uint32_t first_sample, sample_count;  // in FlatScene::shading_samples
+  float geometric_distance;  // 16 x its geometric error, within its level's distance_threshold
+  float shading_distance;    // 16 x its level's shading error, within the same
+};
+// A finest-level point below a shaded triangle and its barycentric weights there (of the
+// triangle's corners a, b, c: the closest point of the triangle).
+struct ShadingSample {
+  std::uint32_t point;
+  glm::vec3 weights;
+};
+// The departure from its interpolation, relative to the brightest radiance of any shaded
+// triangle's samples, at which a shaded triangle refines at its full shading distance (chosen on
+// the Cornell box against the consistent reference: BENCHMARKS.md, "Flat patches refined by
+// their radiance"). Written with the flat scene's files for the harness.
+inline constexpr float kRadianceTolerance = 0.01f;
+
 struct FlatScene {
   std::vector<gpu::GpuPoint> points;
   std::vector<glm::vec4> point_colours;       // parallel to points; w = 1
@@ -51,6 +73,12 @@ struct FlatScene {
   std::vector<gpu::GpuTriangle> triangles;    // every level of every instance
   std::vector<gpu::GpuChildRange> children;   // parallel to triangles; count 0 on finest levels
   std::vector<gpu::GpuLodLevel> levels;       // per instance, coarsest first
+  // The coarse triangles whose refinement distance includes their level's shading error (flat
+  // patches, scene/procedural.h): children[triangle].distance_threshold is the larger of the two
+  // distances here, each within the level's. A solver that knows the radiance refines them by
+  // how far it departs from what they show instead (gi/radiance_refinement.h).
+  std::vector<ShadedRefinement> shaded_refinements;
+  std::vector<ShadingSample> shading_samples;
   std::vector<gpu::GpuMaterial> materials;
   std::vector<std::string> material_ids;      // parallel to materials
   std::vector<MaterialExtra> material_extras; // parallel to materials

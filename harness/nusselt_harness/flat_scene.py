@@ -26,6 +26,9 @@ class FlatScene:
     nodes: np.ndarray       # GPU_CLUSTER_NODE: the view hierarchy (engine/scene/cluster_tree.h), maybe empty
     tree_roots: np.ndarray  # (entries, 2) uint32: its root entries, the see-through group's first
     see_through_tree_roots: int
+    shaded: np.ndarray           # SHADED_REFINEMENT: flat patches' coarse triangles (engine/scene/flatten.h)
+    shading_samples: np.ndarray  # SHADING_SAMPLE: the finest points below them, with their weights
+    radiance_tolerance: float    # scene::kRadianceTolerance
 
     def emission(self) -> np.ndarray:
         return self.materials["emission"][self.points["material"]].astype(np.float64)
@@ -70,6 +73,13 @@ class FlatScene:
         return np.concatenate(parts) if parts else np.zeros(0, GPU_TRIANGLE)
 
 
+# The tables of flat patches' refinement by radiance (engine/scene/flat_scene_files.cpp): host-side
+# structs, not GPU ones, so not in gpu_layout.h.
+SHADED_REFINEMENT = np.dtype([("triangle", "<u4"), ("first_sample", "<u4"), ("sample_count", "<u4"),
+                              ("geometric_distance", "<f4"), ("shading_distance", "<f4")])
+SHADING_SAMPLE = np.dtype([("point", "<u4"), ("weights", "<f4", (3,))])
+
+
 def _load(path: Path, dtype: np.dtype) -> np.ndarray:
     array = np.load(path)
     if array.dtype != dtype:
@@ -83,14 +93,17 @@ def load_flat_scene(folder: Path | str) -> FlatScene:
     # flat.json names its tables (NAME.CRC.npy, engine/scene/flat_scene_files.h); older writers
     # used NAME.npy.
     tables = {name: folder / meta.get("tables", {}).get(name, f"{name}.npy")
-              for name in ("points", "triangles", "children", "levels", "materials", "nudges", "nodes")}
+              for name in ("points", "triangles", "children", "levels", "materials", "nudges", "nodes", "shaded",
+                           "shading_samples")}
     nudges = np.load(tables["nudges"])["xyzw"][:, :3]
     tree = meta["cluster_tree"]
     return FlatScene(_load(tables["points"], GPU_POINT), _load(tables["triangles"], GPU_TRIANGLE),
                      _load(tables["children"], GPU_CHILD_RANGE), _load(tables["levels"], GPU_LOD_LEVEL),
                      _load(tables["materials"], GPU_MATERIAL), nudges, tuple(meta["background"]),
                      meta["instances"], _load(tables["nodes"], GPU_CLUSTER_NODE),
-                     np.array(tree["roots"], dtype=np.uint32).reshape(-1, 2), int(tree["see_through_roots"]))
+                     np.array(tree["roots"], dtype=np.uint32).reshape(-1, 2), int(tree["see_through_roots"]),
+                     _load(tables["shaded"], SHADED_REFINEMENT), _load(tables["shading_samples"], SHADING_SAMPLE),
+                     float(meta["radiance_tolerance"]))
 
 
 def flatten_with_engine(nusselt: Path | str, scene: str, folder: Path | str, time: float = 0.0) -> FlatScene:

@@ -11,6 +11,7 @@ from .buffers import read_array, storage_buffer
 from .gl import compile_compute
 from .layout import (CONSTANTS, GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_CUT_ENTRY, GPU_LOD_LEVEL, GPU_VIEW_STATS,
                      VIEW_RESOLUTIONS)
+from .radiance_refinement import refine_by_radiance
 from .scene import Scene
 
 # Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).
@@ -121,12 +122,15 @@ class HemisphereKernel:
                                np.array(roots, dtype=np.uint32).reshape(-1, 2))  # one mixed group: every root
 
     def run_flat(self, flat, radiance_in: np.ndarray, views=None, lod: bool = True,
-                 origin_offset: float = DEFAULT_ORIGIN_OFFSET, chunk: int = 4096) -> ViewResult:
+                 origin_offset: float = DEFAULT_ORIGIN_OFFSET, chunk: int = 4096,
+                 radiance_refinement: bool = True) -> ViewResult:
         """Renders views of an engine-flattened scene (flat_scene.FlatScene), with its LOD
-        levels, view hierarchy, nudges and background, as `nusselt irradiance` does."""
+        levels, view hierarchy, nudges and background, as `nusselt irradiance` does: flat patches
+        refine by the radiance the views read (`radiance_refinement`; False: `--static-patches`)."""
         roots, see_through = flat.lod_roots(lod)
+        children = refine_by_radiance(flat, radiance_in) if radiance_refinement else flat.children
         return self.run_tables(flat.points, flat.triangles, flat.materials, radiance_in, views, flat.background,
-                               origin_offset, chunk, flat.nudges, flat.children, flat.levels, roots, see_through,
+                               origin_offset, chunk, flat.nudges, children, flat.levels, roots, see_through,
                                flat.nodes)
 
     def run_tables(self, points, triangles, materials, radiance_in, views, background, origin_offset, chunk,

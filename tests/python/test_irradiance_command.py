@@ -121,6 +121,31 @@ def test_engine_and_harness_are_bit_identical(run_nusselt, nusselt_bin, tmp_path
     np.testing.assert_array_equal(engine[:, 9:12], harness.radiance)
 
 
+def test_flat_patches_refine_by_radiance_in_engine_and_harness(run_nusselt, nusselt_bin, tmp_path, gl_session):
+    """The Cornell box's walls refine by the radiance each pass reads (gi/radiance_refinement.h),
+    mirrored by the harness (nusselt_harness/radiance_refinement.py): with and without it
+    (`--static-patches`) the two paths agree bit for bit, and the rule changes what the views see."""
+    from nusselt_harness.flat_scene import flatten_with_engine
+    flat = flatten_with_engine(nusselt_bin, "cornell", tmp_path / "flat")
+    assert len(flat.shaded) > 900 and flat.radiance_tolerance > 0
+    kernel = HemisphereKernel(gl_session, 16, "area")
+    results = []
+    for static in (False, True):
+        out = tmp_path / f"e{static}.npy"
+        run_nusselt("irradiance", "cornell", "--res", "16", "--bounces", "1", "--out", str(out),
+                    *(["--static-patches"] if static else []))
+        engine = np.load(out)
+        first = kernel.run_flat(flat, flat.emission(), radiance_refinement=not static)
+        harness = kernel.run_flat(flat, first.radiance, radiance_refinement=not static)
+        np.testing.assert_array_equal(engine[:, 6:9], harness.irradiance)
+        results.append((engine, first.stats["triangles_rasterized"].mean()))
+    kernel.release()
+    (by_radiance, drawn), (static, drawn_static) = results
+    assert not np.array_equal(by_radiance[:, 6:9], static[:, 6:9])
+    # Pass 0 reads the emission only: the walls are black, drawn at their coarsest level.
+    assert drawn < 0.1 * drawn_static
+
+
 def test_scene_benchmark_runs(nusselt_bin):
     """The benchmark BENCHMARKS.md records on the engine's scenes keeps working (numbers not asserted)."""
     import sys

@@ -74,12 +74,12 @@ TEST(LightingLod, SourcesAreVerticesOrClosestPointsOfCoarserTriangles) {
 TEST(LightingLod, ClosestPointWeightsOfEveryRegion) {
   const glm::vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
   auto near = [](glm::vec3 x, glm::vec3 y) { return glm::length(x - y) < 1e-6f; };
-  EXPECT_TRUE(near(closest_point_weights({0.25f, 0.25f, 3}, a, b, c), {0.5f, 0.25f, 0.25f}));  // face
-  EXPECT_TRUE(near(closest_point_weights({-1, -1, 0}, a, b, c), {1, 0, 0}));                   // vertex a
-  EXPECT_TRUE(near(closest_point_weights({2, -1, 0}, a, b, c), {0, 1, 0}));                    // vertex b
-  EXPECT_TRUE(near(closest_point_weights({0.5f, -1, 0}, a, b, c), {0.5f, 0.5f, 0}));           // edge ab
-  EXPECT_TRUE(near(closest_point_weights({1, 1, 0}, a, b, c), {0, 0.5f, 0.5f}));               // edge bc
-  EXPECT_TRUE(near(closest_point_weights({0, 0, 0}, a, a, a), {1, 0, 0}));                     // degenerate
+  EXPECT_TRUE(near(scene::closest_point_weights({0.25f, 0.25f, 3}, a, b, c), {0.5f, 0.25f, 0.25f}));  // face
+  EXPECT_TRUE(near(scene::closest_point_weights({-1, -1, 0}, a, b, c), {1, 0, 0}));                   // vertex a
+  EXPECT_TRUE(near(scene::closest_point_weights({2, -1, 0}, a, b, c), {0, 1, 0}));                    // vertex b
+  EXPECT_TRUE(near(scene::closest_point_weights({0.5f, -1, 0}, a, b, c), {0.5f, 0.5f, 0}));           // edge ab
+  EXPECT_TRUE(near(scene::closest_point_weights({1, 1, 0}, a, b, c), {0, 0.5f, 0.5f}));               // edge bc
+  EXPECT_TRUE(near(scene::closest_point_weights({0, 0, 0}, a, a, a), {1, 0, 0}));                     // degenerate
 }
 
 class Scheduler : public ::testing::Test {
