@@ -84,13 +84,15 @@ def test_a_workgroup_renders_a_bounded_number_of_views_per_dispatch(gl_session, 
     workgroup looping over a dispatch's views stopped rendering them after 30 to 45 Cornell views
     (the rest kept E = 0 and empty stats; measured with one workgroup). A dispatch gives each
     workgroup at most NU_MAX_VIEWS_PER_GROUP views and takes more dispatches for more: one
-    workgroup then renders 200 views as 200 workgroups do, bit for bit."""
+    workgroup then renders 200 views as 200 workgroups do, bit for bit. (The walls refine by their
+    cells' size, as with `--static-patches`: the views must be long enough to reach the limit.)"""
     cornell = flatten_with_engine(nusselt_bin, "cornell", tmp_path)
     views = np.arange(0, len(cornell.points), 8, dtype=np.uint32)[:200]
     assert len(views) == 200
     emission = cornell.emission()
-    wide = HemisphereKernel(gl_session, 32, "area").run_flat(cornell, emission, views)
-    one = HemisphereKernel(gl_session, 32, "area", max_groups=1).run_flat(cornell, emission, views)
+    wide = HemisphereKernel(gl_session, 32, "area").run_flat(cornell, emission, views, radiance_refinement=False)
+    one = HemisphereKernel(gl_session, 32, "area", max_groups=1).run_flat(cornell, emission, views,
+                                                                          radiance_refinement=False)
     assert (wide.stats["triangles_visited"] > 0).all()
     assert one.irradiance.tobytes() == wide.irradiance.tobytes()
     assert (one.stats == wide.stats).all()

@@ -84,11 +84,13 @@ def test_neighbouring_child_ranges_share_a_list_entry(gl_session, nusselt_bin, t
     with five levels, refine near the view into hundreds of 4-triangle ranges: with one entry per
     range an R = 64 view's lists (192 entries) overflowed in every view and drew coarser cells;
     joined, R = 64 takes the same cut as R = 32 (the refinement distances are scaled alike) with
-    no overflow."""
+    no overflow. The walls refine by their cells' size here (`--static-patches`): by radiance their
+    black walls would stay coarse."""
     cornell = flatten_with_engine(nusselt_bin, "cornell", tmp_path)
     views = np.arange(0, len(cornell.points), 40, dtype=np.uint32)
-    fine = HemisphereKernel(gl_session, 64, "area").run_flat(cornell, cornell.emission(), views)
-    coarse = HemisphereKernel(gl_session, 32, "area").run_flat(cornell, cornell.emission(), views)
+    fine = HemisphereKernel(gl_session, 64, "area").run_flat(cornell, cornell.emission(), views, radiance_refinement=False)
+    coarse = HemisphereKernel(gl_session, 32, "area").run_flat(cornell, cornell.emission(), views,
+                                                               radiance_refinement=False)
     assert (fine.stats["queue_overflows"] == 0).all()
     assert (fine.stats["triangles_visited"] == coarse.stats["triangles_visited"]).all()
     # More triangles than 192 entries of four could hold (hemisphere_view.comp's R = 64 lists).
