@@ -40,6 +40,11 @@ def main():
     parser.add_argument("--scenes", nargs="+", default=["cornell", "valley"])
     parser.add_argument("--views", type=int, default=256, help="points rendered per scene")
     parser.add_argument("--repeats", type=int, default=2)
+    parser.add_argument("--bounces", type=int, default=0,
+                        help="the views read the radiance after this many bounces (0: the emission), so that flat "
+                             "patches refine by lit walls")
+    parser.add_argument("--static-patches", action="store_true",
+                        help="flat patches refine by their cells' size alone (nusselt irradiance --static-patches)")
     parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
     args = parser.parse_args()
     ctx = create_context()
@@ -49,8 +54,15 @@ def main():
             flat = flatten_with_engine(args.bin, name, Path(tmp) / "flat")
         views = np.linspace(0, len(flat.points) - 1, min(args.views, len(flat.points))).astype(np.uint32)
         radiance = flat.emission()
+        by_radiance = not args.static_patches
+        if args.bounces:
+            light = HemisphereKernel(ctx, 32, "area")
+            for _ in range(args.bounces):
+                radiance = light.run_flat(flat, radiance, radiance_refinement=by_radiance).radiance
+            light.release()
         print(f"\n`{name}`: {len(flat.points):,} points, {len(flat.finest_triangles()):,} finest-level triangles, "
-              f"{len(views)} views rendered.\n")
+              f"{len(views)} views rendered, reading the radiance after {args.bounces} bounces (R = 32), flat patches "
+              f"refined by {'their cells' if args.static_patches else 'radiance'}.\n")
         print("| R | raster views/s | point views/s | area views/s | raster vs area | point vs area |")
         print("|---|---|---|---|---|---|")
         for res in (8, 16, 32, 64):
@@ -58,8 +70,10 @@ def main():
             point, area = HemisphereKernel(ctx, res, "point"), HemisphereKernel(ctx, res, "area")
             raster.run_flat(flat, radiance, views[:4])  # warm up (compile)
             t_raster, e_raster = timed(lambda: raster.run_flat(flat, radiance, views), args.repeats)
-            t_point, r_point = timed(lambda: point.run_flat(flat, radiance, views), args.repeats)
-            t_area, r_area = timed(lambda: area.run_flat(flat, radiance, views), args.repeats)
+            t_point, r_point = timed(lambda: point.run_flat(flat, radiance, views, radiance_refinement=by_radiance),
+                                     args.repeats)
+            t_area, r_area = timed(lambda: area.run_flat(flat, radiance, views, radiance_refinement=by_radiance),
+                                   args.repeats)
             reference = r_area.irradiance[views, 0]
             lit = reference > 1e-6 * max(reference.max(), 1e-30)
 
