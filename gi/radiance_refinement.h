@@ -4,8 +4,8 @@
 // wherever a cell would span more than a few pixels, whatever the light: a black wall refines
 // like a lit one. With the radiance known, as before each bounce pass, the refinement follows the
 // light instead: a triangle whose finer points depart from its interpolation by less than
-// scene::kRadianceTolerance of the patches' brightest radiance refines closer in proportion (not at all
-// where the light is even), one that departs by more refines as before, and its geometric
+// scene::kRadianceTolerance of the patches' brightest radiance refines closer in proportion (not
+// at all where the light is even), one that departs by more refines as before, and its geometric
 // refinement distance stays whatever the radiance.
 #pragma once
 #include <vector>
@@ -19,7 +19,7 @@ namespace nusselt::gi {
 
 // The scene's children table with the shaded triangles' refinement distances (FlatScene::
 // shaded_refinements) for `radiance` (per point, xyz): the larger of the geometric distance and
-// the shading distance times min(1, departure / kRadianceTolerance), where the departure is the
+// the shading distance times min(1, departure / scene::kRadianceTolerance), where the departure is the
 // largest channel difference between a sample point's radiance and the triangle's interpolation
 // there, over the brightest channel of every sample. The same for the same input, bit for bit.
 void refine_by_radiance(const scene::FlatScene& scene, const std::vector<glm::vec4>& radiance,
