@@ -14,7 +14,7 @@
 namespace nusselt::gi {
 namespace {
 
-// One 8 x 8 floor quad with four levels (cells of 8, 4, 2 and 1 per side on the coarse ones).
+// One floor quad of 8 x 8 cells with four levels (1, 2, 4 and 8 cells per side).
 scene::FlatScene patch() {
   scene::Scene s;
   s.name = "patch";
