@@ -66,7 +66,8 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
   // Flat patches refine by the radiance each pass reads (gi/radiance_refinement.h): their
   // distances are rewritten before every pass.
   const bool by_radiance = options.radiance_refinement && !scene.shaded_refinements.empty();
-  std::vector<gpu::GpuChildRange> refined = scene.children;
+  std::vector<gpu::GpuChildRange> refined;
+  if (by_radiance) refined = scene.children;
   const gl::Buffer children = gl::Buffer::table(scene.children);
   const gl::Buffer levels = gl::Buffer::table(scene.levels);
   const gl::Buffer root_buffer = gl::Buffer::table(roots);

@@ -105,7 +105,6 @@ class Flattener {
   // children than the level's worst.
   void set_refinement_distances(const FlatInstance& inst, const std::vector<float>& shading_error) {
     const std::uint32_t finest = inst.first_level + inst.level_count - 1;
-    std::vector<std::uint32_t> stack;
     std::vector<float> own;
     // Per point of the instance (every level's corners are its points): the largest error of the
     // level's triangles at it.
@@ -120,18 +119,9 @@ class Flattener {
         const gpu::GpuTriangle& tri = out_.triangles[t];
         const glm::dvec3 a = position(tri.a), b = position(tri.b), c = position(tri.c);
         double error = 0;
-        stack.assign({t});
-        while (!stack.empty()) {
-          const std::uint32_t u = stack.back();
-          stack.pop_back();
-          const gpu::GpuChildRange& below = out_.children[u];
-          if (below.count == 0) {
-            const gpu::GpuTriangle& f = out_.triangles[u];
-            for (const std::uint32_t v : {f.a, f.b, f.c}) error = std::max(error, point_triangle_distance(position(v), a, b, c));
-            continue;
-          }
-          for (std::uint32_t k = 0; k < below.count; ++k) stack.push_back(below.first + k);
-        }
+        for_each_finest_below(t, [&](const gpu::GpuTriangle& f) {
+          for (const std::uint32_t v : {f.a, f.b, f.c}) error = std::max(error, point_triangle_distance(position(v), a, b, c));
+        });
         own[t - level.first_triangle] = float(error);
         for (const std::uint32_t v : {tri.a, tri.b, tri.c})
           at_corner[v - inst.first_point] = std::max(at_corner[v - inst.first_point], float(error));
@@ -153,21 +143,28 @@ class Flattener {
   }
   glm::dvec3 position(std::uint32_t point) const { return glm::dvec3(out_.points[point].position); }
 
+  // Calls visit(finest triangle) for every finest-level triangle below triangle t, through the
+  // child ranges (t itself when it is on the finest level).
+  template <class Visit>
+  void for_each_finest_below(std::uint32_t t, Visit visit) {
+    stack_.assign({t});
+    while (!stack_.empty()) {
+      const std::uint32_t u = stack_.back();
+      stack_.pop_back();
+      const gpu::GpuChildRange& range = out_.children[u];
+      if (range.count == 0) {
+        visit(out_.triangles[u]);
+        continue;
+      }
+      for (std::uint32_t k = 0; k < range.count; ++k) stack_.push_back(range.first + k);
+    }
+  }
+
   // A shaded triangle and the corners of every finest triangle below it (each point once, in
   // index order) with their weights in it.
   void add_shaded_refinement(std::uint32_t t, float geometric_distance, float shading_distance) {
-    std::vector<std::uint32_t> below, stack{t};
-    while (!stack.empty()) {
-      const std::uint32_t u = stack.back();
-      stack.pop_back();
-      const gpu::GpuChildRange& range = out_.children[u];
-      if (range.count == 0) {
-        const gpu::GpuTriangle& f = out_.triangles[u];
-        below.insert(below.end(), {f.a, f.b, f.c});
-        continue;
-      }
-      for (std::uint32_t k = 0; k < range.count; ++k) stack.push_back(range.first + k);
-    }
+    std::vector<std::uint32_t> below;
+    for_each_finest_below(t, [&](const gpu::GpuTriangle& f) { below.insert(below.end(), {f.a, f.b, f.c}); });
     std::sort(below.begin(), below.end());
     below.erase(std::unique(below.begin(), below.end()), below.end());
     const gpu::GpuTriangle& tri = out_.triangles[t];
@@ -267,6 +264,7 @@ class Flattener {
   }
 
   FlatScene out_;
+  std::vector<std::uint32_t> stack_;  // for_each_finest_below's, kept between calls
   std::map<std::string, std::uint32_t> by_id_;
 };
 
