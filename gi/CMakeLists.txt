@@ -1,12 +1,13 @@
 # gi/: the host side of the GI kernel: compiling and dispatching the hemisphere view kernel
 # (hemisphere_kernel), the bounce iteration over a flattened scene (irradiance_solver, with
-# radiance_refinement), and the game's per-frame update scheduler (update_scheduler, with
+# radiance_refinement and two_sided_pass), and the game's per-frame update scheduler (update_scheduler, with
 # lighting_lod).
 add_library(nusselt_gi STATIC
   hemisphere_kernel.cpp
   irradiance_solver.cpp
   lighting_lod.cpp
   radiance_refinement.cpp
+  two_sided_pass.cpp
   update_scheduler.cpp)
 target_include_directories(nusselt_gi PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nusselt_gi PUBLIC nusselt_gl nusselt_scene)

@@ -3,13 +3,16 @@
 
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
 #include <glm/vec4.hpp>
 
 #include "gi/radiance_refinement.h"
+#include "gi/two_sided_pass.h"
 #include "gl/gpu_timer.h"
+#include "scene/two_sided_points.h"
 
 namespace nusselt::gi {
 namespace {
@@ -56,11 +59,16 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
   const bool probe = !options.views.empty();
   for (std::uint32_t v : options.views)
     if (v >= point_count) throw std::invalid_argument(fmt::format("view point {} beyond the {} points", v, point_count));
-  const std::vector<std::uint32_t>& probes = probe ? options.views : every_point;
+  // A two-sided probe's radiance needs its other side's irradiance: that side is rendered too.
+  const std::vector<std::uint32_t> rendered_probes = scene::with_other_sides(scene, options.views);
+  const std::vector<std::uint32_t>& probes = probe ? rendered_probes : every_point;
 
   KernelConfig config = options.kernel;
   config.transmittance = uses_transmittance(scene);
   const HemisphereKernel kernel(config);
+  // Cards' two sides exchange the light they let through after each pass (gi/two_sided_pass.h).
+  std::optional<TwoSidedPass> two_sided;
+  if (has_two_sided_points(scene)) two_sided.emplace();
   const gl::Buffer points = gl::Buffer::from(scene.points);
   const gl::Buffer tris = gl::Buffer::table(scene.triangles);
   // Flat patches refine by the radiance each pass reads (gi/radiance_refinement.h): their
@@ -104,6 +112,7 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
     timer.begin();
     if (options.mode == BounceMode::Jacobi) {
       kernel.run(buffers, 0, view_count, options.chunk, scene.background, options.origin_offset);
+      if (two_sided) two_sided->run(points, materials, view_buffer, irradiance, radiance[out], 0, view_count);
     } else {
       // In place: each chunk's new radiance is copied into the input before the next chunk:
       // just the chunk's rows when the views are all points in order, else the whole table
@@ -112,6 +121,8 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
       for (std::uint32_t first = 0; first < view_count; first += options.chunk) {
         const std::uint32_t count = std::min(options.chunk, view_count - first);
         kernel.run(buffers, first, count, count, scene.background, options.origin_offset);
+        // A card whose other side is in a later chunk takes that side's irradiance of the pass before.
+        if (two_sided) two_sided->run(points, materials, view_buffer, irradiance, radiance[out], first, count);
         glBindBuffer(GL_COPY_READ_BUFFER, radiance[out].id());
         glBindBuffer(GL_COPY_WRITE_BUFFER, radiance[in].id());
         const GLintptr offset = in_order ? GLintptr(first) * 16 : 0;
@@ -167,7 +178,7 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
   }
   if (probe) {  // the others report nothing: no irradiance, their emission
     std::vector<bool> probed(point_count, false);
-    for (std::uint32_t v : probes) probed[v] = true;
+    for (std::uint32_t v : options.views) probed[v] = true;
     for (std::uint32_t i = 0; i < point_count; ++i)
       if (!probed[i]) {
         e[i] = glm::vec4(0.0f);

@@ -41,6 +41,18 @@ LightingLod build_lighting_lod(const scene::FlatScene& scene) {
       lod.first_level = inst.first_level;
       lod.level_count = levels;
       lod.flags = (m.albedo.x > 0 || m.albedo.y > 0 || m.albedo.z > 0) ? NU_POINT_RECEIVER : 0u;
+      if ((scene.points[p].flags & NU_SIDE_BACK) != 0u) {
+        // A back is no triangle's corner: it takes its front's sources, each corner's back in place
+        // of the corner (every corner of a card triangle is two-sided, scene/flatten.h).
+        const gpu::GpuPointLod& front = out.points[p - 1];
+        for (std::uint32_t l = 0; l < levels; ++l) {
+          gpu::GpuPointSource s = out.sources[front.first_source + l];
+          for (std::uint32_t* v : {&s.a, &s.b, &s.c})
+            if ((scene.points[*v].flags & NU_SIDE_FRONT) != 0u) *v += 1;
+          out.sources.push_back(s);
+        }
+        continue;
+      }
       for (std::uint32_t l = 0; l < levels; ++l) {
         gpu::GpuPointSource s{p, p, p, 1u, glm::vec3(1, 0, 0), inst.first_level + l};
         if (!vertex_of[l][i] && !around[i].empty()) {

@@ -25,33 +25,42 @@ IncomingRadiance::IncomingRadiance(const RayScene& scene, Model model) : scene_(
   for (const gpu::GpuMaterial& m : scene.flat().materials) has_volumes_ = has_volumes_ || is_volume(m.kind);
 }
 
-glm::vec3 IncomingRadiance::surface_radiance(const Hit& hit, const glm::vec3& point, int depth, Pcg32& rng,
-                                             std::uint64_t& rays, float emission_weight) const {
+glm::vec3 IncomingRadiance::surface_radiance(const Hit& hit, const glm::vec3& point, bool back, int depth,
+                                             Pcg32& rng, std::uint64_t& rays, float emission_weight) const {
   const gpu::GpuMaterial& m = scene_.flat().materials[scene_.material(hit)];
   if (model_ == Model::Consistent) {
     if (hit.primitive != Primitive::Triangle) return emission_weight * m.emission;  // no vertices: the emission
     if (!vertex_radiance_) throw std::logic_error("the consistent model needs the vertices' radiance");
     const gpu::GpuTriangle& t = scene_.triangles()[hit.index];
     const std::vector<glm::vec3>& l = *vertex_radiance_;
-    const glm::vec3 shown = (1.0f - hit.u - hit.v) * l[t.a] + hit.u * l[t.b] + hit.v * l[t.c];
+    const std::uint32_t side = back ? 1 : 0;  // a card's back face: its corners' backs, the next points
+    const glm::vec3 shown = (1.0f - hit.u - hit.v) * l[t.a + side] + hit.u * l[t.b + side] + hit.v * l[t.c + side];
     if (emission_weight == 1.0f) return shown;
     // An emitter's vertices send Le + albedo E / pi: the emission at its weight, the rest in full.
     return glm::max(glm::vec3(0.0f), shown - m.emission) + emission_weight * m.emission;
   }
   glm::vec3 out = emission_weight * m.emission;
   if (depth > 0 && glm::dot(m.albedo, m.albedo) > 0.0f) {
-    const Frame frame(hit.normal);
-    const glm::vec3 from = point + hit.normal * scene_.epsilon();
-    // Next-event estimation at every path vertex, not only the first: one light sample, weighted
-    // by the balance heuristic against the one cosine-weighted ray below, whose emitter hits take
-    // the other weight (the ray is given this vertex's normal for that).
-    if (lights_) {
-      out += m.albedo * kOneOverPi * lights_->direct_irradiance(from, hit.normal, 1, rng, true);
-      ++rays;
-    }
-    const glm::vec3 d = frame.to_world(cosine_weighted(glm::vec2(rng.uniform(), rng.uniform())));
-    // Cosine sampling: the pdf cancels cos / pi.
-    out += m.albedo * (*this)(from, d, depth - 1, rng, rays, lights_ ? &hit.normal : nullptr);
+    // E / pi over the hemisphere around n, estimated by one light sample and one cosine-weighted
+    // ray. Next-event estimation at every path vertex, not only the first: the light sample is
+    // weighted by the balance heuristic against the ray, whose emitter hits take the other
+    // weight (the ray is given the hemisphere's normal for that).
+    const auto reflected = [&](const glm::vec3& n) {
+      const Frame frame(n);
+      const glm::vec3 from = point + n * scene_.epsilon();
+      glm::vec3 e_over_pi(0.0f);
+      if (lights_) {
+        e_over_pi += kOneOverPi * lights_->direct_irradiance(from, n, 1, rng, true);
+        ++rays;
+      }
+      const glm::vec3 d = frame.to_world(cosine_weighted(glm::vec2(rng.uniform(), rng.uniform())));
+      // Cosine sampling: the pdf cancels cos / pi.
+      return e_over_pi + (*this)(from, d, depth - 1, rng, rays, lights_ ? &n : nullptr);
+    };
+    // The side seen sends out its own light, and a card also what it lets through of the other's.
+    const glm::vec3 seen_side = back ? -hit.normal : hit.normal;
+    out += m.albedo * reflected(seen_side);
+    if (m.kind == NU_MATERIAL_CARD && m.param > 0.0f) out += m.albedo * m.param * reflected(-seen_side);
   }
   return out;
 }
@@ -95,7 +104,8 @@ glm::vec3 IncomingRadiance::operator()(const glm::vec3& origin, const glm::vec3&
     }
   }
 
-  for (Event& e : events) e.radiance = surface_radiance(e.hit, origin + e.hit.t * direction, depth, rng, rays, 1.0f);
+  for (Event& e : events)
+    e.radiance = surface_radiance(e.hit, origin + e.hit.t * direction, false, depth, rng, rays, 1.0f);
   glm::vec3 sum(0.0f), through(1.0f);
   float t_prev = 0.0f;
   glm::vec3 segment_start_radiance(0.0f);
@@ -136,12 +146,12 @@ glm::vec3 IncomingRadiance::operator()(const glm::vec3& origin, const glm::vec3&
   }
   segment(opaque.hit.t, nullptr);
   const gpu::GpuMaterial& m = materials[opaque.material];
-  const float side = opaque.entering ? 1.0f : (m.kind == NU_MATERIAL_CARD ? m.param : 0.0f);
-  if (side > 0.0f) {
-    Hit front = opaque.hit;
-    const glm::vec3 point = origin + front.t * direction;
-    const float weight = lights_ && view_normal ? lights_->mis_weight_of_ray(front, *view_normal, direction) : 1.0f;
-    sum += through * side * surface_radiance(front, point, depth, rng, rays, weight);
+  // A one-sided surface shows nothing from behind; a card shows its back.
+  if (opaque.entering || m.kind == NU_MATERIAL_CARD) {
+    const Hit& hit = opaque.hit;
+    const glm::vec3 point = origin + hit.t * direction;
+    const float weight = lights_ && view_normal ? lights_->mis_weight_of_ray(hit, *view_normal, direction) : 1.0f;
+    sum += through * surface_radiance(hit, point, !opaque.entering, depth, rng, rays, weight);
   }
   return sum;
 }

@@ -2,12 +2,13 @@
 // under one of the two models of DESIGN-NOTES section 6.
 // - Consistent: the GPU kernel's model. Surfaces send out their vertices' radiance interpolated at
 //   the hit (the table of the current bounce pass); opaque back faces are black, a card's back
-//   shows its transmission times its front.
+//   face shows its corners' backs (two-sided points, scene/two_sided_points.h).
 // - Physical: path tracing of the continuous scene. A surface sends out Le + albedo * E / pi with
 //   E estimated by one cosine-weighted sample around its geometric normal (recursively, up to the
 //   bounce depth) and, with a light sampler, one light sample at that vertex too, the two
 //   combined by the balance heuristic (next-event estimation with multiple importance sampling at
-//   every path vertex); one-sided surfaces and cards as above.
+//   every path vertex); one-sided surfaces as above; each side of a card sends out Le + albedo / pi *
+//   (E_this_side + transmission * E_other_side), each E estimated so.
 // See-through materials composite front to back in both: a sheet of opacity a shows a times its
 // radiance and lets 1 - a through; a volume (closed mesh, outward normals) attenuates by
 // exp(-extinction * length inside) and glows over each segment inside it with (1 - its
@@ -50,10 +51,10 @@ class IncomingRadiance {
 
  private:
   struct Event;
-  // Radiance a surface hit sends out from its front side, its emission weighted by
-  // `emission_weight` (the balance heuristic's share for a view ray, else 1).
-  glm::vec3 surface_radiance(const Hit& hit, const glm::vec3& point, int depth, Pcg32& rng, std::uint64_t& rays,
-                             float emission_weight) const;
+  // Radiance a surface hit sends out from its front side (`back`: a card's back side), its
+  // emission weighted by `emission_weight` (the balance heuristic's share for a view ray, else 1).
+  glm::vec3 surface_radiance(const Hit& hit, const glm::vec3& point, bool back, int depth, Pcg32& rng,
+                             std::uint64_t& rays, float emission_weight) const;
 
   const RayScene& scene_;
   Model model_;

@@ -13,6 +13,7 @@
 
 #include "reference/emitter_sampler.h"
 #include "reference/sampling.h"
+#include "scene/two_sided_points.h"
 
 namespace nusselt::reference {
 namespace {
@@ -74,7 +75,8 @@ ReferenceSolution reference_irradiance(const scene::FlatScene& scene, const Refe
   const auto point_count = static_cast<std::uint32_t>(scene.points.size());
   for (std::uint32_t v : options.views)
     if (v >= point_count) throw std::invalid_argument(fmt::format("view point {} beyond the {} points", v, point_count));
-  std::vector<std::uint32_t> views = options.views, every(point_count);
+  // A two-sided view's radiance needs its other side's irradiance: that side is estimated too.
+  std::vector<std::uint32_t> views = scene::with_other_sides(scene, options.views), every(point_count);
   std::iota(every.begin(), every.end(), 0u);
   if (views.empty()) views = every;
 
@@ -129,11 +131,14 @@ ReferenceSolution reference_irradiance(const scene::FlatScene& scene, const Refe
     std::vector<glm::vec3> radiance_out = emission;
     for (std::uint32_t p : points) {
       const gpu::GpuMaterial& m = scene.materials[scene.points[p].material];
-      radiance_out[p] = m.emission + m.albedo * estimates[p].irradiance / float(kPi);
+      // A card's side adds what it lets through of its other side's light (scene/two_sided_points.h).
+      const glm::vec3 e = estimates[p].irradiance +
+                          scene::let_through(scene, p) * estimates[scene::other_side(scene, p)].irradiance;
+      radiance_out[p] = m.emission + m.albedo * e / float(kPi);
     }
     radiance_in = std::move(radiance_out);
   }
-  for (std::uint32_t p : views) {
+  for (std::uint32_t p : options.views.empty() ? views : options.views) {
     out.irradiance[p] = estimates[p].irradiance;
     out.standard_error[p] = estimates[p].standard_error;
     out.radiance[p] = radiance_in[p];

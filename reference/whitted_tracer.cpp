@@ -101,11 +101,12 @@ glm::vec3 WhittedTracer::radiance(const glm::vec3& origin, const glm::vec3& dir,
       }
       out += (1 - opacity) * rest;
     }
-  } else if (front) {
-    out += diffuse(n, p + hit.normal * eps);
-  } else if (m.kind == NU_MATERIAL_CARD) {
-    // The back of a card shows its transmission times the front's shading.
-    out += m.param * diffuse(n, p + hit.normal * eps);
+  } else if (front || m.kind == NU_MATERIAL_CARD) {
+    // The side seen (a card's back too); a card also sends out what it lets through of the light
+    // on its other side: Le + albedo / pi * (E_this_side + transmission * E_other_side).
+    const glm::vec3 seen = front ? n : -n, lift = front ? hit.normal : -hit.normal;
+    out += diffuse(seen, p + lift * eps);
+    if (m.kind == NU_MATERIAL_CARD && m.param > 0.0f) out += m.param * (diffuse(-seen, p - lift * eps) - m.emission);
   }
   if (extra.reflectance != glm::vec3(0.0f) && (front || m.kind == NU_MATERIAL_TRANSPARENT)) {
     const glm::vec3 facing = front ? n : -n;

@@ -8,7 +8,7 @@
 // - Mirrors: reflectance times the reflected ray. Transparent materials: their opacity shows the
 //   diffuse shading, the rest is refracted by Snell's law with exact dielectric Fresnel weights
 //   (total internal reflection included), or passes straight on when ior = 1.
-// - Cards: lit on the front; the back shows transmission times the front. Clouds and atmospheres
+// - Cards: each side shows Le + albedo / pi * (E_this_side + transmission * E_other_side). Clouds and atmospheres
 //   absorb (and emit) along the ray; they do not scatter light in the image.
 // - Triangles shade with interpolated (Phong) normals; n x n jittered samples per pixel; tiles
 //   on TBB's thread pool. Every pixel is a pure function of (seed, pixel), so an image is

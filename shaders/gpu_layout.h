@@ -138,13 +138,21 @@ using glm::vec4;
 #define NU_MATERIAL_CLOUD 3u        // cloud volume (closed, normals outward): param = extinction per metre
 #define NU_MATERIAL_ATMOSPHERE 4u   // atmosphere volume (closed, normals outward): param = extinction per metre
 
+// GpuPoint.flags: the two sides of a two-sided point (a card's vertex). The front is followed by
+// its back, at the next index: the same position, the opposite normal, its own view; a card's
+// back face shows its corners' backs. Each side sends out Le + albedo / pi * (E_this_side +
+// transmission * E_other_side) (gi/two_sided.comp, the scheduler's resolve pass). One-sided
+// points have neither flag.
+#define NU_SIDE_FRONT 1u
+#define NU_SIDE_BACK 2u
+
 // ---- std430 structs -------------------------------------------------------------------------
-// One lit point: a vertex of the finest LOD level, shared by all levels.
+// One lit point: a vertex of an LOD level (every level's vertices are points).
 struct GpuPoint {
   vec3 position;  // metres, world space
   uint material;  // index into the material table
   vec3 normal;    // unit length
-  uint flags;     // reserved, zero
+  uint flags;     // NU_SIDE_FRONT, NU_SIDE_BACK or zero
 };
 
 // One material; colours are linear RGB.

@@ -82,6 +82,7 @@ struct DisplayPass::Targets {
 DisplayPass::DisplayPass(const scene::FlatScene& scene, const gl::Buffer& points, const gl::Buffer& radiance, int width,
                          int height)
     : scene_(scene),
+      radiance_(radiance),
       opaque_({{GL_VERTEX_SHADER, "display/mesh.vert"}, {GL_FRAGMENT_SHADER, "display/opaque.frag"}}),
       see_through_({{GL_VERTEX_SHADER, "display/mesh.vert"}, {GL_FRAGMENT_SHADER, "display/see_through.frag"}}),
       composite_({{GL_VERTEX_SHADER, "display/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "display/composite.frag"}}),
@@ -110,6 +111,9 @@ DisplayPass::DisplayPass(const scene::FlatScene& scene, const gl::Buffer& points
   glEnableVertexAttribArray(1);
   glVertexAttribIPointer(1, 1, GL_UNSIGNED_INT, sizeof(gpu::GpuPoint),
                          reinterpret_cast<const void*>(offsetof(gpu::GpuPoint, material)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribIPointer(3, 1, GL_UNSIGNED_INT, sizeof(gpu::GpuPoint),
+                         reinterpret_cast<const void*>(offsetof(gpu::GpuPoint, flags)));
   glBindBuffer(GL_ARRAY_BUFFER, radiance.id());
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
@@ -151,6 +155,7 @@ void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye,
   glViewport(0, 0, width_, height_);
   glDisable(GL_CULL_FACE);  // cards are two-sided; closed meshes hide their back faces by depth
   materials_.bind_storage(0);
+  radiance_.bind_storage(1);  // the vertex shader reads a card corner's back (its next point)
 
   // 1. Opaque surfaces; the background is the scene's background radiance, infinitely far.
   glBindFramebuffer(GL_FRAMEBUFFER, t.opaque_fbo);

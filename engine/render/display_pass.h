@@ -55,6 +55,7 @@ class DisplayPass {
   void draw_meshes(GLuint elements, GLsizei count) const;
 
   const scene::FlatScene& scene_;
+  const gl::Buffer& radiance_;  // per point: what the display shows (a card's back face: its backs')
   int width_ = 0, height_ = 0;
   float exposure_ = 1.0f;
   bool adapted_ = false;

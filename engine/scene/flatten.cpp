@@ -40,7 +40,7 @@ class Flattener {
   }
 
   void instance(const Mesh& mesh, const glm::mat4& world, const std::string& name) {
-    if (out_.points.size() + mesh.points.size() > kMaxIndex ||
+    if (out_.points.size() + 2 * mesh.points.size() > kMaxIndex ||
         out_.triangles.size() + mesh.triangle_count() > kMaxIndex)
       throw SceneError(fmt::format("instance '{}': the scene exceeds 32-bit point or triangle indices", name));
     std::vector<std::uint32_t> material_map;
@@ -49,19 +49,28 @@ class Flattener {
     FlatInstance inst;
     inst.name = name;
     inst.first_point = static_cast<std::uint32_t>(out_.points.size());
-    inst.point_count = static_cast<std::uint32_t>(mesh.points.size());
     const glm::mat3 normals = normal_matrix(world);
+    const std::vector<bool> two_sided = two_sided_points(mesh, material_map);
+    // Mesh point i -> its flat index (its front, when it is two-sided: its back follows).
+    std::vector<std::uint32_t> flat_of(mesh.points.size());
     for (std::size_t i = 0; i < mesh.points.size(); ++i) {
-      const gpu::GpuPoint p = place_point(mesh, i, world, normals, material_map[mesh.points.materials[i]], name);
+      gpu::GpuPoint p = place_point(mesh, i, world, normals, material_map[mesh.points.materials[i]], name);
+      flat_of[i] = static_cast<std::uint32_t>(out_.points.size());
+      p.flags = two_sided[i] ? NU_SIDE_FRONT : 0u;
       out_.points.push_back(p);
       out_.point_colours.emplace_back(mesh.points.colours[i], 1.0f);
       out_.bounds.extend(p.position);
+      if (two_sided[i]) {
+        out_.points.push_back(gpu::GpuPoint{p.position, p.material, -p.normal, NU_SIDE_BACK});
+        out_.point_colours.emplace_back(mesh.points.colours[i], 1.0f);
+      }
     }
+    inst.point_count = static_cast<std::uint32_t>(out_.points.size()) - inst.first_point;
     check_float_resolution(mesh, world, inst, name);
     // A transform with negative determinant mirrors the mesh: swap two indices so that the front
     // stays counter-clockwise.
     const bool mirrored = glm::determinant(glm::mat3(world)) < 0;
-    add_view_nudges(mesh.finest(), inst.first_point, inst.point_count);
+    add_view_nudges(mesh.finest(), flat_of, two_sided);
     inst.first_level = static_cast<std::uint32_t>(out_.levels.size());
     inst.level_count = static_cast<std::uint32_t>(mesh.levels.size());
     // World-space distances: the levels' metres scaled by the transform's largest axis scale.
@@ -74,8 +83,7 @@ class Flattener {
                                              level.distance_threshold * scale, level.geometric_error * scale});
       for (std::size_t t = 0; t < level.triangles.size(); ++t) {
         const MeshTriangle& tri = level.triangles[t];
-        const std::uint32_t a = inst.first_point + tri.v[0], b = inst.first_point + tri.v[1],
-                            c = inst.first_point + tri.v[2];
+        const std::uint32_t a = flat_of[tri.v[0]], b = flat_of[tri.v[1]], c = flat_of[tri.v[2]];
         out_.triangles.push_back(mirrored ? gpu::GpuTriangle{a, c, b, material_map[tri.material]}
                                           : gpu::GpuTriangle{a, b, c, material_map[tri.material]});
         out_.children.push_back(level.children.empty()
@@ -213,17 +221,33 @@ class Flattener {
           name, farthest, rounding, kMaxRoundingPerEdge, median, kMaxRoundingPerEdge * median * std::ldexp(1.0, 24)));
   }
 
+  // Which points of `mesh` are two-sided: those of a card material, and every corner of a card
+  // triangle on any level (a card's back face shows its corners' backs, so each must have one).
+  std::vector<bool> two_sided_points(const Mesh& mesh, const std::vector<std::uint32_t>& material_map) const {
+    const auto is_card = [&](std::uint32_t m) { return out_.materials[material_map[m]].kind == NU_MATERIAL_CARD; };
+    std::vector<bool> two_sided(mesh.points.size());
+    for (std::size_t i = 0; i < mesh.points.size(); ++i) two_sided[i] = is_card(mesh.points.materials[i]);
+    for (const LodLevel& level : mesh.levels)
+      for (const MeshTriangle& t : level.triangles)
+        if (is_card(t.material))
+          for (const std::uint32_t v : t.v) two_sided[v] = true;
+    return two_sided;
+  }
+
   // Per point: the sum of the unit directions to the centroids of its triangles, made tangent
   // (a slightly non-planar fan must not push the origin through the surface), 1/1000 of its
   // shortest incident edge long (world space, after the transform). Around an interior point
   // the directions cancel and it stays put; on an edge or a corner they all point into the
-  // face, and the sum is at least about one unit long.
-  void add_view_nudges(const LodLevel& finest, std::uint32_t first, std::uint32_t count) {
+  // face, and the sum is at least about one unit long. A back point moves as its front does (the
+  // nudge is tangent to both).
+  void add_view_nudges(const LodLevel& finest, const std::vector<std::uint32_t>& flat_of,
+                       const std::vector<bool>& two_sided) {
+    const std::size_t count = flat_of.size();
     std::vector<glm::vec3> towards(count, glm::vec3(0.0f));
     std::vector<float> shortest(count, std::numeric_limits<float>::infinity());
     for (const MeshTriangle& t : finest.triangles) {
       glm::vec3 p[3];
-      for (int k = 0; k < 3; ++k) p[k] = out_.points[first + t.v[k]].position;
+      for (int k = 0; k < 3; ++k) p[k] = out_.points[flat_of[t.v[k]]].position;
       const glm::vec3 centroid = (p[0] + p[1] + p[2]) / 3.0f;
       for (int k = 0; k < 3; ++k) {
         const float edge = std::min(glm::length(p[(k + 1) % 3] - p[k]), glm::length(p[(k + 2) % 3] - p[k]));
@@ -234,12 +258,14 @@ class Flattener {
         shortest[t.v[k]] = std::min(shortest[t.v[k]], edge);
       }
     }
-    for (std::uint32_t i = 0; i < count; ++i) {
-      const glm::vec3 n = out_.points[first + i].normal;
+    for (std::size_t i = 0; i < count; ++i) {
+      const glm::vec3 n = out_.points[flat_of[i]].normal;
       const glm::vec3 tangent = towards[i] - glm::dot(towards[i], n) * n;
       const float length = glm::length(tangent);
       const bool usable = length > 0.5f && std::isfinite(shortest[i]);
-      out_.view_nudges.emplace_back(usable ? tangent * (1e-3f * shortest[i] / length) : glm::vec3(0.0f), 0.0f);
+      const glm::vec4 nudge(usable ? tangent * (1e-3f * shortest[i] / length) : glm::vec3(0.0f), 0.0f);
+      out_.view_nudges.push_back(nudge);
+      if (two_sided[i]) out_.view_nudges.push_back(nudge);
     }
   }
 

@@ -1,6 +1,8 @@
 // Flattening: the scene graph turned into the GPU's buffers, in the std430 layouts of
 // shaders/gpu_layout.h. Points are world-space (positions by the node's matrix, normals by its
-// inverse transpose, renormalized); every LOD level of every instance goes into one triangle
+// inverse transpose, renormalized; a two-sided point, a card's, is followed by its back: the
+// same position, the opposite normal, NU_SIDE_* in gpu_layout.h); every LOD level of every
+// instance goes into one triangle
 // table with global point indices, one level table and one child-range table parallel to the
 // triangles; materials are resolved by id (scene/scene.h) into one global table; the view
 // hierarchy over the coarsest levels (scene/cluster_tree.h) is built last.
@@ -21,7 +23,7 @@ namespace nusselt::scene {
 // One mesh instance in the flat buffers.
 struct FlatInstance {
   std::string name;  // node name (mesh name for a sun)
-  std::uint32_t first_point = 0, point_count = 0;
+  std::uint32_t first_point = 0, point_count = 0;  // the backs of its two-sided points included
   std::uint32_t first_level = 0, level_count = 0;  // into FlatScene::levels
 };
 

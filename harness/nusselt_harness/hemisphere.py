@@ -43,6 +43,22 @@ def _grown(ctx: moderngl.Context, table: moderngl.Buffer | None, size: int) -> m
     return ctx.buffer(reserve=size)
 
 
+def with_other_sides(points: np.ndarray, views: np.ndarray) -> np.ndarray:
+    """`views` and after them, in their order, the other side of each two-sided one not listed
+    (scene/two_sided_points.h's with_other_sides)."""
+    flags = points["flags"][views] if len(views) else np.zeros(0, np.uint32)
+    other = np.where(flags & CONSTANTS["NU_SIDE_FRONT"], views + 1,
+                     np.where(flags & CONSTANTS["NU_SIDE_BACK"], views - 1, views)).astype(np.uint32)
+    listed = np.zeros(len(points), dtype=bool)
+    listed[views] = True
+    extra = []
+    for o in other:
+        if not listed[o]:
+            extra.append(o)
+            listed[o] = True
+    return np.concatenate([views, np.array(extra, dtype=np.uint32)]) if extra else views
+
+
 def uses_transmittance(materials: np.ndarray) -> bool:
     """Whether a material table has see-through kinds (the kernel's NU_TRANSMITTANCE variant)."""
     return bool(len(materials)) and bool((materials["kind"] >= CONSTANTS["NU_MATERIAL_TRANSPARENT"]).any())
@@ -71,6 +87,7 @@ class HemisphereKernel:
         self._variants: dict[bool, moderngl.ComputeShader] = {}
         self._cut_table: moderngl.Buffer | None = None
         self._winner_table: moderngl.Buffer | None = None
+        self._two_sided: moderngl.ComputeShader | None = None
         self.shader = self.variant(False)
 
     def variant(self, transmittance: bool) -> moderngl.ComputeShader:
@@ -99,7 +116,16 @@ class HemisphereKernel:
         self._winner_table = _grown(self.ctx, self._winner_table, size)
         return self._winner_table
 
+    def two_sided_pass(self) -> moderngl.ComputeShader:
+        """shaders/gi/two_sided.comp: each side of a card sends out Le + albedo / pi * (E_this_side +
+        transmission * E_other_side), after a pass (gi::TwoSidedPass)."""
+        if self._two_sided is None:
+            self._two_sided = compile_compute(self.ctx, "gi/two_sided.comp")
+        return self._two_sided
+
     def release(self):
+        if self._two_sided is not None:
+            self._two_sided.release()
         for shader in self._variants.values():
             shader.release()
         for table in (self._cut_table, self._winner_table):
@@ -138,9 +164,13 @@ class HemisphereKernel:
                    nodes: np.ndarray | None = None) -> ViewResult:
         """`see_through_roots`: how many of the first roots hold the see-through materials (the
         only ones the see-through passes walk); default all. `nodes`: the view hierarchy
-        (GPU_CLUSTER_NODE) that roots of level NU_NODE_LEVEL enter."""
+        (GPU_CLUSTER_NODE) that roots of level NU_NODE_LEVEL enter. The other side of a two-sided
+        view is rendered too (its radiance needs both), as the engine's solver does; the stats
+        are the views' asked for."""
         count = len(points)
         views = np.arange(count, dtype=np.uint32) if views is None else np.asarray(views, dtype=np.uint32)
+        asked = len(views)
+        views = with_other_sides(points, views)
         radiance4 = np.zeros((count, 4), dtype=np.float32)
         radiance4[:, :3] = radiance_in
         nudge4 = np.zeros((count, 4), dtype=np.float32)
@@ -187,9 +217,18 @@ class HemisphereKernel:
             shader["u_view_base"] = base
             shader["u_view_count"] = min(chunk, len(views) - base)
             shader.run(min(groups, len(views) - base))
+        flags = points["flags"]
+        if len(views) and ((flags & (CONSTANTS["NU_SIDE_FRONT"] | CONSTANTS["NU_SIDE_BACK"])) != 0).any():
+            two_sided = self.two_sided_pass()  # the kernel's bindings 0, 2, 4, 5 and 6
+            two_sided["u_view_base"] = 0
+            two_sided["u_view_count"] = len(views)
+            group = CONSTANTS["NU_SCHEDULE_GROUP"]
+            self.ctx.memory_barrier()  # the kernel's writes, before this pass reads them
+            two_sided.run((len(views) + group - 1) // group)
+            self.ctx.memory_barrier()
         irradiance = read_array(buffers[5], np.float32, (count, 4))[:, :3]
         radiance = read_array(buffers[6], np.float32, (count, 4))[:, :3]
-        stats = read_array(buffers[7], GPU_VIEW_STATS)[: len(views)]
+        stats = read_array(buffers[7], GPU_VIEW_STATS)[:asked]
         for b in buffers:
             b.release()
         return ViewResult(irradiance, radiance, stats)

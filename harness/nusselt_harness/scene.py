@@ -29,6 +29,7 @@ class Scene:
     point_materials: list = field(default_factory=list)
     triangles: list = field(default_factory=list)
     materials: list = field(default_factory=list)
+    point_flags: list = field(default_factory=list)  # GpuPoint.flags: NU_SIDE_FRONT / NU_SIDE_BACK or 0
 
     def material(self, albedo=(0, 0, 0), emission=(0, 0, 0), kind: str = "diffuse", param: float = 0.0) -> int:
         self.materials.append(Material(tuple(np.broadcast_to(albedo, 3)), tuple(np.broadcast_to(emission, 3)),
@@ -36,14 +37,29 @@ class Scene:
         return len(self.materials) - 1
 
     def add_mesh(self, positions, normals, triangles, material: int) -> np.ndarray:
-        """Adds a mesh; returns the indices its points got."""
+        """Adds a mesh; returns the indices its points got. A card's points are two-sided, as the
+        engine's flattener makes them (scene/flatten.h): each is followed by its back, the same
+        position with the opposite normal, and the indices returned are the fronts'."""
         base = sum(len(p) for p in self.positions)
         positions = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
+        normals = np.asarray(normals, dtype=np.float64).reshape(-1, 3)
+        triangles = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
+        two_sided = self.materials[material].kind == "card"
+        sides = 2 if two_sided else 1
+        if two_sided:
+            positions = np.repeat(positions, 2, axis=0)
+            normals = np.repeat(normals, 2, axis=0) * np.tile([[1.0], [-1.0]], (len(normals), 1))
+            triangles = triangles * 2
+            flags = np.tile(np.array([CONSTANTS["NU_SIDE_FRONT"], CONSTANTS["NU_SIDE_BACK"]], dtype=np.uint32),
+                            len(positions) // 2)
+        else:
+            flags = np.zeros(len(positions), dtype=np.uint32)
         self.positions.append(positions)
-        self.normals.append(np.asarray(normals, dtype=np.float64).reshape(-1, 3))
+        self.normals.append(normals)
         self.point_materials.append(np.full(len(positions), material, dtype=np.uint32))
-        self.triangles.append(np.asarray(triangles, dtype=np.int64).reshape(-1, 3) + base)
-        return np.arange(base, base + len(positions))
+        self.point_flags.append(flags)
+        self.triangles.append(triangles + base)
+        return np.arange(base, base + len(positions), sides)
 
     # ---- arrays ---------------------------------------------------------------------------
     @property
@@ -63,6 +79,7 @@ class Scene:
         points["position"] = self.point_positions
         points["normal"] = self.point_normals
         points["material"] = np.concatenate(self.point_materials)
+        points["flags"] = np.concatenate(self.point_flags)
         return points
 
     def gpu_triangles(self) -> np.ndarray:

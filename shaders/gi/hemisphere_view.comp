@@ -71,7 +71,8 @@
 // is then seen with transmittance exp(-tau), and each see-through crossing in front of it glows
 // with its interpolated vertex radiance times (1 - exp(-tau)) / (crossings in front): exact for
 // one layer, an order-independent share of the absorbed light for several. A card is opaque and
-// shows its back face at its transmission times its vertex radiance.
+// shows its back face with the radiance of its corners' backs (two-sided points, NU_SIDE_* in
+// gpu_layout.h), which gi/two_sided.comp gives the light the card lets through.
 //
 // Sharp emitters (NU_SHARP_EMITTERS = 1, `nusselt irradiance --sharp-emitters`; area-weighted, R up
 // to 32): the opaque emitting triangles of a recorded cut are shaded from samples inside them,
@@ -333,23 +334,28 @@ uvec2 pixel_range(float lo, float hi) {
   return uvec2(clamp(first, 0, NU_VIEW_RES - 1), clamp(last, -1, NU_VIEW_RES - 1));
 }
 
-vec3 interpolate_radiance(uint index, SphericalTriangle t, vec3 d) {
+// The radiance triangle `index` (set up as t) sends along d: its corners' interpolated, or with
+// `back` (a two-sided triangle seen from behind) that of its corners' backs, the next points.
+vec3 interpolate_radiance(uint index, SphericalTriangle t, vec3 d, bool back) {
   GpuTriangle tri = triangles[index];
+  uint side = back ? 1u : 0u;
   vec3 w = spherical_triangle_barycentrics(t, d);
-  return w.x * radiance_in[tri.a].rgb + w.y * radiance_in[tri.b].rgb + w.z * radiance_in[tri.c].rgb;
+  return w.x * radiance_in[tri.a + side].rgb + w.y * radiance_in[tri.b + side].rgb +
+         w.z * radiance_in[tri.c + side].rgb;
 }
 
 #include "gi/see_through.glsl"
 
 // Visits every disk pixel inside `bounds` that the triangle covers. PASS_DEPTH lowers the depth,
 // PASS_ID claims the pixel for the smallest triangle index at the final depth, PASS_SHADE counts
-// the covered and the won pixels and sums the radiance seen in the won ones (back faces weigh
-// `back`), times what lets it through. With NU_TRANSMITTANCE, PASS_OPTICAL_DEPTH adds a
-// see-through triangle's optical depth to the pixels, and in PASS_SHADE (and PASS_GLOW,
-// point-sampled) `seen` sums its glow over the pixels it covers in front of their opaque surface.
+// the covered and the won pixels and sums the radiance seen in the won ones (back faces only
+// when `two_sided`, with their corners' backs' radiance), times what lets it through. With
+// NU_TRANSMITTANCE, PASS_OPTICAL_DEPTH adds a see-through triangle's optical depth to the
+// pixels, and in PASS_SHADE (and PASS_GLOW, point-sampled) `seen` sums its glow over the pixels
+// it covers in front of their opaque surface.
 // PASS_ID claims with `claim` (the triangle index, or its slot in the recorded cut) and counts the
 // covered pixels.
-void rasterize(uint index, uint claim, SphericalTriangle t, vec4 bounds, int pass, float back, inout uint covered,
+void rasterize(uint index, uint claim, SphericalTriangle t, vec4 bounds, int pass, bool two_sided, inout uint covered,
                inout uint won, inout vec3 seen) {
 #if NU_TRANSMITTANCE
   bool glows = (pass == PASS_SHADE || pass == PASS_GLOW) && see_through(index);
@@ -369,7 +375,7 @@ void rasterize(uint index, uint claim, SphericalTriangle t, vec4 bounds, int pas
         ++covered;
         if (!(spherical_triangle_depth(t, d) < opaque_depth(k, d))) continue;
         float absorbed = 1.0 - pixel_transmittance(k);
-        if (absorbed > 0.0) seen += interpolate_radiance(index, t, d) * (absorbed / float(pixel_crossings(k)));
+        if (absorbed > 0.0) seen += interpolate_radiance(index, t, d, false) * (absorbed / float(pixel_crossings(k)));
         continue;
       }
       if (pass == PASS_OPTICAL_DEPTH) {
@@ -385,8 +391,8 @@ void rasterize(uint index, uint claim, SphericalTriangle t, vec4 bounds, int pas
         ++covered;
         if (pixel_triangle[k] != claim) continue;
         ++won;
-        float side = dot(t.normal, d) < 0.0 ? 1.0 : back;
-        if (side > 0.0) seen += interpolate_radiance(index, t, d) * (side * pixel_transmittance(k));
+        bool from_back = !(dot(t.normal, d) < 0.0);
+        if (!from_back || two_sided) seen += interpolate_radiance(index, t, d, from_back) * pixel_transmittance(k);
         continue;
       }
       uint depth = floatBitsToUint(spherical_triangle_depth(t, d));
@@ -400,22 +406,20 @@ void rasterize(uint index, uint claim, SphericalTriangle t, vec4 bounds, int pas
   }
 }
 
-// How much of its vertex radiance an opaque triangle shows from the back: a card its
-// transmission, any other surface none (one-sided).
-float back_weight(uint index) {
-  GpuMaterial m = materials[triangles[index].material];
-  return m.kind == NU_MATERIAL_CARD ? m.param : 0.0;
-}
+// Whether an opaque triangle shows anything from the back: a card shows its corners' backs (their
+// own points, NU_SIDE_BACK in gpu_layout.h), any other surface nothing (one-sided).
+bool two_sided(uint index) { return materials[triangles[index].material].kind == NU_MATERIAL_CARD; }
 
 // The radiance pixel k (direction d) sees of triangle `index` set up as t, which it shows.
 vec3 shade_set_up(uint index, SphericalTriangle t, uint k, vec3 d) {
-  float side = dot(t.normal, d) < 0.0 ? 1.0 : back_weight(index);
-  return side > 0.0 ? interpolate_radiance(index, t, d) * (side * pixel_transmittance(k)) : vec3(0.0);
+  bool from_back = !(dot(t.normal, d) < 0.0);
+  return !from_back || two_sided(index) ? interpolate_radiance(index, t, d, from_back) * pixel_transmittance(k)
+                                        : vec3(0.0);
 }
 
 // Radiance pixel k (direction d) sees of what it shows (the see-through glow in front comes from
-// pass 4): the vertex radiance interpolated at the hit, from the back times back_weight, or the
-// background; times the transmittance in front.
+// pass 4): the vertex radiance interpolated at the hit (a card's backs' from behind, nothing from
+// behind a one-sided surface), or the background; times the transmittance in front.
 vec3 shade(uint k, vec3 d) {
   uint shown = shown_triangle(k);
   if (shown == NU_NO_TRIANGLE) return u_background * pixel_transmittance(k);
@@ -466,7 +470,7 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
   if (!(area > 0.0)) return;
   uint covered = 0u, won = 0u;
   vec3 seen = vec3(0.0);
-  rasterize(index, index, t, spherical_triangle_bounds(a, b, c, t), PASS_SHADE, back_weight(index), covered, won,
+  rasterize(index, index, t, spherical_triangle_bounds(a, b, c, t), PASS_SHADE, two_sided(index), covered, won,
             seen);
   if (covered > 0u) {
     sum += seen * (area / float(covered));
@@ -504,12 +508,14 @@ void shade_sub_pixel(uint index, float area, inout vec3 sum, inout float weight)
   // exactly (their tessellation is as fine as the pixel) without letting a curved surface hide
   // its own far side: on a sphere of radius r at distance D the depths differ by at most a factor
   // D / (D - r), and a tangent plane there passes in front of the surface. Back faces of a
-  // sub-pixel triangle are left out (but for cards): on a closed object its front faces stand in
-  // front of them. What lets it through is the transmittance of the pixel it falls in.
+  // sub-pixel triangle are left out (but for cards, which show their backs'): on a closed object
+  // its front faces stand in front of them. What lets it through is the transmittance of the
+  // pixel it falls in.
   vec3 d = normalize(normalize(a) + normalize(b) + normalize(c));
   d.z = max(d.z, 1e-6);
-  float side = dot(t.normal, d) < 0.0 ? 1.0 : back_weight(index);
-  if (!(side > 0.0)) return;
+  bool from_back = !(dot(t.normal, d) < 0.0);
+  if (from_back && !two_sided(index)) return;
+  uint side = from_back ? 1u : 0u;  // a card's back face: its corners' backs
   vec2 at = (d.xy + 1.0) * (0.5 * float(NU_VIEW_RES));  // in pixels; centres at k + 0.5
   int i0 = int(floor(at.x - 0.5)), j0 = int(floor(at.y - 0.5));
   int ni = int(floor(at.x)), nj = int(floor(at.y));  // the pixel d falls in
@@ -520,8 +526,9 @@ void shade_sub_pixel(uint index, float area, inout vec3 sum, inout float weight)
     if ((i != ni || j != nj) && hides(disk_pixel_at(i, j), tri, own, d, false)) return;
   }
   // Its radiance: the mean of its vertices' (it is smaller than a pixel).
-  float through = side * pixel_transmittance(disk_pixel_at(ni, nj));
-  sum += (area * through) * (radiance_in[tri.a].rgb + radiance_in[tri.b].rgb + radiance_in[tri.c].rgb) / 3.0;
+  float through = pixel_transmittance(disk_pixel_at(ni, nj));
+  sum += (area * through) *
+         (radiance_in[tri.a + side].rgb + radiance_in[tri.b + side].rgb + radiance_in[tri.c + side].rgb) / 3.0;
   weight += area;
 }
 
@@ -590,7 +597,7 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
   if (pass == PASS_DEPTH || pass == PASS_OPTICAL_DEPTH) atomicAdd(rasterized, 1u);
   uint covered = 0u, unused_won = 0u;
   vec3 seen = vec3(0.0);
-  rasterize(index, index, t, bounds, pass, 0.0, covered, unused_won, seen);
+  rasterize(index, index, t, bounds, pass, false, covered, unused_won, seen);
   sum += seen;  // point-sampled glow (PASS_GLOW); zero otherwise
   if (pass == PASS_DEPTH && u_cut_slots > 0u) record(index, recorded_weight(index, covered), pack_pixel_box(bounds));
 }
@@ -613,7 +620,7 @@ void claim_recorded(uint n) {
   load_triangle(e.triangle, true, t, bounds);  // it succeeded in the depth pass, which recorded it
   uint unused_covered = 0u, unused_won = 0u;
   vec3 unused_seen = vec3(0.0);
-  rasterize(e.triangle, slot, t, bounds, PASS_ID, 0.0, unused_covered, unused_won, unused_seen);
+  rasterize(e.triangle, slot, t, bounds, PASS_ID, false, unused_covered, unused_won, unused_seen);
 }
 
 // Gathers the recorded cut's see-through triangles and the opaque ones that cover no pixel centre

@@ -82,7 +82,7 @@ bool is_emitter(uint index) { return any(greaterThan(materials[triangles[index].
 bool shows_light(uint index) {
   GpuTriangle tri = triangles[index];
   vec3 a = view_corner(tri.a);
-  return dot(cross(view_corner(tri.b) - a, view_corner(tri.c) - a), a) < 0.0 || back_weight(index) > 0.0;
+  return dot(cross(view_corner(tri.b) - a, view_corner(tri.c) - a), a) < 0.0 || two_sided(index);
 }
 
 // Takes the recorded opaque emitters that show light (up to NU_SHARP_CAPACITY) into the sharp list and sets their
@@ -398,7 +398,9 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
     vec3 ea = view_corner(tri.a), eb = view_corner(tri.b), ec = view_corner(tri.c);
     // A triangle is planar: the side it shows is the same in every direction that sees it.
     vec3 centre = ea + eb + ec;
-    float side = dot(cross(eb - ea, ec - ea), centre) < 0.0 ? 1.0 : back_weight(emitter);
+    bool from_back = !(dot(cross(eb - ea, ec - ea), centre) < 0.0);
+    bool shows = !from_back || two_sided(emitter);
+    uint side = from_back ? 1u : 0u;  // a card's back face: its corners' backs
     // No sample above the horizon (a sliver there): as if unoccluded.
     float share = 1.0, through = 1.0;
     vec3 mean = vec3(1.0 / 3.0);
@@ -413,9 +415,9 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
       }
     }
     weight += area * share;
-    if (side > 0.0 && through > 0.0)
-      sum += (area * through * side) *
-             (mean.x * radiance_in[tri.a].rgb + mean.y * radiance_in[tri.b].rgb + mean.z * radiance_in[tri.c].rgb);
+    if (shows && through > 0.0)
+      sum += (area * through) * (mean.x * radiance_in[tri.a + side].rgb + mean.y * radiance_in[tri.b + side].rgb +
+                                 mean.z * radiance_in[tri.c + side].rgb);
   }
 }
 #endif

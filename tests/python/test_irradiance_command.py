@@ -297,3 +297,31 @@ def test_the_pass_table_counts_recorded_cuts_and_views_that_walked_again(run_nus
     valley = row("valley", "--no-lod", "--stride", "40000")
     assert valley["walked again"] >= 1
     assert valley["recorded per view"] < valley["rasterized per view"]
+
+
+CARD_OVER_LAMP = {
+    "format": "nusselt-scene", "version": 1, "name": "card_over_lamp",
+    "materials": [{"id": "leaf", "kind": "card", "albedo": [0.6, 0.6, 0.6], "transmission": 0.5},
+                  {"id": "lamp", "emission": [2, 2, 2], "albedo": [0, 0, 0]}],
+    "meshes": [{"name": "card", "generator": "quad", "params": {"subdivisions": 2, "material": "leaf"}},
+               {"name": "lamp", "generator": "quad", "params": {"subdivisions": 1, "material": "lamp"}}],
+    "nodes": [{"name": "card", "mesh": "card", "scale": [0.2, 1, 0.2]},
+              {"name": "lamp", "mesh": "lamp", "translation": [0, -0.5, 0]}],
+}
+
+
+def test_a_card_writes_a_row_per_side(run_nusselt, tmp_path):
+    """A card vertex is two rows, its front and right after it its back (the same position, the
+    opposite normal), each with its own E and L = Le + albedo / pi * (E_this + transmission *
+    E_other): lit from below only, the fronts see nothing and glow with the light let through."""
+    (tmp_path / "card.json").write_text(json.dumps(CARD_OVER_LAMP))
+    run_nusselt("irradiance", str(tmp_path / "card.json"), "--out", str(tmp_path / "card.npy"))
+    table = np.load(tmp_path / "card.npy")
+    assert table.shape == (2 * 9 + 4, 12)  # the card's 9 vertices twice, the lamp's 4 once
+    front, back = table[0:18:2], table[1:18:2]
+    np.testing.assert_array_equal(back[:, :3], front[:, :3])
+    np.testing.assert_array_equal(back[:, 3:6], -front[:, 3:6])
+    np.testing.assert_allclose(front[:, 4], 1.0)
+    assert (front[:, 6:9] == 0).all() and (back[:, 6:9] > 0).all()
+    np.testing.assert_allclose(front[:, 9:12], 0.6 / np.pi * 0.5 * back[:, 6:9], rtol=1e-6)
+    np.testing.assert_allclose(back[:, 9:12], 0.6 / np.pi * back[:, 6:9], rtol=1e-6)

@@ -18,6 +18,7 @@ from nusselt_harness import HemisphereKernel, Scene
 from nusselt_harness import scene as sc
 from nusselt_harness.hemisphere import uses_transmittance
 from nusselt_harness.layout import disk_directions, disk_pixel_count
+from nusselt_harness.reference import polygon_irradiance
 
 UP = np.array([0.0, 1.0, 0.0])
 AREA_RTOL = 1e-4
@@ -182,18 +183,42 @@ def test_furnace_with_see_through_layers_stays_pi_le(kernels, mode):
 
 
 @pytest.mark.parametrize("mode", ["area", "point"])
-def test_card_back_face_shows_its_transmission(kernels, mode):
-    """A card facing away from the receiver shows transmission * its vertex radiance; a diffuse
-    surface's back face is black."""
-    def seen(kind, transmission):
+def test_card_back_face_shows_its_backs_radiance(kernels, mode):
+    """A card facing away from the receiver shows the radiance of its points' backs (two-sided
+    points, the next index), not its fronts'; a diffuse surface's back face is black."""
+    def seen(kind, back_share):
         s = Scene()
         s.add_mesh(*sc.grid((0, 0, 0), UP, 0.1, 2), s.material(albedo=0.5))
-        s.add_mesh(*sc.disk((0, 1.0, 0), UP, 1.0, 128), s.material(emission=1.0, kind=kind, param=transmission))
-        return kernels[32, mode].run(s, s.emission(), views=[4]).irradiance[4, 0]
+        card = s.add_mesh(*sc.disk((0, 1.0, 0), UP, 1.0, 128), s.material(emission=1.0, kind=kind, param=0.4))
+        radiance = s.emission()
+        if kind == "card":
+            radiance[card + 1] *= back_share  # the backs; the fronts keep 1
+        return kernels[32, mode].run(s, radiance, views=[4]).irradiance[4, 0]
     front, _ = receiver_under_disk()
     facing = kernels[32, mode].run(front, front.emission(), views=[4]).irradiance[4, 0]
-    assert seen("diffuse", 0.0) == 0.0
-    assert seen("card", 0.4) == pytest.approx(0.4 * facing, rel=1e-5)
+    assert seen("diffuse", 1.0) == 0.0
+    assert seen("card", 1.0) == pytest.approx(facing, rel=1e-5)
+    assert seen("card", 0.3) == pytest.approx(0.3 * facing, rel=1e-5)
+
+
+def test_card_lit_from_behind_glows_on_its_front(kernels):
+    """Seed 000's two-sided cards: a card with a lamp below it and nothing above. Its backs' E is
+    Lambert's closed form for the lamp (exact for an unoccluded emitter), its fronts see nothing,
+    and each side sends out albedo / pi * (E_this_side + transmission * E_other_side): the front
+    glows with albedo / pi * transmission * E_back."""
+    albedo, transmission, le = 0.6, 0.5, 2.0
+    s = Scene()
+    card = s.add_mesh(*sc.grid((0, 0, 0), UP, 0.2, 2), s.material(albedo=albedo, kind="card", param=transmission))
+    lamp_positions, lamp_normals, lamp_triangles = sc.disk((0, -0.5, 0), UP, 0.5, 128)
+    s.add_mesh(lamp_positions, lamp_normals, lamp_triangles, s.material(emission=le))
+    centre = card[4]
+    result = kernels[32, "area"].run(s, s.emission(), views=[centre])  # its back is rendered too
+    e_back = polygon_irradiance(np.zeros(3), -UP, lamp_positions[1:], le)
+    assert result.irradiance[centre, 0] == 0.0
+    assert result.irradiance[centre + 1, 0] == pytest.approx(e_back, rel=1e-3)
+    glow = np.float32(albedo) * np.float32(1 / np.pi) * (np.float32(transmission) * result.irradiance[centre + 1, 0])
+    assert result.radiance[centre, 0] == pytest.approx(glow, rel=1e-6)
+    assert result.radiance[centre + 1, 0] == pytest.approx(albedo / np.pi * result.irradiance[centre + 1, 0], rel=1e-6)
 
 
 @pytest.mark.parametrize("mode", ["area", "point"])

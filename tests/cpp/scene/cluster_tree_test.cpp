@@ -110,6 +110,11 @@ TEST(ClusterTree, ReorderKeepsTrianglesAndLinks) {
     const Mesh& mesh = *s.meshes[*s.nodes[i].mesh].mesh;
     const FlatInstance& inst = flat.instances[i];
     std::multiset<std::vector<Corners>> from_mesh, from_flat;
+    // Mesh point v is the instance's v-th point not counting the backs of two-sided ones.
+    std::vector<std::uint32_t> flat_of;
+    for (std::uint32_t p = inst.first_point; p < inst.first_point + inst.point_count; ++p)
+      if ((flat.points[p].flags & NU_SIDE_BACK) == 0u) flat_of.push_back(p);
+    ASSERT_EQ(flat_of.size(), mesh.points.size()) << inst.name;
     for (std::uint32_t t = 0; t < mesh.levels[0].triangles.size(); ++t) {
       std::vector<Corners> keys;
       std::vector<std::pair<std::size_t, std::uint32_t>> stack{{0, t}};
@@ -117,7 +122,7 @@ TEST(ClusterTree, ReorderKeepsTrianglesAndLinks) {
         const auto [l, k] = stack.back();
         stack.pop_back();
         const MeshTriangle& tri = mesh.levels[l].triangles[k];
-        keys.emplace_back(inst.first_point + tri.v[0], inst.first_point + tri.v[1], inst.first_point + tri.v[2]);
+        keys.emplace_back(flat_of[tri.v[0]], flat_of[tri.v[1]], flat_of[tri.v[2]]);
         if (l + 1 < mesh.levels.size())
           for (std::uint32_t c = 0; c < mesh.levels[l].children[k].count; ++c)
             stack.emplace_back(l + 1, mesh.levels[l].children[k].first + c);
