@@ -184,6 +184,27 @@ Scene make_valley() {
   return s;
 }
 
+// The valley under two suns of different colours on different orbits (seed 000: an atmosphere
+// "dynamically lit with multiple suns of different colors"): a pale blue-white sun on the
+// valley's orbit and a larger, dimmer ember-red one on a tilted, faster orbit, both up at time 0.
+Scene make_valley_two_suns() {
+  Scene s = make_valley();
+  s.name = "valley_two_suns";
+  Sun& azure = s.suns.at(0);
+  azure.name = "azure";
+  azure.radiance = {1.2e7f, 1.4e7f, 1.8e7f};
+  Sun ember;
+  ember.name = "ember";
+  ember.direction = glm::normalize(glm::vec3(-1, 0.5f, 0.3f));  // up in the west-north-west at time 0
+  ember.axis = glm::normalize(glm::vec3(0.3f, 0.4f, 1));
+  ember.period_s = 450;
+  ember.angular_diameter_deg = 0.8;
+  ember.radiance = {6.0e6f, 2.2e6f, 0.8e6f};
+  ember.segments = 12;  // as the valley's sun: a fraction of a pixel, its polytope's area kept
+  s.suns.push_back(ember);
+  return s;
+}
+
 }  // namespace
 
 const std::vector<BuiltinScene>& builtin_scenes() {
@@ -194,6 +215,8 @@ const std::vector<BuiltinScene>& builtin_scenes() {
        make_half_occluded_disk},
       {"furnace", "closed box, emission 1 and albedo 0.5 everywhere: E_B = pi(1 + 0.5 + ... + 0.5^B)", make_furnace},
       {"valley", "procedural landscape, foliage cards, clouds, atmosphere shell, orbiting sun", make_valley},
+      {"valley_two_suns", "the valley under a blue-white and an ember-red sun on different orbits",
+       make_valley_two_suns},
   };
   return all;
 }

@@ -243,7 +243,7 @@ def test_the_largest_emission_accepted_stays_finite_and_a_larger_one_is_refused(
 
 def test_scene_list_and_info(run_nusselt):
     listed = run_nusselt("scene", "list").decode()
-    for name in ("cornell", "coaxial_disk", "half_occluded_disk", "furnace", "valley", "heightfield", "foliage"):
+    for name in ("cornell", "coaxial_disk", "half_occluded_disk", "furnace", "valley", "valley_two_suns", "heightfield", "foliage"):
         assert name in listed
     info = run_nusselt("scene", "info", "valley").decode()
     assert "triangles per level 72 / 288 / 1152 / 4608 / 18432 / 73728 / 294912" in info
