@@ -22,12 +22,21 @@ namespace {
 struct GameArgs {
   std::string scene = "valley", out, exposure = "auto", coverage = "area", screenshot, backend;
   bool headless = false, points = false, no_warm_start = false, no_overlay = false, sharp_emitters = false;
-  int frames = 0, width = 640, height = 360, resolution = 16, step_frame = -1;
+  int frames = 0, width = 0, height = 0, resolution = 16, step_frame = -1;  // 0 x 0: the mode's default size
   std::uint32_t budget = 256, max_wait = 120;
   double frame_time = 1.0 / 30.0, time = 0, time_speed = 10, blend = 0.25, lod_scale = 1, step = 0;
 };
 
-void run(const GameArgs& a) {
+// Frame sizes when none is given: headless frames small enough for the benchmarks' display share on
+// llvmpipe; the window as a player meets it (shrunk to the screen's work area by the GLFW context).
+constexpr int kHeadlessWidth = 640, kHeadlessHeight = 360, kWindowWidth = 1280, kWindowHeight = 720;
+
+void run(GameArgs a) {
+  if ((a.width == 0) != (a.height == 0)) throw std::invalid_argument("--width and --height go together");
+  if (a.width == 0) {
+    a.width = a.headless ? kHeadlessWidth : kWindowWidth;
+    a.height = a.headless ? kHeadlessHeight : kWindowHeight;
+  }
   if (a.headless && a.out.empty()) throw std::invalid_argument("--headless needs --out DIR");
   if (a.headless && a.frames < 1) throw std::invalid_argument("--headless needs --frames N (N >= 1)");
   game::GameOptions options;
@@ -103,8 +112,9 @@ void add_game_command(CLI::App& app, int& /*status*/) {
   cmd->add_flag("--headless", a->headless, "No window: render --frames N to PNGs and stats.csv in --out DIR (EGL)");
   cmd->add_option("--out", a->out, "Headless: the output folder");
   cmd->add_option("--frames", a->frames, "Frames to run (window: 0 runs until closed)")->check(whole_in(0, 1 << 24));
-  cmd->add_option("--width", a->width, "Frame width")->check(whole_in(16, 8192));
-  cmd->add_option("--height", a->height, "Frame height")->check(whole_in(16, 8192));
+  cmd->add_option("--width", a->width, "Frame width (default: window 1280, or what the screen offers; headless 640)")
+      ->check(whole_in(16, 8192));
+  cmd->add_option("--height", a->height, "Frame height (default: window 720; headless 360)")->check(whole_in(16, 8192));
   cmd->add_option("--res", a->resolution, "Hemisphere view resolution")->check(CLI::IsMember({8, 16, 32, 64}));
   cmd->add_option("--coverage", a->coverage, "Kernel coverage mode")->check(CLI::IsMember({"area", "point"}));
   cmd->add_option("--budget", a->budget, "Views per frame (points past the staleness bound are added)");
@@ -125,7 +135,7 @@ void add_game_command(CLI::App& app, int& /*status*/) {
   cmd->add_flag("--no-warm-start", a->no_warm_start, "Keep the budget on the first frame too (it starts unlit)");
   cmd->add_option("--screenshot", a->screenshot, "Window: save the last frame (with --frames) to this PNG")
       ->check(output_file({".png"}));
-  cmd->add_flag("--no-overlay", a->no_overlay, "Window: no Dear ImGui overlay");
+  cmd->add_flag("--no-overlay", a->no_overlay, "Window: no Dear ImGui overlay (F1 hides and shows it)");
   cmd->add_option("--backend", a->backend, "Headless GL backend (egl, osmesa); default NUSSELT_GL_BACKEND or egl");
   cmd->callback([a] { run(*a); });
 }

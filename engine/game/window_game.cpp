@@ -95,33 +95,45 @@ class HemispherePanel {
   std::uint32_t point_ = 0;
 };
 
+// The overlay: one compact panel in the top-left corner, sized to what it shows and collapsible by
+// its title bar. A summary always; the lighting statistics, the controls and the hemisphere view
+// behind headers that start closed, so that the world stays in view. F1 hides and shows it.
 void draw_overlay(GameSession& s, const FrameRecord& r, double fps, HemispherePanel& panel, bool& show_view) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Nusselt");
-  ImGui::Text("%.1f fps   exposure %.3g", fps, r.exposure);
-  ImGui::Text("views %u   waiting %u   needed %u", r.gi.queued, r.gi.waiting, r.gi.needed);
-  ImGui::Text("visible %u, %u not lit since the sun moved", r.gi.visible, r.gi.visible_pending);
-  ImGui::Text("GPU ms: schedule %.2f  kernel %.2f  resolve %.2f  display %.2f", r.gi.schedule_ms, r.gi.kernel_ms,
-              r.gi.resolve_ms, r.display_ms);
-  ImGui::Text("sun elevation %.1f deg, scene time %.1f s", r.sun_elevation_deg, r.scene_time_s);
-  float bins[NU_STALENESS_BINS];
-  for (std::size_t i = 0; i < NU_STALENESS_BINS; ++i) bins[i] = float(r.gi.staleness[i]);
-  ImGui::PlotHistogram("staleness", bins, int(NU_STALENESS_BINS), 0, "frames waited (last bin: 15+)", 0.0f, FLT_MAX,
-                       ImVec2(0, 60));
-  int budget = int(s.options().budget);
-  if (ImGui::SliderInt("budget (views)", &budget, 0, 8192, "%d", ImGuiSliderFlags_Logarithmic))
-    s.options().budget = std::uint32_t(std::max(0, budget));
-  static const int resolutions[] = {8, 16, 32, 64};
-  int current = int(std::find(std::begin(resolutions), std::end(resolutions), s.scheduler().config().resolution) -
-                    std::begin(resolutions));
-  if (ImGui::Combo("resolution", &current, "8\0" "16\0" "32\0" "64\0")) s.scheduler().set_resolution(resolutions[current]);
-  float speed = float(s.options().time_speed);
-  if (ImGui::SliderFloat("time speed", &speed, 0.0f, 100.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
-    s.options().time_speed = speed;
-  ImGui::Text("%s  (F: fly/walk, R: respawn, [ ]: time, P: pause, F12: screenshot)",
-              s.player().flying() ? "flying" : "walking");
-  ImGui::Checkbox("hemisphere view of the point in sight", &show_view);
+  ImGui::SetNextWindowBgAlpha(0.65f);
+  ImGui::Begin("Nusselt (F1 hides)", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::PushItemWidth(150);
+  ImGui::Text("%.1f fps  %u views  %u waiting", fps, r.gi.queued, r.gi.waiting);
+  ImGui::Text("sun %.1f deg  %s", r.sun_elevation_deg, s.player().flying() ? "flying" : "walking");
+  if (ImGui::CollapsingHeader("Lighting")) {
+    ImGui::Text("needed %u, visible %u, %u not lit since the sun moved", r.gi.needed, r.gi.visible,
+                r.gi.visible_pending);
+    ImGui::Text("GPU ms: schedule %.1f kernel %.1f", r.gi.schedule_ms, r.gi.kernel_ms);
+    ImGui::Text("        resolve %.1f display %.1f", r.gi.resolve_ms, r.display_ms);
+    ImGui::Text("exposure %.3g, scene time %.1f s", r.exposure, r.scene_time_s);
+    float bins[NU_STALENESS_BINS];
+    for (std::size_t i = 0; i < NU_STALENESS_BINS; ++i) bins[i] = float(r.gi.staleness[i]);
+    ImGui::PlotHistogram("staleness", bins, int(NU_STALENESS_BINS), 0, "frames waited (15+)", 0.0f, FLT_MAX,
+                         ImVec2(150, 40));
+  }
+  if (ImGui::CollapsingHeader("Controls")) {
+    int budget = int(s.options().budget);
+    if (ImGui::SliderInt("budget (views)", &budget, 0, 8192, "%d", ImGuiSliderFlags_Logarithmic))
+      s.options().budget = std::uint32_t(std::max(0, budget));
+    static const int resolutions[] = {8, 16, 32, 64};
+    int current = int(std::find(std::begin(resolutions), std::end(resolutions), s.scheduler().config().resolution) -
+                      std::begin(resolutions));
+    if (ImGui::Combo("resolution", &current, "8\0" "16\0" "32\0" "64\0"))
+      s.scheduler().set_resolution(resolutions[current]);
+    float speed = float(s.options().time_speed);
+    if (ImGui::SliderFloat("time speed", &speed, 0.0f, 100.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
+      s.options().time_speed = speed;
+    ImGui::TextUnformatted("WASD move, F fly/walk, R respawn");
+    ImGui::TextUnformatted("[ ] time, P pause, F12 screenshot");
+  }
+  show_view = ImGui::CollapsingHeader("Hemisphere view in sight");
   if (show_view) panel.draw();
+  ImGui::PopItemWidth();
   ImGui::End();
 }
 
@@ -140,7 +152,7 @@ void run_window(GameSession& session, gl::Context& context, const WindowOptions&
 
   Keys keys(window);
   HemispherePanel panel;
-  bool show_view = true;
+  bool show_view = false, overlay_shown = true;
   double fps = 0, mouse_x = 0, mouse_y = 0;
   glfwGetCursorPos(window, &mouse_x, &mouse_y);
   auto last = std::chrono::steady_clock::now();
@@ -154,8 +166,9 @@ void run_window(GameSession& session, gl::Context& context, const WindowOptions&
     last = now;
     if (frame > 0) fps = fps == 0 ? 1.0 / std::max(dt, 1e-6) : 0.9 * fps + 0.1 / std::max(dt, 1e-6);
     if (keys.pressed(GLFW_KEY_ESCAPE)) break;
+    if (options.overlay && keys.pressed(GLFW_KEY_F1)) overlay_shown = !overlay_shown;
 
-    const bool ui = options.overlay && ImGui::GetIO().WantCaptureKeyboard;
+    const bool ui = options.overlay && overlay_shown && ImGui::GetIO().WantCaptureKeyboard;
     PlayerInput in;
     if (!ui) {
       in.move.x = float(keys.held(GLFW_KEY_D)) - float(keys.held(GLFW_KEY_A));
@@ -184,7 +197,7 @@ void run_window(GameSession& session, gl::Context& context, const WindowOptions&
     session.step(dt, in);
     session.render(0, dt);
     const FrameRecord& r = session.last_frame();
-    if (options.overlay) {
+    if (options.overlay && overlay_shown) {
       if (show_view && frame % 15 == 0) panel.update(session);
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();

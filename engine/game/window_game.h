@@ -1,10 +1,11 @@
 // The game in a GLFW window: FPS controls, time-of-day keys, a Dear ImGui overlay, screenshots.
 //   W A S D move, Space / C up and down in flight, right mouse button held: look around,
 //   F toggles flying, R respawns, [ and ] halve and double the time speed, P pauses the sun,
-//   F12 saves a screenshot, Escape quits.
-// The overlay shows frames per second, views per frame, the waiting points, the staleness
-// histogram, budget / resolution / blend controls, and the hemisphere view of the lit point
-// nearest the crosshair, enlarged.
+//   F12 saves a screenshot, F1 hides and shows the overlay, Escape quits.
+// The overlay is one compact panel, collapsible: frames per second, views per frame and the
+// waiting points always; behind headers that start closed, the lighting statistics (staleness
+// histogram, GPU times), the budget / resolution / time controls, and the hemisphere view of the
+// lit point nearest the crosshair, enlarged.
 #pragma once
 #include <filesystem>
 

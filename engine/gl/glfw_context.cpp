@@ -1,6 +1,8 @@
 // GLFW backend: a window with a GL 4.3 core context, for the interactive programs. It needs a
 // display (a real one or Xvfb); without one glfwInit fails and the reason is reported.
 #define GLFW_INCLUDE_NONE
+#include <algorithm>
+
 #include <GLFW/glfw3.h>
 
 #include <fmt/format.h>
@@ -53,7 +55,18 @@ std::unique_ptr<Context> create_glfw_context(const ContextOptions& options) {
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, options.debug ? GLFW_TRUE : GLFW_FALSE);
   glfwWindowHint(GLFW_VISIBLE, options.visible ? GLFW_TRUE : GLFW_FALSE);
-  GLFWwindow* window = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
+  // A window larger than the screen's work area is shrunk into it, keeping its aspect.
+  int width = options.width, height = options.height;
+  if (GLFWmonitor* monitor = glfwGetPrimaryMonitor()) {
+    int x = 0, y = 0, work_width = 0, work_height = 0;
+    glfwGetMonitorWorkarea(monitor, &x, &y, &work_width, &work_height);
+    if (work_width > 0 && work_height > 0 && (width > work_width || height > work_height)) {
+      const double shrink = std::min(double(work_width) / width, double(work_height) / height);
+      width = std::max(16, int(width * shrink));
+      height = std::max(16, int(height * shrink));
+    }
+  }
+  GLFWwindow* window = glfwCreateWindow(width, height, options.title.c_str(), nullptr, nullptr);
   if (!window) {
     std::string why = last_glfw_error;
     if (open_windows == 0) glfwTerminate();

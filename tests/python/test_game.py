@@ -176,3 +176,30 @@ def test_the_game_window_under_xvfb_is_lit(nusselt_bin, tmp_path):
     ground = frame[290:, 500:, :].mean()  # below and right of the overlay: sunlit terrain
     assert 0.25 < ground < 0.95, f"the window shows lit terrain ({ground:.3f})"
     assert frame[:20, 560:, :].mean() < 0.1, "the sky of this scene is black (right of the overlay)"
+
+
+def window_shot(nusselt_bin, shot, screen, *flags):
+    """The game window under Xvfb (a screen of `screen`, no window manager: its work area), at its
+    default size, the sun held and the lighting shown at once at a fixed exposure: two runs differ
+    only where the overlay is."""
+    done = subprocess.run(["xvfb-run", "-a", "-s", f"-screen 0 {screen}x24", str(nusselt_bin), "game", str(HILLSIDE),
+                           "--frames", "6", "--res", "8", "--time", "15", "--time-speed", "0", "--blend", "0",
+                           "--exposure", "0.3", "--screenshot", str(shot), *flags],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    return image(shot)
+
+
+def test_the_game_window_opens_at_1280x720_and_its_overlay_stays_small(nusselt_bin, tmp_path):
+    with_overlay = window_shot(nusselt_bin, tmp_path / "a.png", "1920x1080")
+    without = window_shot(nusselt_bin, tmp_path / "b.png", "1920x1080", "--no-overlay")
+    assert with_overlay.shape == without.shape == (720, 1280, 3)
+    covered = (np.abs(with_overlay - without).sum(axis=2) > 0)
+    rows, cols = np.nonzero(covered)
+    assert 0 < covered.mean() < 0.08, f"the overlay covers {covered.mean():.1%} of the window"
+    assert rows.max() < 360 and cols.max() < 640, "the overlay stays in the top-left corner"
+
+
+def test_the_game_window_fits_a_smaller_screen(nusselt_bin, tmp_path):
+    shot = window_shot(nusselt_bin, tmp_path / "s.png", "800x600", "--no-overlay")
+    assert shot.shape == (450, 800, 3)  # 1280 x 720 shrunk into the screen, 16:9 kept
