@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gl/gpu_timer.h"
@@ -52,12 +54,22 @@ GLuint make_framebuffer(std::initializer_list<GLuint> colours, GLuint depth) {
 // Everything that depends on the size.
 struct DisplayPass::Targets {
   GLuint opaque = 0, glow = 0, tau = 0, hdr = 0, luminance = 0, ldr = 0, depth = 0;
-  GLuint opaque_fbo = 0, see_through_fbo = 0, hdr_fbo = 0, ldr_fbo = 0;
+  // The clouds' pass (radiance and count, optical depth, nearest distance) and the two directions
+  // of their blur (premultiplied radiance and alpha, nearest distance over the window).
+  GLuint cloud_glow = 0, cloud_tau = 0, cloud_near = 0, blur_x = 0, near_x = 0, blur_y = 0, near_y = 0;
+  GLuint opaque_fbo = 0, see_through_fbo = 0, cloud_fbo = 0, blur_x_fbo = 0, blur_y_fbo = 0, hdr_fbo = 0, ldr_fbo = 0;
 
   Targets(int width, int height) {
     opaque = make_texture(GL_RGBA32F, width, height, false);
     glow = make_texture(GL_RGBA32F, width, height, false);
     tau = make_texture(GL_R32F, width, height, false);
+    cloud_glow = make_texture(GL_RGBA32F, width, height, false);
+    cloud_tau = make_texture(GL_R32F, width, height, false);
+    cloud_near = make_texture(GL_R32F, width, height, false);
+    blur_x = make_texture(GL_RGBA32F, width, height, false);
+    near_x = make_texture(GL_R32F, width, height, false);
+    blur_y = make_texture(GL_RGBA32F, width, height, false);
+    near_y = make_texture(GL_R32F, width, height, false);
     hdr = make_texture(GL_RGBA32F, width, height, false);
     luminance = make_texture(GL_RG32F, width, height, true);
     ldr = make_texture(GL_RGBA8, width, height, false);
@@ -67,14 +79,18 @@ struct DisplayPass::Targets {
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
     opaque_fbo = make_framebuffer({opaque}, depth);
     see_through_fbo = make_framebuffer({glow, tau}, 0);
+    cloud_fbo = make_framebuffer({cloud_glow, cloud_tau, cloud_near}, 0);
+    blur_x_fbo = make_framebuffer({blur_x, near_x}, 0);
+    blur_y_fbo = make_framebuffer({blur_y, near_y}, 0);
     hdr_fbo = make_framebuffer({hdr, luminance}, 0);
     ldr_fbo = make_framebuffer({ldr}, 0);
   }
   ~Targets() {
-    const GLuint fbos[] = {opaque_fbo, see_through_fbo, hdr_fbo, ldr_fbo};
-    glDeleteFramebuffers(4, fbos);
-    const GLuint textures[] = {opaque, glow, tau, hdr, luminance, ldr};
-    glDeleteTextures(6, textures);
+    const GLuint fbos[] = {opaque_fbo, see_through_fbo, cloud_fbo, blur_x_fbo, blur_y_fbo, hdr_fbo, ldr_fbo};
+    glDeleteFramebuffers(GLsizei(std::size(fbos)), fbos);
+    const GLuint textures[] = {opaque, glow, tau, cloud_glow, cloud_tau, cloud_near, blur_x, near_x, blur_y, near_y,
+                               hdr, luminance, ldr};
+    glDeleteTextures(GLsizei(std::size(textures)), textures);
     glDeleteRenderbuffers(1, &depth);
   }
 };
@@ -85,21 +101,26 @@ DisplayPass::DisplayPass(const scene::FlatScene& scene, const gl::Buffer& points
       radiance_(radiance),
       opaque_({{GL_VERTEX_SHADER, "display/mesh.vert"}, {GL_FRAGMENT_SHADER, "display/opaque.frag"}}),
       see_through_({{GL_VERTEX_SHADER, "display/mesh.vert"}, {GL_FRAGMENT_SHADER, "display/see_through.frag"}}),
+      cloud_({{GL_VERTEX_SHADER, "display/mesh.vert"}, {GL_FRAGMENT_SHADER, "display/cloud.frag"}}),
+      cloud_blur_({{GL_VERTEX_SHADER, "display/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "display/cloud_blur.frag"}}),
       composite_({{GL_VERTEX_SHADER, "display/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "display/composite.frag"}}),
       tonemap_({{GL_VERTEX_SHADER, "display/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "display/tonemap.frag"}}) {
-  // The finest triangles, opaque ones and see-through ones apart.
-  std::vector<std::uint32_t> opaque, see_through;
+  // The finest triangles: opaque ones, clouds, and the other see-through ones apart.
+  std::vector<std::uint32_t> opaque, see_through, clouds;
   for (const gpu::GpuTriangle& t : scene.finest_triangles()) {
-    auto& list = scene.materials[t.material].kind >= NU_MATERIAL_TRANSPARENT ? see_through : opaque;
+    const std::uint32_t kind = scene.materials[t.material].kind;
+    auto& list = kind == NU_MATERIAL_CLOUD ? clouds : kind >= NU_MATERIAL_TRANSPARENT ? see_through : opaque;
     list.insert(list.end(), {t.a, t.b, t.c});
   }
   opaque_count_ = GLsizei(opaque.size());
   see_through_count_ = GLsizei(see_through.size());
+  cloud_count_ = GLsizei(clouds.size());
   auto elements = [](const std::vector<std::uint32_t>& v) {
     return v.empty() ? gl::Buffer(4) : gl::Buffer::from(v, GL_STATIC_DRAW);
   };
   opaque_elements_ = elements(opaque);
   see_through_elements_ = elements(see_through);
+  cloud_elements_ = elements(clouds);
   materials_ = gl::Buffer::from(scene.materials, GL_STATIC_DRAW);
 
   glGenVertexArrays(1, &vao_);
@@ -189,16 +210,67 @@ void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye,
     glDisable(GL_BLEND);
   }
 
+  // 2b. Clouds into their own targets, then their blur by depth, along x and then y.
+  // Pixels per unit of tan(angle): the projection's y scale (the length of the view-projection's
+  // second row, the view being a rotation and a translation) times half the height.
+  const float focal = 0.5f * float(height_) *
+                      glm::length(glm::vec3(view_projection[0][1], view_projection[1][1], view_projection[2][1]));
+  glBindFramebuffer(GL_FRAMEBUFFER, t.cloud_fbo);
+  const float far[4] = {1e30f, 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, zero);
+  glClearBufferfv(GL_COLOR, 1, zero);
+  glClearBufferfv(GL_COLOR, 2, far);
+  if (cloud_count_ > 0) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glBlendEquationi(2, GL_MIN);  // the nearest crossing
+    cloud_.use();
+    glUniformMatrix4fv(glGetUniformLocation(cloud_.id(), "u_view_projection"), 1, GL_FALSE,
+                       glm::value_ptr(view_projection));
+    glUniform3fv(glGetUniformLocation(cloud_.id(), "u_eye"), 1, glm::value_ptr(eye));
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, t.opaque);
+    glUniform1i(glGetUniformLocation(cloud_.id(), "u_opaque"), 0);
+    draw_meshes(cloud_elements_.id(), cloud_count_);
+    glBlendEquation(GL_FUNC_ADD);
+    glDisable(GL_BLEND);
+  }
+  cloud_blur_.use();
+  glUniform1f(glGetUniformLocation(cloud_blur_.id(), "u_focal"), focal);
+  glUniform1f(glGetUniformLocation(cloud_blur_.id(), "u_softness"), std::max(0.0f, cloud_look_.softness_m));
+  const struct {
+    GLuint fbo, source, near;
+    int step_x, step_y, first;
+  } directions[] = {{t.blur_x_fbo, t.cloud_glow, t.cloud_near, 1, 0, 1}, {t.blur_y_fbo, t.blur_x, t.near_x, 0, 1, 0}};
+  for (const auto& d : directions) {
+    glBindFramebuffer(GL_FRAMEBUFFER, d.fbo);
+    const GLuint inputs[] = {d.source, t.cloud_tau, d.near, t.cloud_near, t.opaque};
+    const char* names[] = {"u_source", "u_tau", "u_near", "u_near_raw", "u_opaque"};
+    for (int i = 0; i < 5; ++i) {
+      glActiveTexture(GL_TEXTURE0 + i);
+      glBindTexture(GL_TEXTURE_2D, inputs[i]);
+      glUniform1i(glGetUniformLocation(cloud_blur_.id(), names[i]), i);
+    }
+    glUniform2i(glGetUniformLocation(cloud_blur_.id(), "u_step"), d.step_x, d.step_y);
+    glUniform1i(glGetUniformLocation(cloud_blur_.id(), "u_first"), d.first);
+    glBindVertexArray(empty_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+  }
+
   // 3. Composite into the HDR image, and the log luminance whose mipmaps average it.
   glBindFramebuffer(GL_FRAMEBUFFER, t.hdr_fbo);
   composite_.use();
-  const GLuint inputs[] = {t.opaque, t.glow, t.tau};
-  const char* names[] = {"u_opaque", "u_glow", "u_tau"};
-  for (int i = 0; i < 3; ++i) {
+  const GLuint inputs[] = {t.opaque, t.glow, t.tau, t.blur_y, t.near_y, t.cloud_tau};
+  const char* names[] = {"u_opaque", "u_glow", "u_tau", "u_cloud", "u_cloud_near", "u_cloud_tau"};
+  for (int i = 0; i < 6; ++i) {
     glActiveTexture(GL_TEXTURE0 + i);
     glBindTexture(GL_TEXTURE_2D, inputs[i]);
     glUniform1i(glGetUniformLocation(composite_.id(), names[i]), i);
   }
+  glUniform1f(glGetUniformLocation(composite_.id(), "u_focal"), focal);
+  glUniform1f(glGetUniformLocation(composite_.id(), "u_feather"), std::clamp(cloud_look_.feather, 0.0f, 1.0f));
+  glUniform1f(glGetUniformLocation(composite_.id(), "u_noise_size"), std::max(1e-3f, cloud_look_.noise_size_m));
   glBindVertexArray(empty_vao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);

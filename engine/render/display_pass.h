@@ -4,8 +4,13 @@
 // luminance) and a filmic tone map to sRGB. Shaders in shaders/display/.
 //  1. opaque: radiance and eye distance into an RGBA32F target (the sun, 1e7 W/(m^2 sr), must
 //     not overflow a half float);
-//  2. see-through: sheets and volumes summed additively into the glow and optical-depth targets;
-//  3. composite: opaque * exp(-tau) + glow * (1 - exp(-tau)), log luminance in alpha, mipmapped;
+//  2. see-through: sheets and the atmosphere summed additively into the glow and optical-depth
+//     targets;
+//  2b. clouds: the same into targets of their own with their nearest distance, then blurred by
+//     depth (a softness in metres at the cloud's distance, along x then y) and feathered with
+//     noise at the silhouette (seed 000, after Sea of Thieves; CloudLook);
+//  3. composite: opaque * exp(-tau) + glow * (1 - exp(-tau)), the clouds over it, log luminance in
+//     alpha, mipmapped;
 //  4. tone map into the target framebuffer (the window's, or an RGBA8 one read back headless).
 #pragma once
 #include <cstdint>
@@ -27,6 +32,16 @@ struct ExposureSettings {
   float adaptation_s = 0.5f;  // automatic: the eye adapts 1 - 1/e of the way in this time
 };
 
+// How the display softens clouds (their GI is the kernel's, untouched): a Gaussian blur of
+// `softness_m` metres at the cloud's distance (at most 8 pixels), and value noise of cells
+// `noise_size_m` at that distance moving the silhouette's alpha by up to `feather` of what the blur
+// changed there. softness 0: the clouds' exact optical depth, as every other volume.
+struct CloudLook {
+  float softness_m = 20.0f;
+  float feather = 0.5f;
+  float noise_size_m = 40.0f;
+};
+
 class DisplayPass {
  public:
   // `points` (GpuPoint per point) and `radiance` (vec4 per point) are read as vertex attributes
@@ -45,6 +60,9 @@ class DisplayPass {
   std::vector<std::uint8_t> render_to_pixels(const glm::mat4& view_projection, const glm::vec3& eye, double dt_s,
                                              const ExposureSettings& exposure);
 
+  void set_cloud_look(const CloudLook& look) { cloud_look_ = look; }
+  const CloudLook& cloud_look() const { return cloud_look_; }
+
   int width() const { return width_; }
   int height() const { return height_; }
   float exposure() const { return exposure_; }  // applied to the last frame
@@ -60,9 +78,10 @@ class DisplayPass {
   float exposure_ = 1.0f;
   bool adapted_ = false;
   double gpu_ms_ = 0;
-  gl::ShaderProgram opaque_, see_through_, composite_, tonemap_;
-  gl::Buffer materials_, opaque_elements_, see_through_elements_;
-  GLsizei opaque_count_ = 0, see_through_count_ = 0;
+  CloudLook cloud_look_;
+  gl::ShaderProgram opaque_, see_through_, cloud_, cloud_blur_, composite_, tonemap_;
+  gl::Buffer materials_, opaque_elements_, see_through_elements_, cloud_elements_;
+  GLsizei opaque_count_ = 0, see_through_count_ = 0, cloud_count_ = 0;
   GLuint vao_ = 0, empty_vao_ = 0;
   std::unique_ptr<Targets> targets_;
 };

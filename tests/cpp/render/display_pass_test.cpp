@@ -35,7 +35,8 @@ struct Layered {
   std::vector<glm::vec4> radiance;
 };
 
-Layered layered(const scene::Material& layer_material, bool box) {
+// The box layer spans z from `box_near` to `box_far` (in front of the wall).
+Layered layered(const scene::Material& layer_material, bool box, float box_near = -4, float box_far = -6) {
   scene::Scene s;
   s.background = glm::vec3(0.25f);
   s.materials = {material("wall", scene::MaterialKind::Diffuse, 0), layer_material};
@@ -45,7 +46,7 @@ Layered layered(const scene::Material& layer_material, bool box) {
                       {"p3", glm::vec3(-20, 20, -10)}, {"material", std::string("wall")}});
   const std::size_t layer =
       box ? s.add_generated_mesh("layer", "box",
-                                 scene::ParamSet{{"min", glm::vec3(-30, -30, -6)}, {"max", glm::vec3(0, 30, -4)},
+                                 scene::ParamSet{{"min", glm::vec3(-30, -30, box_far)}, {"max", glm::vec3(0, 30, box_near)},
                                                  {"material", layer_material.id}})
           : s.add_generated_mesh("layer", "quad",
                                  scene::ParamSet{{"p0", glm::vec3(-30, -30, -5)}, {"p1", glm::vec3(0, -30, -5)},
@@ -66,10 +67,12 @@ class Display : public ::testing::Test {
   std::unique_ptr<gl::Context> context_;
 
   // Pixel (x, y) of a 64 x 32 frame looking down -z from the origin, exposure 0.5.
-  std::vector<std::uint8_t> render(const Layered& s) {
+  // Clouds exact by default (no blur, no feather): the closed forms hold to the pixel.
+  std::vector<std::uint8_t> render(const Layered& s, const CloudLook& look = CloudLook{0.0f, 0.0f, 1.0f}) {
     const gl::Buffer points = gl::Buffer::from(s.flat.points);
     const gl::Buffer radiance = gl::Buffer::from(s.radiance);
     DisplayPass pass(s.flat, points, radiance, 64, 32);
+    pass.set_cloud_look(look);
     const glm::mat4 vp = glm::perspective(glm::radians(60.0f), 2.0f, 0.1f, 100.0f) *
                          glm::lookAt(glm::vec3(0), glm::vec3(0, 0, -1), glm::vec3(0, 1, 0));
     ExposureSettings exposure;
@@ -103,6 +106,54 @@ TEST_F(Display, AnOpaqueLayerHidesTheWall) {
   const auto rgb = render(s);
   EXPECT_NEAR(at(rgb, 16, 16), expected_byte(0.5, 0.5), 1.0);
   EXPECT_NEAR(at(rgb, 48, 16), expected_byte(2.0, 0.5), 1.0);
+}
+
+// The clouds' blur and feather (CloudLook): the edge of a cloud softens over a fixed size in metres
+// at its distance, so over fewer pixels when it is farther; the interior keeps its exact value; the
+// noise moves only the softened silhouette; every pixel stays between the cloud's interior and the
+// bare wall (bounded); and the same frame comes out bit for bit twice.
+TEST_F(Display, CloudEdgesSoftenByDepthAndStayBounded) {
+  const double extinction = 0.4;
+  const scene::Material cloud = material("cloud", scene::MaterialKind::Cloud, float(extinction));
+  const Layered near = layered(cloud, true), far = layered(cloud, true, -8, -9.5f);
+  // On row 16, across the edge at x = 32: the pixels a look changes from the exact clouds, and
+  // whether each stays within the range of the exact row (the interior's 1 / cos-varying values
+  // and the bare wall).
+  const auto changed = [&](const std::vector<std::uint8_t>& exact, const std::vector<std::uint8_t>& rgb,
+                           bool& bounded) {
+    double lo = 255, hi = 0;
+    for (int x = 0; x < 64; ++x) lo = std::min(lo, at(exact, x, 16)), hi = std::max(hi, at(exact, x, 16));
+    int count = 0;
+    bounded = true;
+    for (int x = 0; x < 64; ++x) {
+      count += std::abs(at(rgb, x, 16) - at(exact, x, 16)) > 1;
+      bounded = bounded && at(rgb, x, 16) >= lo - 1 && at(rgb, x, 16) <= hi + 1;
+    }
+    return count;
+  };
+  const CloudLook blur{1.0f, 0.0f, 1.0f};  // 1 m is 6.9 pixels of this 64 x 32 view at 4 m, 3.5 at 8
+  const auto exact_near = render(near), exact_far = render(far);
+  const auto blurred = render(near, blur);
+  bool bounded_near = false, bounded_far = false, bounded_noisy = false;
+  const int soft_near = changed(exact_near, blurred, bounded_near);
+  const int soft_far = changed(exact_far, render(far, blur), bounded_far);
+  EXPECT_TRUE(bounded_near);
+  EXPECT_TRUE(bounded_far);
+  EXPECT_GE(soft_near, 4) << "the near cloud's edge spreads over its blur radius";
+  RecordProperty("softened_near", soft_near);
+  RecordProperty("softened_far", soft_far);
+  EXPECT_LT(soft_far, soft_near) << "the same softness in metres spans fewer pixels farther away";
+  EXPECT_GE(soft_far, 1);
+  EXPECT_EQ(at(blurred, 4, 16), at(exact_near, 4, 16)) << "inside the cloud nothing changes";
+  EXPECT_EQ(at(blurred, 60, 16), at(exact_near, 60, 16)) << "far from it neither";
+
+  const CloudLook feathered{1.0f, 1.0f, 0.05f};
+  const auto noisy = render(near, feathered);
+  changed(exact_near, noisy, bounded_noisy);
+  EXPECT_TRUE(bounded_noisy);
+  EXPECT_NE(noisy, blurred) << "the noise moves the silhouette";
+  EXPECT_EQ(at(noisy, 4, 16), at(exact_near, 4, 16));
+  EXPECT_EQ(noisy, render(near, feathered)) << "bit for bit";
 }
 
 }  // namespace
