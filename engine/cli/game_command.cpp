@@ -25,6 +25,7 @@ struct GameArgs {
   int frames = 0, width = 0, height = 0, resolution = 16, step_frame = -1;  // 0 x 0: the mode's default size
   std::uint32_t budget = 256, max_wait = 120;
   double frame_time = 1.0 / 30.0, time = 0, time_speed = 10, blend = 0.25, lod_scale = 1, step = 0;
+  float cloud_softness = render::CloudLook{}.softness_m;
 };
 
 // Frame sizes when none is given: headless frames small enough for the benchmarks' display share on
@@ -53,6 +54,7 @@ void run(GameArgs a) {
   options.time_speed = a.time_speed;
   options.warm_start = !a.no_warm_start;
   options.exposure.fixed = parse_exposure(a.exposure);
+  options.clouds.softness_m = a.cloud_softness;
   scene::Scene s = content::load_scene(a.scene);
 
   gl::ContextOptions context_options;
@@ -128,6 +130,9 @@ void add_game_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--time", a->time, "Scene time of the first frame, seconds (places the sun)");
   cmd->add_option("--time-speed", a->time_speed, "Scene seconds per game second (0 holds the sun)")->check(finite_in(0.0, 1e6));
   cmd->add_option("--frame-time", a->frame_time, "Headless: game seconds per frame")->check(finite_in(0.0, 3600.0));
+  cmd->add_option("--cloud-softness", a->cloud_softness,
+                  "Metres over which the display blurs clouds' edges at their distance (0: exact, no blur)")
+      ->check(finite_in(0.0, 1e4));
   cmd->add_option("--exposure", a->exposure, "Exposure, or 'auto' (adapts to the frame's mean log luminance)");
   cmd->add_flag("--points", a->points, "Headless: also write each frame's per-point table (points_NNNN.npy)");
   cmd->add_option("--step-at", a->step_frame, "Headless: at this frame the sun's clock jumps by --step seconds");

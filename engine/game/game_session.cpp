@@ -16,6 +16,7 @@ GameSession::GameSession(scene::Scene scene, const GameOptions& options)
   scheduler_ = std::make_unique<gi::UpdateScheduler>(flat_, options.scheduler);
   display_ = std::make_unique<render::DisplayPass>(flat_, scheduler_->points(), scheduler_->display(), options.width,
                                                    options.height);
+  display_->set_cloud_look(options.clouds);
 }
 
 GameSession::~GameSession() = default;

@@ -23,6 +23,7 @@ struct GameOptions {
   double time_speed = 1;           // scene seconds per game second (0 holds the sun)
   bool warm_start = true;          // the first frame lights every needed point, whatever the budget
   render::ExposureSettings exposure;
+  render::CloudLook clouds;  // how the display softens clouds
 };
 
 struct FrameRecord {

@@ -49,6 +49,43 @@ GLuint make_framebuffer(std::initializer_list<GLuint> colours, GLuint depth) {
   return fbo;
 }
 
+// The pixels (x, y, width, height) that the triangles (corner positions, three by three) cover in
+// a frame of `width` x `height` under `view_projection`, `margin` pixels wider on every side (zero
+// width when none is on screen): each triangle clipped in clip space against the frustum's sides
+// and near plane (Sutherland-Hodgman), so that a cloud beside or behind the eye adds nothing.
+glm::ivec4 screen_box(const glm::mat4& view_projection, const std::vector<glm::vec3>& corners, int width, int height,
+                      int margin) {
+  static const glm::vec4 planes[] = {{1, 0, 0, 1}, {-1, 0, 0, 1}, {0, 1, 0, 1}, {0, -1, 0, 1}, {0, 0, 1, 1}};
+  glm::vec2 lo(1e30f), hi(-1e30f);
+  std::vector<glm::vec4> polygon, clipped;
+  for (std::size_t t = 0; t + 2 < corners.size(); t += 3) {
+    polygon.clear();
+    for (int k = 0; k < 3; ++k) polygon.push_back(view_projection * glm::vec4(corners[t + k], 1.0f));
+    for (const glm::vec4& plane : planes) {
+      clipped.clear();
+      for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const glm::vec4 &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
+        const float da = glm::dot(plane, a), db = glm::dot(plane, b);
+        if (da >= 0) clipped.push_back(a);
+        if ((da >= 0) != (db >= 0)) clipped.push_back(a + (b - a) * (da / (da - db)));
+      }
+      polygon.swap(clipped);
+      if (polygon.empty()) break;
+    }
+    for (const glm::vec4& v : polygon) {
+      if (!(v.w > 0)) continue;
+      lo = glm::min(lo, glm::vec2(v) / v.w);
+      hi = glm::max(hi, glm::vec2(v) / v.w);
+    }
+  }
+  if (!(hi.x >= lo.x)) return glm::ivec4(0);
+  const int x0 = std::max(0, int(std::floor((lo.x * 0.5f + 0.5f) * width)) - margin);
+  const int y0 = std::max(0, int(std::floor((lo.y * 0.5f + 0.5f) * height)) - margin);
+  const int x1 = std::min(width, int(std::ceil((hi.x * 0.5f + 0.5f) * width)) + margin);
+  const int y1 = std::min(height, int(std::ceil((hi.y * 0.5f + 0.5f) * height)) + margin);
+  return x1 > x0 && y1 > y0 ? glm::ivec4(x0, y0, x1 - x0, y1 - y0) : glm::ivec4(0);
+}
+
 }  // namespace
 
 // Everything that depends on the size.
@@ -112,6 +149,7 @@ DisplayPass::DisplayPass(const scene::FlatScene& scene, const gl::Buffer& points
     auto& list = kind == NU_MATERIAL_CLOUD ? clouds : kind >= NU_MATERIAL_TRANSPARENT ? see_through : opaque;
     list.insert(list.end(), {t.a, t.b, t.c});
   }
+  for (const std::uint32_t v : clouds) cloud_corners_.push_back(scene.points[v].position);
   opaque_count_ = GLsizei(opaque.size());
   see_through_count_ = GLsizei(see_through.size());
   cloud_count_ = GLsizei(clouds.size());
@@ -210,17 +248,31 @@ void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye,
     glDisable(GL_BLEND);
   }
 
-  // 2b. Clouds into their own targets, then their blur by depth, along x and then y.
+  // 2b. Clouds into their own targets, then their blur by depth, along x and then y; all of it only
+  // within the clouds' box on screen, a blur's reach wider (`box`; the targets are cleared a second
+  // reach wider, what the second direction reads), which the composite alone reads.
   // Pixels per unit of tan(angle): the projection's y scale (the length of the view-projection's
   // second row, the view being a rotation and a translation) times half the height.
   const float focal = 0.5f * float(height_) *
                       glm::length(glm::vec3(view_projection[0][1], view_projection[1][1], view_projection[2][1]));
-  glBindFramebuffer(GL_FRAMEBUFFER, t.cloud_fbo);
-  const float far[4] = {1e30f, 0, 0, 0};
-  glClearBufferfv(GL_COLOR, 0, zero);
-  glClearBufferfv(GL_COLOR, 1, zero);
-  glClearBufferfv(GL_COLOR, 2, far);
-  if (cloud_count_ > 0) {
+  const glm::ivec4 box = screen_box(view_projection, cloud_corners_, width_, height_, 9);
+  const bool clouds = box.z > 0 && box.w > 0;
+  if (clouds) {
+    const glm::ivec4 cleared = screen_box(view_projection, cloud_corners_, width_, height_, 17);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(cleared.x, cleared.y, cleared.z, cleared.w);
+    const float far[4] = {1e30f, 0, 0, 0};
+    glBindFramebuffer(GL_FRAMEBUFFER, t.cloud_fbo);
+    glClearBufferfv(GL_COLOR, 0, zero);
+    glClearBufferfv(GL_COLOR, 1, zero);
+    glClearBufferfv(GL_COLOR, 2, far);
+    for (const GLuint fbo : {t.blur_x_fbo, t.blur_y_fbo}) {
+      glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+      glClearBufferfv(GL_COLOR, 0, zero);
+      glClearBufferfv(GL_COLOR, 1, far);
+    }
+    glScissor(box.x, box.y, box.z, box.w);
+    glBindFramebuffer(GL_FRAMEBUFFER, t.cloud_fbo);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE);
     glBlendEquationi(2, GL_MIN);  // the nearest crossing
@@ -234,28 +286,30 @@ void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye,
     draw_meshes(cloud_elements_.id(), cloud_count_);
     glBlendEquation(GL_FUNC_ADD);
     glDisable(GL_BLEND);
-  }
-  cloud_blur_.use();
-  glUniform1f(glGetUniformLocation(cloud_blur_.id(), "u_focal"), focal);
-  glUniform1f(glGetUniformLocation(cloud_blur_.id(), "u_softness"), std::max(0.0f, cloud_look_.softness_m));
-  const struct {
-    GLuint fbo, source, near;
-    int step_x, step_y, first;
-  } directions[] = {{t.blur_x_fbo, t.cloud_glow, t.cloud_near, 1, 0, 1}, {t.blur_y_fbo, t.blur_x, t.near_x, 0, 1, 0}};
-  for (const auto& d : directions) {
-    glBindFramebuffer(GL_FRAMEBUFFER, d.fbo);
-    const GLuint inputs[] = {d.source, t.cloud_tau, d.near, t.cloud_near, t.opaque};
-    const char* names[] = {"u_source", "u_tau", "u_near", "u_near_raw", "u_opaque"};
-    for (int i = 0; i < 5; ++i) {
-      glActiveTexture(GL_TEXTURE0 + i);
-      glBindTexture(GL_TEXTURE_2D, inputs[i]);
-      glUniform1i(glGetUniformLocation(cloud_blur_.id(), names[i]), i);
+
+    cloud_blur_.use();
+    glUniform1f(glGetUniformLocation(cloud_blur_.id(), "u_focal"), focal);
+    glUniform1f(glGetUniformLocation(cloud_blur_.id(), "u_softness"), std::max(0.0f, cloud_look_.softness_m));
+    const struct {
+      GLuint fbo, source, near;
+      int step_x, step_y, first;
+    } directions[] = {{t.blur_x_fbo, t.cloud_glow, t.cloud_near, 1, 0, 1}, {t.blur_y_fbo, t.blur_x, t.near_x, 0, 1, 0}};
+    for (const auto& d : directions) {
+      glBindFramebuffer(GL_FRAMEBUFFER, d.fbo);
+      const GLuint inputs[] = {d.source, t.cloud_tau, d.near, t.cloud_near, t.opaque};
+      const char* names[] = {"u_source", "u_tau", "u_near", "u_near_raw", "u_opaque"};
+      for (int i = 0; i < 5; ++i) {
+        glActiveTexture(GL_TEXTURE0 + i);
+        glBindTexture(GL_TEXTURE_2D, inputs[i]);
+        glUniform1i(glGetUniformLocation(cloud_blur_.id(), names[i]), i);
+      }
+      glUniform2i(glGetUniformLocation(cloud_blur_.id(), "u_step"), d.step_x, d.step_y);
+      glUniform1i(glGetUniformLocation(cloud_blur_.id(), "u_first"), d.first);
+      glBindVertexArray(empty_vao_);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      glBindVertexArray(0);
     }
-    glUniform2i(glGetUniformLocation(cloud_blur_.id(), "u_step"), d.step_x, d.step_y);
-    glUniform1i(glGetUniformLocation(cloud_blur_.id(), "u_first"), d.first);
-    glBindVertexArray(empty_vao_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindVertexArray(0);
+    glDisable(GL_SCISSOR_TEST);
   }
 
   // 3. Composite into the HDR image, and the log luminance whose mipmaps average it.
@@ -271,6 +325,8 @@ void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye,
   glUniform1f(glGetUniformLocation(composite_.id(), "u_focal"), focal);
   glUniform1f(glGetUniformLocation(composite_.id(), "u_feather"), std::clamp(cloud_look_.feather, 0.0f, 1.0f));
   glUniform1f(glGetUniformLocation(composite_.id(), "u_noise_size"), std::max(1e-3f, cloud_look_.noise_size_m));
+  glUniform4i(glGetUniformLocation(composite_.id(), "u_cloud_box"), box.x, box.y, clouds ? box.x + box.z : 0,
+              box.y + box.w);
   glBindVertexArray(empty_vao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);

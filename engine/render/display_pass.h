@@ -79,6 +79,7 @@ class DisplayPass {
   bool adapted_ = false;
   double gpu_ms_ = 0;
   CloudLook cloud_look_;
+  std::vector<glm::vec3> cloud_corners_;  // of the clouds' finest triangles (the blur runs where they project)
   gl::ShaderProgram opaque_, see_through_, cloud_, cloud_blur_, composite_, tonemap_;
   gl::Buffer materials_, opaque_elements_, see_through_elements_, cloud_elements_;
   GLsizei opaque_count_ = 0, see_through_count_ = 0, cloud_count_ = 0;

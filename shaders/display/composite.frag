@@ -15,6 +15,7 @@ uniform sampler2D u_cloud_tau;    // the clouds' optical depth before the blur
 uniform float u_focal;            // pixels per unit of tan(angle)
 uniform float u_feather;          // share of the blur's change the noise may add or take
 uniform float u_noise_size;       // metres: the noise's cell at the cloud's distance
+uniform ivec4 u_cloud_box;        // pixels [x0, x1) x [y0, y1) where the cloud targets hold this frame's
 
 in vec2 v_uv;
 layout(location = 0) out vec4 o_colour;
@@ -35,7 +36,8 @@ void main() {
   vec4 glow = texelFetch(u_glow, p, 0);
   float through = exp(-max(texelFetch(u_tau, p, 0).r, 0.0));
   vec3 colour = behind * through + (glow.a > 0.0 ? glow.rgb / glow.a : vec3(0.0)) * (1.0 - through);
-  vec4 cloud = texelFetch(u_cloud, p, 0);
+  bool in_box = all(greaterThanEqual(p, u_cloud_box.xy)) && all(lessThan(p, u_cloud_box.zw));
+  vec4 cloud = in_box ? texelFetch(u_cloud, p, 0) : vec4(0.0);
   if (cloud.a > 0.0) {
     float sharp = 1.0 - exp(-max(texelFetch(u_cloud_tau, p, 0).r, 0.0));
     float near = texelFetch(u_cloud_near, p, 0).r;
