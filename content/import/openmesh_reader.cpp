@@ -93,9 +93,12 @@ PlyHeader check_ply_header(const std::filesystem::path& file) {
   if (!next() || line != "ply") bad_ply(file, 1, "the first line must be 'ply'");
   if (!next()) bad_ply(file, number, "no format line");
   std::istringstream format(line);
-  std::string word, kind, version;
+  std::string word, kind, version, extra;
+  // Exactly three words: OpenMesh reads words after the version as header lines of their own (a
+  // vertical tab before "element vers" made it loop on that element forever: found by the fuzzer).
   if (!(format >> word >> kind >> version) || word != "format" ||
-      (kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian") || version != "1.0")
+      (kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian") || version != "1.0" ||
+      (format >> extra))
     bad_ply(file, number, "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
   static const std::set<std::string> kTypes = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
                                                "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};

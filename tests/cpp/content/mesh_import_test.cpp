@@ -316,6 +316,9 @@ TEST(MeshImport, FilesThatBrokeOpenMeshAreClearErrors) {
       {"ends_in_list.ply", kPlyTriangleHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n"},
       {"no_face_list.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                            "element face 1\nproperty uchar red\nend_header\n0 0 0\n1 0 0\n0 1 0\n9\n"},
+      // Words after the format's version (here after a vertical tab): OpenMesh looped forever.
+      {"format_words.ply", std::string("ply\nformat binary_little_endian 1.0\x0b" "element vers\nend_header\n") +
+                               std::string(16, '\0')},
   };
   for (const auto& [name, text] : cases) {
     write(dir.path() / name, text);
@@ -325,6 +328,8 @@ TEST(MeshImport, FilesThatBrokeOpenMeshAreClearErrors) {
               ThrowsMessage<SceneError>(HasSubstr("header.ply:4: not a well-formed PLY header: a property before any "
                                                   "element; PLY header line 3: 'elementent face 0' has no keyword: read "
                                                   "as a comment")));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "format_words.ply"); },
+              ThrowsMessage<SceneError>(HasSubstr("format_words.ply:2: not a well-formed PLY header: expected 'format")));
   // OpenMesh trusts a PLY body's list counts and a face element's layout: both are checked first.
   EXPECT_THAT([&] { import_mesh_file(dir.path() / "huge_list.ply"); },
               ThrowsMessage<SceneError>(HasSubstr("element 'face' record 0: list count '4000000000' is not a whole "
