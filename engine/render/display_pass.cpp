@@ -49,12 +49,12 @@ GLuint make_framebuffer(std::initializer_list<GLuint> colours, GLuint depth) {
   return fbo;
 }
 
-// The pixels (x, y, width, height) that the triangles (corner positions, three by three) cover in
-// a frame of `width` x `height` under `view_projection`, `margin` pixels wider on every side (zero
-// width when none is on screen): each triangle clipped in clip space against the frustum's sides
-// and near plane (Sutherland-Hodgman), so that a cloud beside or behind the eye adds nothing.
-glm::ivec4 screen_box(const glm::mat4& view_projection, const std::vector<glm::vec3>& corners, int width, int height,
-                      int margin) {
+// The pixels (x0, y0, x1, y1, exclusive) that the triangles (corner positions, three by three)
+// cover in a frame of `width` x `height` under `view_projection` (x1 <= x0 when none is on
+// screen): each triangle clipped in clip space against the frustum's sides and near plane
+// (Sutherland-Hodgman), so that a cloud beside or behind the eye adds nothing.
+glm::ivec4 screen_bounds(const glm::mat4& view_projection, const std::vector<glm::vec3>& corners, int width,
+                         int height) {
   static const glm::vec4 planes[] = {{1, 0, 0, 1}, {-1, 0, 0, 1}, {0, 1, 0, 1}, {0, -1, 0, 1}, {0, 0, 1, 1}};
   glm::vec2 lo(1e30f), hi(-1e30f);
   std::vector<glm::vec4> polygon, clipped;
@@ -79,10 +79,16 @@ glm::ivec4 screen_box(const glm::mat4& view_projection, const std::vector<glm::v
     }
   }
   if (!(hi.x >= lo.x)) return glm::ivec4(0);
-  const int x0 = std::max(0, int(std::floor((lo.x * 0.5f + 0.5f) * width)) - margin);
-  const int y0 = std::max(0, int(std::floor((lo.y * 0.5f + 0.5f) * height)) - margin);
-  const int x1 = std::min(width, int(std::ceil((hi.x * 0.5f + 0.5f) * width)) + margin);
-  const int y1 = std::min(height, int(std::ceil((hi.y * 0.5f + 0.5f) * height)) + margin);
+  return {int(std::floor((lo.x * 0.5f + 0.5f) * width)), int(std::floor((lo.y * 0.5f + 0.5f) * height)),
+          int(std::ceil((hi.x * 0.5f + 0.5f) * width)), int(std::ceil((hi.y * 0.5f + 0.5f) * height))};
+}
+
+// `bounds` (screen_bounds) `margin` pixels wider on every side and clamped to the frame, as
+// (x, y, width, height) for glScissor; zero width when nothing of it is on screen.
+glm::ivec4 scissor_box(const glm::ivec4& bounds, int margin, int width, int height) {
+  if (bounds.z <= bounds.x) return glm::ivec4(0);
+  const int x0 = std::max(0, bounds.x - margin), y0 = std::max(0, bounds.y - margin);
+  const int x1 = std::min(width, bounds.z + margin), y1 = std::min(height, bounds.w + margin);
   return x1 > x0 && y1 > y0 ? glm::ivec4(x0, y0, x1 - x0, y1 - y0) : glm::ivec4(0);
 }
 
@@ -206,6 +212,18 @@ void DisplayPass::draw_meshes(GLuint elements, GLsizei count) const {
   glBindVertexArray(0);
 }
 
+void DisplayPass::draw_volumes(const gl::ShaderProgram& program, GLuint elements, GLsizei count,
+                               const glm::mat4& view_projection, const glm::vec3& eye) const {
+  program.use();
+  glUniformMatrix4fv(glGetUniformLocation(program.id(), "u_view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(view_projection));
+  glUniform3fv(glGetUniformLocation(program.id(), "u_eye"), 1, glm::value_ptr(eye));
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, targets_->opaque);
+  glUniform1i(glGetUniformLocation(program.id(), "u_opaque"), 0);
+  draw_meshes(elements, count);
+}
+
 void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye, double dt_s,
                          const ExposureSettings& exposure, GLuint framebuffer) {
   const Targets& t = *targets_;
@@ -237,14 +255,7 @@ void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye,
   if (see_through_count_ > 0) {
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE);
-    see_through_.use();
-    glUniformMatrix4fv(glGetUniformLocation(see_through_.id(), "u_view_projection"), 1, GL_FALSE,
-                       glm::value_ptr(view_projection));
-    glUniform3fv(glGetUniformLocation(see_through_.id(), "u_eye"), 1, glm::value_ptr(eye));
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, t.opaque);
-    glUniform1i(glGetUniformLocation(see_through_.id(), "u_opaque"), 0);
-    draw_meshes(see_through_elements_.id(), see_through_count_);
+    draw_volumes(see_through_, see_through_elements_.id(), see_through_count_, view_projection, eye);
     glDisable(GL_BLEND);
   }
 
@@ -255,10 +266,11 @@ void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye,
   // second row, the view being a rotation and a translation) times half the height.
   const float focal = 0.5f * float(height_) *
                       glm::length(glm::vec3(view_projection[0][1], view_projection[1][1], view_projection[2][1]));
-  const glm::ivec4 box = screen_box(view_projection, cloud_corners_, width_, height_, 9);
+  const glm::ivec4 bounds = screen_bounds(view_projection, cloud_corners_, width_, height_);
+  const glm::ivec4 box = scissor_box(bounds, 9, width_, height_);
   const bool clouds = box.z > 0 && box.w > 0;
   if (clouds) {
-    const glm::ivec4 cleared = screen_box(view_projection, cloud_corners_, width_, height_, 17);
+    const glm::ivec4 cleared = scissor_box(bounds, 17, width_, height_);
     glEnable(GL_SCISSOR_TEST);
     glScissor(cleared.x, cleared.y, cleared.z, cleared.w);
     const float far[4] = {1e30f, 0, 0, 0};
@@ -276,14 +288,7 @@ void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye,
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE);
     glBlendEquationi(2, GL_MIN);  // the nearest crossing
-    cloud_.use();
-    glUniformMatrix4fv(glGetUniformLocation(cloud_.id(), "u_view_projection"), 1, GL_FALSE,
-                       glm::value_ptr(view_projection));
-    glUniform3fv(glGetUniformLocation(cloud_.id(), "u_eye"), 1, glm::value_ptr(eye));
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, t.opaque);
-    glUniform1i(glGetUniformLocation(cloud_.id(), "u_opaque"), 0);
-    draw_meshes(cloud_elements_.id(), cloud_count_);
+    draw_volumes(cloud_, cloud_elements_.id(), cloud_count_, view_projection, eye);
     glBlendEquation(GL_FUNC_ADD);
     glDisable(GL_BLEND);
 

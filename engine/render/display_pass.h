@@ -71,6 +71,9 @@ class DisplayPass {
  private:
   struct Targets;
   void draw_meshes(GLuint elements, GLsizei count) const;
+  // A pass of see-through crossings (additive, clamped to the opaque surface's distance).
+  void draw_volumes(const gl::ShaderProgram& program, GLuint elements, GLsizei count,
+                    const glm::mat4& view_projection, const glm::vec3& eye) const;
 
   const scene::FlatScene& scene_;
   const gl::Buffer& radiance_;  // per point: what the display shows (a card's back face: its backs')

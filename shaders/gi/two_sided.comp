@@ -7,6 +7,7 @@
 // both sides' E are in, this pass rewrites the radiance of the two-sided points among views
 // [u_view_base, u_view_base + u_view_count). Other points keep theirs. One invocation per view.
 #include "gpu_layout.h"
+#include "gi/two_sided.glsl"
 
 layout(local_size_x = NU_SCHEDULE_GROUP) in;
 
@@ -24,10 +25,10 @@ void main() {
   if (v >= u_view_count) return;
   uint p = view_points[u_view_base + v];
   GpuPoint point = points[p];
-  if ((point.flags & (NU_SIDE_FRONT | NU_SIDE_BACK)) == 0u) return;
-  uint other = (point.flags & NU_SIDE_FRONT) != 0u ? p + 1u : p - 1u;
+  if (!is_two_sided(point)) return;
+  uint other = other_side(p, point);
   GpuMaterial m = materials[point.material];
-  float through = m.kind == NU_MATERIAL_CARD ? m.param : 0.0;
+  float through = let_through(m);
   // The kernel's expression (hemisphere_view.comp) with the light let through added: with no
   // transmission, the same bits.
   vec3 e = irradiance[p].xyz + through * irradiance[other].xyz;

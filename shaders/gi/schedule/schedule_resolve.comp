@@ -6,6 +6,7 @@
 // waiting count one more frame, and every point's need mark is cleared. A card's two sides also
 // send out the light they let through of each other's (NU_SIDE_* in gpu_layout.h).
 #include "gi/schedule/schedule_buffers.glsl"
+#include "gi/two_sided.glsl"
 
 layout(local_size_x = NU_SCHEDULE_GROUP) in;
 
@@ -32,9 +33,9 @@ void main() {
     sent = e;
     // A card's side also sends out what it lets through of its other side's light
     // (shaders/gi/two_sided.comp: the same expression); both sides share the level.
-    if ((point.flags & (NU_SIDE_FRONT | NU_SIDE_BACK)) != 0u && m.kind == NU_MATERIAL_CARD) {
-      uint other = (point.flags & NU_SIDE_FRONT) != 0u ? p + 1u : p - 1u;
-      sent = e + m.param * irradiance_at_level(other, states[other].level);
+    if (is_two_sided(point) && let_through(m) > 0.0) {
+      uint other = other_side(p, point);
+      sent = e + let_through(m) * irradiance_at_level(other, states[other].level);
     }
     if (marks[p].x != 0u && (state.flags & NU_POINT_DIRTY) != 0u) states[p].wait = min(state.wait + 1u, 0xffffu);
   }
