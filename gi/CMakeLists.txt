@@ -1,8 +1,9 @@
 # gi/: the host side of the GI kernel: compiling and dispatching the hemisphere view kernel
 # (hemisphere_kernel), the bounce iteration over a flattened scene (irradiance_solver, with
 # radiance_refinement and two_sided_pass), and the game's per-frame update scheduler (update_scheduler, with
-# lighting_lod).
+# lighting_lod and change_regions).
 add_library(nusselt_gi STATIC
+  change_regions.cpp
   hemisphere_kernel.cpp
   irradiance_solver.cpp
   lighting_lod.cpp

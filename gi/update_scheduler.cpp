@@ -2,13 +2,16 @@
 #include "gi/update_scheduler.h"
 
 #include <algorithm>
+#include <bitset>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <stdexcept>
 
 #include <fmt/format.h>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "gi/change_regions.h"
 #include "gi/lighting_lod.h"
 #include "gl/gpu_timer.h"
 
@@ -50,6 +53,7 @@ UpdateScheduler::UpdateScheduler(const scene::FlatScene& scene, const SchedulerC
   if (!(config.lod_scale > 0) || !(config.near_distance > 0) || !(config.offscreen_weight > 0))
     throw std::invalid_argument("lod scale, near distance and off-screen weight must be > 0");
   if (!(config.tolerance >= 0)) throw std::invalid_argument("the change tolerance must be >= 0");
+  if (!(config.wait_distance >= 0)) throw std::invalid_argument("the wait distance must be >= 0");
   point_count_ = static_cast<std::uint32_t>(scene.points.size());
   block_count_ = (point_count_ + NU_SCHEDULE_GROUP - 1) / NU_SCHEDULE_GROUP;
   passes_ = std::make_unique<Passes>();
@@ -61,7 +65,15 @@ UpdateScheduler::UpdateScheduler(const scene::FlatScene& scene, const SchedulerC
   for (std::uint32_t i = 0; i < point_count_; ++i)
     emission[i] = glm::vec4(scene.materials[scene.points[i].material].emission, 0.0f);
   const std::vector<glm::vec4> zero(point_count_, glm::vec4(0.0f));
-  std::vector<gpu::GpuPointState> states(point_count_, gpu::GpuPointState{NU_POINT_DIRTY, 0, 0, 0});
+  ChangeRegions regions = build_change_regions(scene, lod);
+  std::vector<gpu::GpuPointState> states(point_count_);
+  for (std::uint32_t i = 0; i < point_count_; ++i)
+    states[i] = gpu::GpuPointState{NU_POINT_DIRTY, 0, 0, 0, kEveryRegion, regions.affects[i]};
+  shown_ = std::move(regions.shown);
+  // A view origin lies its nudge and the origin offset from its point (view_frame.glsl).
+  float nudge = 0.0f;
+  for (const glm::vec4& v : scene.view_nudges) nudge = std::max(nudge, glm::length(glm::vec3(v)));
+  origin_slack_ = nudge + std::abs(config.origin_offset);
 
   points_ = gl::Buffer::table(scene.points);
   materials_ = gl::Buffer::table(scene.materials);
@@ -102,8 +114,8 @@ void UpdateScheduler::set_resolution(int resolution) {
 void UpdateScheduler::bind_tables() const {
   const gl::Buffer* bound[] = {&points_, &materials_, &point_lods_, &sources_, &levels_,     &states_,   &marks_,  &counters_,
                                &blocks_, &queue_,     &lit_,        &fresh_,   &irradiance_, &radiance_, &display_,
-                               &slices_};
-  for (GLuint i = 0; i < 16; ++i) bound[i]->bind_storage(i);
+                               &slices_, &view_stats_};
+  for (GLuint i = 0; i < std::size(bound); ++i) bound[i]->bind_storage(i);
 }
 
 void UpdateScheduler::set_cluster_nodes(const std::vector<gpu::GpuClusterNode>& nodes) {
@@ -122,11 +134,26 @@ void UpdateScheduler::set_points(std::uint32_t first, const std::vector<gpu::Gpu
   glBufferSubData(GL_SHADER_STORAGE_BUFFER, GLintptr(first) * sizeof(gpu::GpuPoint),
                   GLsizeiptr(points.size() * sizeof(gpu::GpuPoint)), points.data());
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  if (points.empty()) return;
+  glm::vec3 lo(points[0].position), hi(points[0].position);
+  for (const gpu::GpuPoint& p : points) lo = glm::min(lo, p.position), hi = glm::max(hi, p.position);
+  const glm::vec3 centre = 0.5f * (lo + hi);
+  float radius = 0.0f;
+  for (const gpu::GpuPoint& p : points) radius = std::max(radius, glm::length(p.position - centre));
+  moves_.push_back(Move{first, static_cast<std::uint32_t>(points.size()), glm::vec4(centre, radius * (1.0f + 1e-5f))});
+  for (std::uint32_t i = first; i < first + points.size(); ++i) moved_regions_ |= shown_[i];
+}
+
+std::uint32_t UpdateScheduler::budget_for(const FrameInput& in) const {
+  if (!(in.budget_ms > 0) || !(ms_per_view_ > 0)) return in.budget;
+  const double views = std::floor(in.budget_ms / ms_per_view_);
+  return static_cast<std::uint32_t>(std::clamp(views, 1.0, double(std::max<std::uint32_t>(in.budget, 1))));
 }
 
 FrameStats UpdateScheduler::update(const FrameInput& in) {
   ++frame_;
-  if (in.lights_moved) lights_changed_frame_ = frame_;
+  const bool everything = in.lights_moved || moves_.size() > NU_MAX_MOVES_PER_FRAME;
+  if (everything || !moves_.empty()) lights_changed_frame_ = frame_;
   const GLuint groups = std::max<std::uint32_t>(block_count_, 1);
   auto per_point = [&](const gl::ShaderProgram& program) {
     program.use();
@@ -139,6 +166,7 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
   schedule_timer.begin();
   bind_tables();
   per_point(passes_->begin);
+  glUniform2uiv(uniform(passes_->begin, "u_moved_regions"), 1, glm::value_ptr(moved_regions_));
   glDispatchCompute(1, 1, 1);
   glMemoryBarrier(kBarrier);
 
@@ -146,7 +174,21 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
   glUniform3fv(uniform(passes_->levels, "u_camera"), 1, glm::value_ptr(in.camera));
   glUniformMatrix4fv(uniform(passes_->levels, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(in.view_projection));
   glUniform1f(uniform(passes_->levels, "u_lod_scale"), config_.lod_scale);
-  glUniform1ui(uniform(passes_->levels, "u_lights_moved"), in.lights_moved ? 1u : 0u);
+  glUniform1ui(uniform(passes_->levels, "u_lights_moved"), everything ? 1u : 0u);
+  {
+    std::vector<glm::uvec2> ranges;
+    std::vector<glm::vec4> bounds;
+    for (const Move& m : moves_) ranges.emplace_back(m.first, m.count), bounds.push_back(m.bounds);
+    const GLsizei moved = everything ? 0 : GLsizei(moves_.size());
+    glUniform1ui(uniform(passes_->levels, "u_move_count"), GLuint(moved));
+    if (moved > 0) {
+      glUniform2uiv(uniform(passes_->levels, "u_move_ranges"), moved, glm::value_ptr(ranges[0]));
+      glUniform4fv(uniform(passes_->levels, "u_move_bounds"), moved, glm::value_ptr(bounds[0]));
+    }
+    glUniform1f(uniform(passes_->levels, "u_origin_slack"), origin_slack_);
+    moves_.clear();
+    moved_regions_ = glm::uvec2(0u);
+  }
   glDispatchCompute(groups, 1, 1);
   glMemoryBarrier(kBarrier);
 
@@ -155,12 +197,14 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
   glUniform1f(uniform(passes_->priority, "u_near"), config_.near_distance);
   glUniform1f(uniform(passes_->priority, "u_offscreen_weight"), config_.offscreen_weight);
   glUniform1ui(uniform(passes_->priority, "u_max_wait"), config_.max_wait);
+  glUniform1f(uniform(passes_->priority, "u_wait_distance"), config_.wait_distance);
   glUniform1ui(uniform(passes_->priority, "u_lights_changed_frame"), lights_changed_frame_);
   glDispatchCompute(groups, 1, 1);
   glMemoryBarrier(kBarrier);
 
   per_point(passes_->select);
-  glUniform1ui(uniform(passes_->select, "u_budget"), in.budget);
+  stats.budget = budget_for(in);
+  glUniform1ui(uniform(passes_->select, "u_budget"), stats.budget);
   glUniform1ui(uniform(passes_->select, "u_slice_count"), slice_count_);
   glDispatchCompute(1, 1, 1);
   glMemoryBarrier(kBarrier);
@@ -213,10 +257,18 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
   stats.visible = c.visible;
   stats.visible_pending = c.visible_pending;
   stats.changed = c.changed != 0;
+  stats.regions_changed = static_cast<std::uint32_t>(std::bitset<32>(c.changed_regions.x).count() +
+                                                     std::bitset<32>(c.changed_regions.y).count());
   std::copy(block.histogram + NU_PRIORITY_BUCKETS, std::end(block.histogram), stats.staleness.begin());
   stats.schedule_ms = schedule_timer.elapsed_ms();
   stats.kernel_ms = kernel_timer.elapsed_ms();
   stats.resolve_ms = resolve_timer.elapsed_ms();
+  // The time per view for the next frames' budget in milliseconds: smoothed, as one frame's
+  // timing on a shared GPU is noisy.
+  if (stats.queued > 0) {
+    const double per_view = stats.kernel_ms / stats.queued;
+    ms_per_view_ = ms_per_view_ > 0 ? 0.75 * ms_per_view_ + 0.25 * per_view : per_view;
+  }
   return stats;
 }
 

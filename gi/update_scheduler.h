@@ -5,17 +5,23 @@
 //  1. begin: reset the counters and histograms.
 //  2. levels: each point's lighting level from its distance to the player camera (far meshes are
 //     lit on a coarser level, gi/lighting_lod.h), whether it is in the view frustum, whether its
-//     inputs changed (the lights moved, or some view of the last frame changed its point), and
-//     whose views the chosen level needs (the point, or its source triangle's corners).
+//     inputs changed, and whose views the chosen level needs (the point, or its source triangle's
+//     corners). Inputs change per region (gi/change_regions.h): a point wakes when a view of the
+//     last frame changed its point beyond the tolerance in a region the point's last view walked
+//     into, when points it saw moved, when moved points are now above its horizon, when it moved
+//     itself, or when the caller says everything changed.
 //  3. priority: a class per needed, changed point from the frames it waited, the screen share of
 //     its lighting (its level's footprint over its squared distance), whether it is on screen and
 //     whether it was lit since the lights moved; a histogram of the classes.
-//  4. select: the class where the budget runs out; the overdue class (waited the staleness bound)
-//     is always taken, so that no point waits longer than the bound.
+//  4. select: the class where the budget runs out (in views, and in milliseconds of kernel time
+//     when asked: the views the last frames' time per view allows); the overdue class (waited its
+//     staleness bound, which grows with distance when asked) is always taken, so that no point
+//     waits longer than its bound.
 //  5-7. count, scan, emit: the queue of views in point order, by prefix sums (deterministic).
 //  Then the hemisphere kernel, dispatched indirectly on the queue.
-//  8. apply: the new irradiance becomes each rendered point's lit value; a change beyond the
-//     tolerance marks all inputs changed for the next frame (bounces propagate that way).
+//  8. apply: the new irradiance becomes each rendered point's lit value, and the regions its view
+//     walked into its `seen`; a change beyond the tolerance marks the regions it affects changed
+//     for the next frame (bounces propagate that way).
 //  9. resolve: each point's irradiance at its level, the radiance L = Le + albedo E / pi that
 //     the next frame's views see, and the displayed radiance blended towards it over time.
 // When nothing moves, after the last change has settled, the queue is empty: nothing is relit.
@@ -26,6 +32,7 @@
 #include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -39,7 +46,10 @@ namespace nusselt::gi {
 struct SchedulerConfig {
   int resolution = 16;            // of the hemisphere views (8, 16, 32, 64)
   Coverage coverage = Coverage::Area;
-  std::uint32_t max_wait = 120;   // frames: no needed point waits longer (the staleness bound)
+  std::uint32_t max_wait = 120;   // frames: no needed point waits longer (the staleness bound)...
+  // ... within this distance of the camera (metres; 0: anywhere); farther, the bound grows with
+  // the distance, max_wait * d / wait_distance: far points' updates come less often.
+  float wait_distance = 0.0f;
   float blend_time_s = 0.25f;     // displayed radiance moves 1 - 1/e of the way in this time (0: at once)
   float lod_scale = 1.0f;         // multiplies each level's refinement distance for lighting levels
   float near_distance = 100.0f;   // metres at which distance halves a point's priority
@@ -54,7 +64,12 @@ struct FrameInput {
   glm::vec3 camera{0.0f};          // the player's eye, world space
   glm::mat4 view_projection{1.0f}; // of the player camera (for the frustum)
   std::uint32_t budget = 256;      // views this frame (the overdue ones are taken beyond it)
-  bool lights_moved = false;       // an emitter moved or changed since the last frame
+  // Kernel time this frame, milliseconds (0: no limit): at most the views the measured time per
+  // view of the last frames allows, never more than `budget`, at least one.
+  double budget_ms = 0.0;
+  // Everything may have changed (an emitter changed its emission, the scene was edited): every
+  // point wakes. Points moved with set_points need not say so: they wake what they concern.
+  bool lights_moved = false;
   double dt_s = 1.0 / 60.0;        // frame time, for blending
 };
 
@@ -67,6 +82,8 @@ struct FrameStats {
   std::uint32_t visible = 0;          // needed points in the view frustum
   std::uint32_t visible_pending = 0;  // of those, not lit since the lights last moved
   bool changed = false;               // some view changed its point beyond the tolerance
+  std::uint32_t regions_changed = 0;  // regions those changes affect (of NU_CHANGE_REGIONS)
+  std::uint32_t budget = 0;           // the views this frame's budget allowed (budget_ms included)
   std::array<std::uint32_t, NU_STALENESS_BINS> staleness{};  // waiting points by frames waited
   double schedule_ms = 0, kernel_ms = 0, resolve_ms = 0;   // GPU time of the phases
 };
@@ -81,8 +98,10 @@ class UpdateScheduler {
   // One frame: schedule, render the queued views, apply, resolve. Reads the counters back.
   FrameStats update(const FrameInput& input);
 
-  // New world-space points for [first, first + count) (a moving sun); the caller says
-  // lights_moved in the next update.
+  // New world-space points for [first, first + count) (a moving sun). The next update wakes the
+  // points whose last view walked into where they were, those that now have them above their
+  // horizon, and the moved points themselves; more than NU_MAX_MOVES_PER_FRAME moves in a frame
+  // wake every point.
   void set_points(std::uint32_t first, const std::vector<gpu::GpuPoint>& points);
   // The view hierarchy's nodes refitted to moved points (scene::refit_cluster_tree), as many as
   // the scene's tree has.
@@ -104,19 +123,29 @@ class UpdateScheduler {
 
  private:
   struct Passes;
+  struct Move {  // one set_points since the last update
+    std::uint32_t first = 0, count = 0;
+    glm::vec4 bounds{0.0f};  // of the points' new positions: centre, radius
+  };
   void bind_tables() const;
+  std::uint32_t budget_for(const FrameInput& input) const;
 
   const scene::FlatScene& scene_;
   SchedulerConfig config_;
   std::uint32_t point_count_ = 0, block_count_ = 0, frame_ = 0, lights_changed_frame_ = 0;
   // The kernel's slices of NU_KERNEL_SLICE_VIEWS views: enough for every point to be queued.
   std::uint32_t slice_count_ = 0;
+  std::vector<glm::uvec2> shown_;   // per point: ChangeRegions::shown
+  std::vector<Move> moves_;
+  glm::uvec2 moved_regions_{0u};    // regions whose views saw the moved points
+  float origin_slack_ = 0.0f;       // metres: how far a view origin may lie from its point
+  double ms_per_view_ = 0.0;        // kernel time per view, smoothed over the frames (0: none yet)
   std::unique_ptr<Passes> passes_;
   std::unique_ptr<HemisphereKernel> kernel_, capture_kernel_;
   LodRoots roots_;
   gl::Buffer points_, materials_, point_lods_, sources_, levels_, states_, marks_, counters_, blocks_, queue_, lit_,
-      fresh_, irradiance_, radiance_, display_, slices_;
-  gl::Buffer triangles_, children_, root_buffer_, nodes_, nudges_, scratch_radiance_, view_stats_, capture_;
+      fresh_, irradiance_, radiance_, display_, slices_, view_stats_;
+  gl::Buffer triangles_, children_, root_buffer_, nodes_, nudges_, scratch_radiance_, capture_;
 };
 
 }  // namespace nusselt::gi

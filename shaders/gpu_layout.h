@@ -1,16 +1,19 @@
 // GPU layouts and limits shared by C++ and GLSL: the single source of truth for every constant
 // and std430 struct that crosses the CPU/GPU boundary. C++ includes it directly; shaders include
 // it through the Nusselt shader loader (an include of gpu_layout.h). Only types whose std430 layout
-// equals their C++ layout appear here (vec3 is always followed by one 4-byte member), and the
+// equals their C++ layout appear here (vec3 is always followed by one 4-byte member, uvec2 sits at
+// a multiple of 8 bytes), and the
 // C++ side checks every size with static_assert; tests also compare the offsets against what the
 // GL driver reports for shaders/selftest/layout_probe.comp.
 #ifdef __cplusplus
 #pragma once
 #include <cstdint>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 namespace nusselt::gpu {
 using uint = std::uint32_t;
+using glm::uvec2;
 using glm::uvec4;
 using glm::vec3;
 using glm::vec4;
@@ -49,6 +52,11 @@ using glm::vec4;
 // The same for meshes whose clusters carry normal cones (closed, opaque, one-sided): smaller
 // clusters bend less, so more of them face away whole (a far sun's back half).
 #define NU_CONE_CLUSTER_TRIANGLES 16u
+// Regions of change detection (engine/scene/cluster_tree.h): subtrees of the view hierarchy, at
+// most this many, one bit each of a uvec2 mask. A view reports the regions it walked into; the
+// scheduler wakes a point when a region its last view walked into changed.
+#define NU_CHANGE_REGIONS 64u
+#define NU_NO_REGION 0xffffffffu  // GpuClusterNode.region of the nodes above the regions
 
 // ---- Hemisphere views -------------------------------------------------------------------------
 // Invocations per view workgroup (one workgroup renders one view at a time).
@@ -117,6 +125,9 @@ using glm::vec4;
 // ---- Update scheduler (shaders/gi/schedule_*.comp, gi/update_scheduler.h) ----------------------
 // Invocations per workgroup of the scheduler's per-point passes (a power of two: their scans).
 #define NU_SCHEDULE_GROUP 256u
+// Point ranges that may move in one frame with regional change detection (set_points: a sun on
+// its orbit); more moves in a frame count as a change of everything.
+#define NU_MAX_MOVES_PER_FRAME 8u
 // Priority classes of the scheduler's histogram; the last one holds the overdue points (waited the
 // staleness bound), which are always taken.
 #define NU_PRIORITY_BUCKETS 64u
@@ -199,6 +210,10 @@ struct GpuViewStats {
   uint queue_overflows;       // refinements refused because the queue was full
   uint triangles_culled;      // coarsest-level triangles under the tree nodes the view culled whole
   uint triangles_recorded;    // triangles of the recorded cut (0: it overflowed, every pass walked)
+  uint padding;
+  // The regions of change detection (bit r: NU_CHANGE_REGIONS) of the nodes the view walked into,
+  // that is, did not cull; all bits when its walk started from triangle ranges (no hierarchy).
+  uvec2 regions_seen;
 };
 
 // One triangle of a view's recorded cut (binding 14): written by the depth pass, its weight by the
@@ -230,7 +245,7 @@ struct GpuClusterNode {
   uint first;        // the children, as a walk entry: first node or triangle,
   uint count_level;  // count << 16 | level (NU_NODE_LEVEL: a range of nodes)
   uint triangles;    // coarsest-level triangles below (statistics)
-  uint reserved;
+  uint region;       // the region of change detection it lies in, NU_NO_REGION above the regions
 };
 
 // Where a point's lighting comes from at one LOD level of its instance (gi/lighting_lod.h): the
@@ -255,6 +270,8 @@ struct GpuPointState {
   uint wait;       // frames waited while needed and dirty
   uint lit_frame;  // frame of the last view rendered for it
   uint level;      // lighting level chosen this frame (0: coarsest of its instance)
+  uvec2 seen;      // regions of change detection its last view walked into (all before its first)
+  uvec2 affects;   // regions whose views see a change of its irradiance (gi/change_regions.h)
 };
 // The scheduler's counters for one frame; the first three words are an indirect dispatch (the
 // kernel's are in a table of slices of their own, schedule_buffers.glsl).
@@ -271,6 +288,8 @@ struct GpuScheduleCounters {
   uint changed;           // some view of this frame changed its point beyond the tolerance
   uint changed_before;    // the same for the previous frame (what this frame's passes read)
   uint peak_irradiance;   // float bits of the largest irradiance channel any view wrote (kept)
+  uvec2 changed_regions;         // the regions those changes affect (GpuPointState.affects)
+  uvec2 changed_regions_before;  // the previous frame's, and what the host moved: what this frame reads
 };
 #ifdef __cplusplus
 static_assert(sizeof(GpuPoint) == 32, "GpuPoint must match its std430 layout");
@@ -278,12 +297,12 @@ static_assert(sizeof(GpuMaterial) == 32, "GpuMaterial must match its std430 layo
 static_assert(sizeof(GpuTriangle) == 16, "GpuTriangle must match its std430 layout");
 static_assert(sizeof(GpuLodLevel) == 16, "GpuLodLevel must match its std430 layout");
 static_assert(sizeof(GpuChildRange) == 12, "GpuChildRange must match its std430 layout");
-static_assert(sizeof(GpuViewStats) == 20, "GpuViewStats must match its std430 layout");
+static_assert(sizeof(GpuViewStats) == 32, "GpuViewStats must match its std430 layout");
 static_assert(sizeof(GpuClusterNode) == 48, "GpuClusterNode must match its std430 layout");
 static_assert(sizeof(GpuCutEntry) == 12, "GpuCutEntry must match its std430 layout");
 static_assert(sizeof(GpuPointSource) == 32, "GpuPointSource must match its std430 layout");
 static_assert(sizeof(GpuPointLod) == 16, "GpuPointLod must match its std430 layout");
-static_assert(sizeof(GpuPointState) == 16, "GpuPointState must match its std430 layout");
-static_assert(sizeof(GpuScheduleCounters) == 56, "GpuScheduleCounters must match its std430 layout");
+static_assert(sizeof(GpuPointState) == 32, "GpuPointState must match its std430 layout");
+static_assert(sizeof(GpuScheduleCounters) == 72, "GpuScheduleCounters must match its std430 layout");
 }  // namespace nusselt::gpu
 #endif

@@ -24,7 +24,8 @@ struct GameArgs {
   bool headless = false, points = false, no_warm_start = false, no_overlay = false, sharp_emitters = false;
   int frames = 0, width = 0, height = 0, resolution = 16, step_frame = -1;  // 0 x 0: the mode's default size
   std::uint32_t budget = 256, max_wait = 120;
-  double frame_time = 1.0 / 30.0, time = 0, time_speed = 10, blend = 0.25, lod_scale = 1, step = 0;
+  double frame_time = 1.0 / 30.0, time = 0, time_speed = 10, blend = 0.25, lod_scale = 1, step = 0, budget_ms = 0;
+  float wait_distance = 0;
   float cloud_softness = render::CloudLook{}.softness_m;
 };
 
@@ -44,10 +45,12 @@ void run(GameArgs a) {
   options.scheduler.resolution = a.resolution;
   options.scheduler.coverage = a.coverage == "point" ? gi::Coverage::Point : gi::Coverage::Area;
   options.scheduler.max_wait = a.max_wait;
+  options.scheduler.wait_distance = a.wait_distance;
   options.scheduler.blend_time_s = float(a.blend);
   options.scheduler.lod_scale = float(a.lod_scale);
   options.scheduler.sharp_emitters = a.sharp_emitters;
   options.budget = a.budget;
+  options.budget_ms = a.budget_ms;
   options.width = a.width;
   options.height = a.height;
   options.start_time_s = a.time;
@@ -120,7 +123,13 @@ void add_game_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--res", a->resolution, "Hemisphere view resolution")->check(CLI::IsMember({8, 16, 32, 64}));
   cmd->add_option("--coverage", a->coverage, "Kernel coverage mode")->check(CLI::IsMember({"area", "point"}));
   cmd->add_option("--budget", a->budget, "Views per frame (points past the staleness bound are added)");
+  cmd->add_option("--budget-ms", a->budget_ms,
+                  "And at most the views that fit this much kernel time (ms, measured per view; 0: no limit)")
+      ->check(finite_in(0.0, 1e5));
   cmd->add_option("--max-wait", a->max_wait, "Staleness bound: frames a needed point may wait")->check(whole_in(1, 65535));
+  cmd->add_option("--wait-distance", a->wait_distance,
+                  "Metres within which the staleness bound holds; beyond, it grows with distance (0: everywhere)")
+      ->check(finite_in(0.0, 1e7));
   cmd->add_option("--blend", a->blend, "Seconds for new lighting to blend in (1 - 1/e of the way); 0: at once")
       ->check(finite_in(0.0, 60.0));
   cmd->add_flag("--sharp-emitters", a->sharp_emitters,

@@ -33,8 +33,8 @@ FrameRecord GameSession::step(double dt_s, const PlayerInput& input) {
   scene_time_s_ += dt_s * options_.time_speed;
   player_->update(input, dt_s);
 
-  // Move the suns whose place changed.
-  bool lights_moved = false;
+  // Move the suns whose place changed: the scheduler wakes the points they concern (set_points).
+  bool suns_moved = false;
   if (scene_time_s_ != shown_scene_time_s_) {
     for (const scene::Sun& sun : scene_.suns) {
       if (sun.period_s == 0) continue;
@@ -44,17 +44,18 @@ FrameRecord GameSession::step(double dt_s, const PlayerInput& input) {
       std::copy(moved.begin(), moved.end(), flat_.points.begin() + inst->first_point);
       scene::refit_cluster_tree(flat_, flat_.cluster_tree, static_cast<std::uint32_t>(inst - flat_.instances.data()));
       scheduler_->set_points(inst->first_point, moved);
-      lights_moved = true;
+      suns_moved = true;
     }
-    if (lights_moved) scheduler_->set_cluster_nodes(flat_.cluster_tree.nodes);
+    if (suns_moved) scheduler_->set_cluster_nodes(flat_.cluster_tree.nodes);
     shown_scene_time_s_ = scene_time_s_;
   }
 
   gi::FrameInput in;
   in.camera = player_->eye();
   in.view_projection = view_projection();
-  in.budget = options_.warm_start && frames_ == 0 ? static_cast<std::uint32_t>(flat_.points.size()) : options_.budget;
-  in.lights_moved = lights_moved;
+  const bool warm_start = options_.warm_start && frames_ == 0;
+  in.budget = warm_start ? static_cast<std::uint32_t>(flat_.points.size()) : options_.budget;
+  in.budget_ms = warm_start ? 0.0 : options_.budget_ms;
   in.dt_s = dt_s;
   FrameRecord r;
   r.gi = scheduler_->update(in);

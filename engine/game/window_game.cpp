@@ -120,6 +120,10 @@ void draw_overlay(GameSession& s, const FrameRecord& r, double fps, HemispherePa
     int budget = int(s.options().budget);
     if (ImGui::SliderInt("budget (views)", &budget, 0, 8192, "%d", ImGuiSliderFlags_Logarithmic))
       s.options().budget = std::uint32_t(std::max(0, budget));
+    float budget_ms = float(s.options().budget_ms);
+    if (ImGui::SliderFloat("GI budget (ms)", &budget_ms, 0.0f, 1000.0f, budget_ms > 0 ? "%.1f" : "off",
+                           ImGuiSliderFlags_Logarithmic))
+      s.options().budget_ms = std::max(0.0f, budget_ms);
     static const int resolutions[] = {8, 16, 32, 64};
     int current = int(std::find(std::begin(resolutions), std::end(resolutions), s.scheduler().config().resolution) -
                       std::begin(resolutions));

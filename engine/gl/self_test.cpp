@@ -114,7 +114,8 @@ void check_layouts(SelfTestReport& report) {
                 {"triangles_rasterized", offsetof(GpuViewStats, triangles_rasterized)},
                 {"queue_overflows", offsetof(GpuViewStats, queue_overflows)},
                 {"triangles_culled", offsetof(GpuViewStats, triangles_culled)},
-                {"triangles_recorded", offsetof(GpuViewStats, triangles_recorded)}});
+                {"triangles_recorded", offsetof(GpuViewStats, triangles_recorded)},
+                {"regions_seen", offsetof(GpuViewStats, regions_seen)}});
   using gpu::GpuPointLod;
   using gpu::GpuPointSource;
   using gpu::GpuPointState;
@@ -135,13 +136,17 @@ void check_layouts(SelfTestReport& report) {
                {{"flags", offsetof(GpuPointState, flags)},
                 {"wait", offsetof(GpuPointState, wait)},
                 {"lit_frame", offsetof(GpuPointState, lit_frame)},
-                {"level", offsetof(GpuPointState, level)}});
+                {"level", offsetof(GpuPointState, level)},
+                {"seen", offsetof(GpuPointState, seen)},
+                {"affects", offsetof(GpuPointState, affects)}});
   check_struct(report, probe.id(), "counters", sizeof(GpuScheduleCounters),
                {{"apply_groups_x", offsetof(GpuScheduleCounters, apply_groups_x)},
                 {"queued", offsetof(GpuScheduleCounters, queued)},
                 {"visible_pending", offsetof(GpuScheduleCounters, visible_pending)},
                 {"changed_before", offsetof(GpuScheduleCounters, changed_before)},
-                {"peak_irradiance", offsetof(GpuScheduleCounters, peak_irradiance)}});
+                {"peak_irradiance", offsetof(GpuScheduleCounters, peak_irradiance)},
+                {"changed_regions", offsetof(GpuScheduleCounters, changed_regions)},
+                {"changed_regions_before", offsetof(GpuScheduleCounters, changed_regions_before)}});
   using gpu::GpuClusterNode;
   check_struct(report, probe.id(), "nodes", sizeof(GpuClusterNode),
                {{"centre", offsetof(GpuClusterNode, centre)},
@@ -151,7 +156,7 @@ void check_layouts(SelfTestReport& report) {
                 {"first", offsetof(GpuClusterNode, first)},
                 {"count_level", offsetof(GpuClusterNode, count_level)},
                 {"triangles", offsetof(GpuClusterNode, triangles)},
-                {"reserved", offsetof(GpuClusterNode, reserved)}});
+                {"region", offsetof(GpuClusterNode, region)}});
   using gpu::GpuCutEntry;
   check_struct(report, probe.id(), "cut", sizeof(GpuCutEntry),
                {{"triangle", offsetof(GpuCutEntry, triangle)},

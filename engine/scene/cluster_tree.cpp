@@ -228,6 +228,36 @@ void bound_inner(gpu::GpuClusterNode& node, const std::vector<gpu::GpuClusterNod
   node.cone_cos = c > 0.09f ? c : -1.0f;
 }
 
+// The regions of change detection: starting from the top nodes, the node with the most
+// triangles below it is replaced by its children while the regions stay within
+// NU_CHANGE_REGIONS (ties: the first node), so that regions are subtrees of about equal weight;
+// each node of a region's subtree gets its number, the nodes above get NU_NO_REGION.
+void assign_change_regions(ClusterTree& tree) {
+  std::vector<std::uint32_t> frontier;
+  for (const glm::uvec2& root : tree.roots)
+    for (std::uint32_t k = 0; k < (root.y >> 16); ++k) frontier.push_back(root.x + k);
+  for (;;) {
+    std::size_t widest = frontier.size();
+    for (std::size_t i = 0; i < frontier.size(); ++i) {
+      const gpu::GpuClusterNode& node = tree.nodes[frontier[i]];
+      const bool inner = (node.count_level & 0xffffu) == NU_NODE_LEVEL;
+      if (!inner || frontier.size() - 1 + (node.count_level >> 16) > NU_CHANGE_REGIONS) continue;
+      if (widest == frontier.size() || node.triangles > tree.nodes[frontier[widest]].triangles) widest = i;
+    }
+    if (widest == frontier.size()) break;
+    const gpu::GpuClusterNode node = tree.nodes[frontier[widest]];
+    frontier.erase(frontier.begin() + std::ptrdiff_t(widest));
+    for (std::uint32_t k = 0; k < (node.count_level >> 16); ++k) frontier.push_back(node.first + k);
+  }
+  std::sort(frontier.begin(), frontier.end());
+  for (gpu::GpuClusterNode& node : tree.nodes) node.region = NU_NO_REGION;
+  for (std::size_t r = 0; r < frontier.size(); ++r) tree.nodes[frontier[r]].region = static_cast<std::uint32_t>(r);
+  // Breadth first: a node's children come after it.
+  for (const gpu::GpuClusterNode& node : tree.nodes)
+    if (node.region != NU_NO_REGION && (node.count_level & 0xffffu) == NU_NODE_LEVEL)
+      for (std::uint32_t k = 0; k < (node.count_level >> 16); ++k) tree.nodes[node.first + k].region = node.region;
+}
+
 }  // namespace
 
 bool holds_see_through(const FlatScene& flat, const FlatInstance& inst) {
@@ -331,6 +361,7 @@ ClusterTree build_cluster_tree(FlatScene& flat) {
   }
   tree.instance_cone.assign(cone.begin(), cone.end());
   refit_cluster_tree(flat, tree);
+  assign_change_regions(tree);
   return tree;
 }
 

@@ -41,6 +41,11 @@ struct ClusterTree {
 // instances form the walk's first group, the only one the kernel's see-through passes walk.
 bool holds_see_through(const FlatScene& flat, const FlatInstance& inst);
 
+// A tree's nodes also say which region of change detection they lie in (GpuClusterNode.region):
+// at most NU_CHANGE_REGIONS subtrees of about equal triangle counts. A view reports the regions
+// it walked into, and the update scheduler relights a point when a region its last view walked
+// into changed (gi/change_regions.h).
+
 // Reorders the coarsest level of every instance of `flat` into clusters (of about
 // NU_CLUSTER_TRIANGLES triangles; consecutive meshlets merged so that the scene has at most
 // NU_MAX_CLUSTERS) and returns the tree over them with its bounds. Empty when the scene has more

@@ -24,7 +24,7 @@ constexpr const char* kMaterialDescr = "[('albedo', '<f4', (3,)), ('kind', '<u4'
 constexpr const char* kVec4Descr = "[('xyzw', '<f4', (4,))]";
 constexpr const char* kNodeDescr =
     "[('centre', '<f4', (3,)), ('radius', '<f4'), ('cone_axis', '<f4', (3,)), ('cone_cos', '<f4'), ('first', '<u4'), "
-    "('count_level', '<u4'), ('triangles', '<u4'), ('reserved', '<u4')]";
+    "('count_level', '<u4'), ('triangles', '<u4'), ('region', '<u4')]";
 
 constexpr const char* kShadedDescr =
     "[('triangle', '<u4'), ('first_sample', '<u4'), ('sample_count', '<u4'), ('geometric_distance', '<f4'), "

@@ -2,6 +2,7 @@
 
     PYTHONPATH=harness .venv/bin/python -m nusselt_harness.bench_game                 # valley, 640 x 360, budget 256
     PYTHONPATH=harness .venv/bin/python -m nusselt_harness.bench_game --budgets 256 1024
+    PYTHONPATH=harness .venv/bin/python -m nusselt_harness.bench_game --game-option=--wait-distance=150
 
 Per budget, one run: the warm start lights every needed point (frame 0), the sun holds still,
 and at frame 1 its clock jumps by 30 s (3 % of the valley's day, about 11 degrees of sun). The
@@ -10,8 +11,9 @@ point in the view frustum has been relit since the jump (the stats column visibl
 0), also given for half and 90 % of them: the scheduler takes points by priority, so the last,
 least important visible points (far, small) may wait up to the staleness bound (--max-wait,
 60 frames here). Frame time is the wall time of a frame's work (scheduling, the queued views, resolving, the
-display and reading the counters back), its mean over the frames after the jump. Prints a
-Markdown table for BENCHMARKS.md.
+display and reading the counters back), its mean over the frames after the jump; views/s are the
+views those frames rendered (the overdue ones beyond the budget included) over their wall time.
+Prints a Markdown table for BENCHMARKS.md.
 """
 from __future__ import annotations
 
@@ -27,7 +29,7 @@ from .paths import REPO_ROOT
 
 
 def run(nusselt: Path, scene: str, budget: int, resolution: int, width: int, height: int, step_s: float,
-        max_wait: int):
+        max_wait: int, game_options: list[str]):
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp)
         # Enough frames to relight every needed point, and for the last to reach the bound.
@@ -40,7 +42,7 @@ def run(nusselt: Path, scene: str, budget: int, resolution: int, width: int, hei
         done = subprocess.run([str(nusselt), "game", scene, "--headless", "--frames", str(frames), "--out", str(out),
                                "--res", str(resolution), "--width", str(width), "--height", str(height),
                                "--budget", str(budget), "--max-wait", str(max_wait), "--time-speed", "0",
-                               "--step-at", "1", "--step", str(step_s)],
+                               "--step-at", "1", "--step", str(step_s), *game_options],
                               capture_output=True, text=True)
         if done.returncode != 0:
             raise SystemExit(done.stdout + done.stderr)
@@ -64,7 +66,7 @@ def run(nusselt: Path, scene: str, budget: int, resolution: int, width: int, hei
     return {"budget": budget, "warm_views": int(rows[0]["views"]), "warm_s": float(rows[0]["cpu_ms"]) / 1000,
             "visible": int(after[0]["visible"]), "needed": int(after[0]["needed"]), "frame_ms": frame_ms,
             "gi_ms": gi_ms, "display_ms": display_ms, "latency": [latency(s) for s in (0.5, 0.9, 1.0)],
-            "views_per_s": budget / (frame_ms / 1000), "max_wait": max_wait}
+            "views_per_s": sum(int(r["views"]) for r in after) / (frame_ms * len(after) / 1000), "max_wait": max_wait}
 
 
 def main():
@@ -77,10 +79,13 @@ def main():
     parser.add_argument("--height", type=int, default=360)
     parser.add_argument("--step", type=float, default=30.0, help="seconds the sun's clock jumps")
     parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
+    parser.add_argument("--game-option", action="append", default=[],
+                        help="passed on to `nusselt game` (repeatable), e.g. --game-option=--wait-distance=150")
     args = parser.parse_args()
-    results = [run(args.bin, args.scene, b, args.res, args.width, args.height, args.step, args.max_wait)
-               for b in args.budgets]
-    print(f"{args.scene}, {args.width} x {args.height}, views at {args.res} x {args.res}, {os.cpu_count()} cores")
+    results = [run(args.bin, args.scene, b, args.res, args.width, args.height, args.step, args.max_wait,
+                   args.game_option) for b in args.budgets]
+    options = f", {' '.join(args.game_option)}" if args.game_option else ""
+    print(f"{args.scene}, {args.width} x {args.height}, views at {args.res} x {args.res}, {os.cpu_count()} cores{options}")
     print()
     print("| budget (views/frame) | needed points | of them visible | warm start | frame time | of it: GI passes (GPU) | "
           "display (GPU) | views/s | 50 % of the visible relit after a sun jump | 90 % | all (staleness bound) |")

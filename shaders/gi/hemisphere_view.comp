@@ -221,6 +221,9 @@ vec3 view_offset;
 uint cut_base;
 uint cut_count;
 bool recorded;
+// The regions of change detection (GpuClusterNode.region) of the nodes this invocation's part of
+// the depth pass's walk entered, a bit each; all when the walk started from triangle ranges.
+uvec2 regions_walked;
 
 // Corner `v` of a triangle in view space.
 vec3 view_corner(uint v) { return to_view_space(view_rotation, points[v].position, view_point, view_offset); }
@@ -241,6 +244,7 @@ shared uint culled;
 shared uint background_pixels;  // area mode: pixel centres that see no triangle
 shared uint cut_full;           // nonzero: some invocation's share of the record overflowed
 shared uint cut_entries;        // entries recorded, all invocations together
+shared uint regions_seen[2];    // the invocations' regions_walked together
 shared uvec2 lod_list[2][NU_LOD_LIST_CAPACITY];  // entries as in Roots
 shared uint lod_prefix[NU_LOD_LIST_CAPACITY + 1u];  // triangles before each entry of the list walked now
 shared uint lod_filled[2];
@@ -729,13 +733,17 @@ void render_view(uint view) {
     background_pixels = 0u;
     cut_full = 0u;
     cut_entries = 0u;
+    regions_seen[0] = regions_seen[1] = 0u;
   }
   barrier();
 
   vec3 sum = vec3(0.0);
   float weight = 0.0;
+  regions_walked = uvec2(0u);
   walk(PASS_DEPTH, sum, weight);  // and records the cut
   if (cut_count > 0u) atomicAdd(cut_entries, cut_count);
+  if (regions_walked.x != 0u) atomicOr(regions_seen[0], regions_walked.x);
+  if (regions_walked.y != 0u) atomicOr(regions_seen[1], regions_walked.y);
   groupMemoryBarrier();  // the record (read across invocations: pixels claimed by slot)
   barrier();
   recorded = u_cut_slots > 0u && cut_full == 0u;
@@ -823,7 +831,8 @@ void render_view(uint view) {
     vec3 e = 3.14159265358979 * mean;
     irradiance_out[point_index] = vec4(e, 0.0);
     radiance_out[point_index] = vec4(material.emission + material.albedo * e * 0.318309886183791, 0.0);
-    stats[view] = GpuViewStats(visited, rasterized, overflows, culled, recorded ? cut_entries : 0u);
+    stats[view] = GpuViewStats(visited, rasterized, overflows, culled, recorded ? cut_entries : 0u, 0u,
+                               uvec2(regions_seen[0], regions_seen[1]));
   }
 }
 

@@ -52,7 +52,8 @@ uint lod_entry_of(uint k, uint entries) {
 // One item of the list walked now (the k-th of `total`): a node's or a triangle's `index`, and
 // what it would hand on, `child`: a node that can show always does (reach = +inf), a triangle
 // with children where its nearest point (`distance`) is closer than `reach` times the round's
-// tightening (see walk()). Culled nodes are counted when `count_culled`.
+// tightening (see walk()). On the depth pass's first visit (`first_visit`), culled nodes are
+// counted and the regions of change detection of the nodes entered noted (regions_walked).
 struct WalkItem {
   uint index;
   bool node;
@@ -62,7 +63,7 @@ struct WalkItem {
 
 bool hands_on(WalkItem item, float tighten) { return item.reach >= 0.0 && item.distance < item.reach * tighten; }
 
-WalkItem walk_item(uint k, uint total, uint source, uint entries, bool count_culled) {
+WalkItem walk_item(uint k, uint total, uint source, uint entries, bool first_visit) {
   WalkItem item = WalkItem(0u, false, 0.0, -1.0, uvec2(0u));
   if (k >= total) return item;
   uint e = lod_entry_of(k, entries);
@@ -75,7 +76,9 @@ WalkItem walk_item(uint k, uint total, uint source, uint entries, bool count_cul
     if (node_visible(n)) {
       item.reach = uintBitsToFloat(0x7f800000u);  // +inf: always
       item.child = uvec2(n.first, n.count_level);
-    } else if (count_culled) {
+      if (first_visit && n.region < NU_CHANGE_REGIONS)
+        regions_walked[n.region / 32u] |= 1u << (n.region % 32u);
+    } else if (first_visit) {
       atomicAdd(culled, n.triangles);
     }
   } else {
@@ -200,6 +203,8 @@ void walk(int pass, inout vec3 sum, inout float weight) {
       bool node = level == NU_NODE_LEVEL;
       chunk_items += entry.y >> 16;
       if (!node) chunk_visited += entry.y >> 16;
+      // A root of triangles, not of nodes: the view stands in no regions, so it may see them all.
+      if (pass == PASS_DEPTH && source == 2u && !node) regions_walked = uvec2(~0u);
       chunk_refines = chunk_refines || node || levels[level].distance_threshold > 0.0;
     }
     if (thread == 0u) {

@@ -28,16 +28,17 @@ void main() {
   levels[0].first_triangle += levels[1].triangle_count + uint(levels[1].distance_threshold + levels[1].geometric_error);
   children[0].first += children[1].count + uint(children[1].distance_threshold);
   stats[0].triangles_visited += stats[1].triangles_rasterized + stats[1].queue_overflows + stats[1].triangles_culled +
-                              stats[1].triangles_recorded;
+                              stats[1].triangles_recorded + stats[1].padding + stats[1].regions_seen.y;
   sources[0].weight += vec3(sources[1].a + sources[1].b + sources[1].c + sources[1].direct + sources[1].level);
   point_lods[0].first_source += point_lods[1].first_level + point_lods[1].level_count + point_lods[1].flags;
-  states[0].flags += states[1].wait + states[1].lit_frame + states[1].level;
+  states[0].flags += states[1].wait + states[1].lit_frame + states[1].level + states[1].seen.y + states[1].affects.y;
   counters[0].apply_groups_x += counters[1].apply_groups_y + counters[1].apply_groups_z + counters[1].queued +
                                  counters[1].threshold_bucket + counters[1].threshold_take + counters[1].needed +
                                  counters[1].waiting + counters[1].overdue + counters[1].visible +
                                  counters[1].visible_pending + counters[1].changed + counters[1].changed_before +
-                                 counters[1].peak_irradiance;
+                                 counters[1].peak_irradiance + counters[1].changed_regions.y +
+                                 counters[1].changed_regions_before.y;
   nodes[0].centre += nodes[1].cone_axis * (nodes[1].radius + nodes[1].cone_cos);
-  nodes[0].first += nodes[1].count_level + nodes[1].triangles + nodes[1].reserved;
+  nodes[0].first += nodes[1].count_level + nodes[1].triangles + nodes[1].region;
   cut[0].triangle += uint(cut[1].weight) + cut[2].pixels;
 }

@@ -39,7 +39,8 @@ def test_headless_frames_with_a_moving_sun(nusselt_bin, tmp_path):
     rows = stats(out)
     assert len(rows) == 6
     assert list(rows[0]) == ("frame,game_time_s,scene_time_s,sun_elevation_deg,views,needed,waiting,overdue,visible,"
-                             "visible_pending,changed,schedule_ms,kernel_ms,resolve_ms,display_ms,cpu_ms,exposure"
+                             "visible_pending,changed,schedule_ms,kernel_ms,resolve_ms,display_ms,cpu_ms,exposure,budget,"
+                             "regions_changed"
                              ).split(",")
     elevations = [float(r["sun_elevation_deg"]) for r in rows]
     assert all(b > a for a, b in zip(elevations, elevations[1:])), "the sun rises in the morning of this scene"

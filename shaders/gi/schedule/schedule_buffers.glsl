@@ -25,11 +25,20 @@ layout(std430, binding = 11) buffer Fresh { vec4 fresh[]; }; // E the kernel wro
 layout(std430, binding = 12) buffer Irradiance { vec4 irradiance[]; };  // resolved E
 layout(std430, binding = 13) buffer Radiance { vec4 radiance[]; };      // resolved L: the kernel's input
 layout(std430, binding = 14) buffer Display { vec4 display[]; };        // L blended in over time
+// The last two only where a pass defines their names before the include: a compute shader may
+// declare at most 16 storage blocks (llvmpipe counts the unused ones too).
+#ifdef NU_SCHEDULE_KERNEL_SLICES
 // Not per point: the kernel's indirect dispatches, one group count (x, 1, 1) per slice of
 // NU_KERNEL_SLICE_VIEWS queued views (see NU_MAX_VIEWS_PER_GROUP in gpu_layout.h).
 layout(std430, binding = 15) buffer KernelSlices { uint kernel_slices[]; };
+#endif
+#ifdef NU_SCHEDULE_VIEW_STATS
+// Per queued view: the kernel's counters, with the regions of change detection it walked into.
+layout(std430, binding = 16) readonly buffer ViewStats { GpuViewStats view_stats[]; };
+#endif
 
 uniform uint u_point_count;
 
 uint point_index() { return gl_GlobalInvocationID.x; }
 float max3(vec3 v) { return max(v.x, max(v.y, v.z)); }
+bool any_bit(uvec2 mask) { return (mask.x | mask.y) != 0u; }

@@ -9,8 +9,10 @@
 // light to settle):
 //   score = (wait + 1) * 4^step * u_near^2 / (u_near^2 + d^2) * (visible ? 1 : u_offscreen_weight)
 //           * (lit since the lights moved ? 1 : 64),
-// in classes of one octave (2^-31 .. 2^31). A point that has waited u_max_wait - 1 frames is overdue: its
-// class is taken whatever the budget, so that no point waits more than u_max_wait frames.
+// in classes of one octave (2^-31 .. 2^31). A point that has waited its staleness bound less one
+// frame is overdue: its class is taken whatever the budget, so that no point waits longer than its
+// bound: u_max_wait frames within u_wait_distance of the camera (or anywhere, when that is 0),
+// u_max_wait * d / u_wait_distance beyond (the update rate falls with distance).
 #include "gi/schedule/schedule_buffers.glsl"
 
 layout(local_size_x = NU_SCHEDULE_GROUP) in;
@@ -19,6 +21,12 @@ uniform vec3 u_camera;
 uniform float u_near;
 uniform float u_offscreen_weight;
 uniform uint u_max_wait;
+uniform float u_wait_distance;
+
+uint staleness_bound(float d) {
+  if (!(u_wait_distance > 0.0) || d <= u_wait_distance) return u_max_wait;
+  return uint(min(float(u_max_wait) * d / u_wait_distance, 65535.0));
+}
 uniform uint u_lights_changed_frame;  // the frame the lights last moved
 
 void main() {
@@ -39,11 +47,11 @@ void main() {
     if ((state.flags & NU_POINT_DIRTY) != 0u) {
       atomicAdd(counters.waiting, 1u);
       atomicAdd(histogram[NU_PRIORITY_BUCKETS + min(state.wait, NU_STALENESS_BINS - 1u)], 1u);
-      if (state.wait + 1u >= u_max_wait) {
+      float d = distance(points[p].position, u_camera);
+      if (state.wait + 1u >= staleness_bound(d)) {
         bucket = NU_PRIORITY_OVERDUE;
         atomicAdd(counters.overdue, 1u);
       } else {
-        float d = distance(points[p].position, u_camera);
         uint level_step = lod.level_count - 1u - state.level;
         float score = float(state.wait + 1u) * exp2(2.0 * float(level_step)) * u_near * u_near / (u_near * u_near + d * d) *
                       (visible ? 1.0 : u_offscreen_weight) * (behind_the_lights ? 64.0 : 1.0);

@@ -2,6 +2,7 @@
 // Scheduler pass 4 (one invocation): where the budget runs out. Classes are taken from the highest
 // down; the overdue class always, the class where the budget ends (the threshold) only for its
 // first points in point order. Writes the frame's indirect dispatches.
+#define NU_SCHEDULE_KERNEL_SLICES
 #include "gi/schedule/schedule_buffers.glsl"
 
 layout(local_size_x = 1) in;

@@ -301,11 +301,9 @@ TEST_F(Scheduler, NothingIsRelitWhenNothingMoves) {
   const std::vector<glm::vec4> shown = scheduler.read_display();
   scheduler.update(looking_from(s.cameras.at(0), n));
   EXPECT_TRUE(same_bits(scheduler.read_display(), shown)) << "the blend has settled too";
-  // The sun moves once: the scheduler wakes up.
-  FrameInput in = looking_from(s.cameras.at(0), n);
+  // The sun moves once: the scheduler wakes up (set_points says what moved).
   scheduler.set_points(find_instance(flat, "sun")->first_point, sun_points(flat, s.suns.at(0), 5.0));
-  in.lights_moved = true;
-  EXPECT_GT(scheduler.update(in).queued, 0u);
+  EXPECT_GT(scheduler.update(looking_from(s.cameras.at(0), n)).queued, 0u);
 }
 
 // Far from the camera the terrain is lit on its coarse level: only that level's vertices get
