@@ -35,7 +35,8 @@ FrameRecord run_headless(GameSession& session, const HeadlessOptions& options) {
       scene::write_point_table(options.out / fmt::format("points_{:04d}.npy", f), session.flat(), {e, l});
     }
     const gi::FrameStats& g = r.gi;
-    csv += fmt::format("{},{:.6f},{:.6f},{:.4f},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.6g},{},{}\n", f,
+    csv += fmt::format("{},{:.6f},{:.6f},{:.4f},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.6g},{},{}\n",
+                       f,
                        r.game_time_s, r.scene_time_s, r.sun_elevation_deg, g.queued, g.needed, g.waiting, g.overdue,
                        g.visible, g.visible_pending, g.changed ? 1 : 0, g.schedule_ms, g.kernel_ms, g.resolve_ms,
                        r.display_ms, r.cpu_ms, r.exposure, g.budget, g.regions_changed);

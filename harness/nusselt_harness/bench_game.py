@@ -85,7 +85,8 @@ def main():
     results = [run(args.bin, args.scene, b, args.res, args.width, args.height, args.step, args.max_wait,
                    args.game_option) for b in args.budgets]
     options = f", {' '.join(args.game_option)}" if args.game_option else ""
-    print(f"{args.scene}, {args.width} x {args.height}, views at {args.res} x {args.res}, {os.cpu_count()} cores{options}")
+    print(f"{args.scene}, {args.width} x {args.height}, views at {args.res} x {args.res}, "
+          f"{os.cpu_count()} cores{options}")
     print()
     print("| budget (views/frame) | needed points | of them visible | warm start | frame time | of it: GI passes (GPU) | "
           "display (GPU) | views/s | 50 % of the visible relit after a sun jump | 90 % | all (staleness bound) |")

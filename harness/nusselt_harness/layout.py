@@ -9,8 +9,8 @@ import numpy as np
 
 from .paths import SHADER_ROOT
 
-_MEMBER_TYPES = {"vec3": ("<f4", 3), "vec4": ("<f4", 4), "uvec2": ("<u4", 2), "uvec4": ("<u4", 4), "float": ("<f4", None),
-                 "uint": ("<u4", None)}
+_MEMBER_TYPES = {"vec3": ("<f4", 3), "vec4": ("<f4", 4), "uvec2": ("<u4", 2), "uvec4": ("<u4", 4),
+                 "float": ("<f4", None), "uint": ("<u4", None)}
 
 
 def _snake(name: str) -> str:

@@ -88,7 +88,8 @@ std::uint32_t relit_since(const UpdateScheduler& scheduler, const scene::FlatSce
   const scene::FlatInstance& inst = *scene::find_instance(flat, instance);
   const std::vector<gpu::GpuPointState> states = scheduler.read_states();
   std::uint32_t n = 0;
-  for (std::uint32_t p = inst.first_point; p < inst.first_point + inst.point_count; ++p) n += states[p].lit_frame > since;
+  for (std::uint32_t p = inst.first_point; p < inst.first_point + inst.point_count; ++p)
+    n += states[p].lit_frame > since ? 1 : 0;
   return n;
 }
 
@@ -99,8 +100,10 @@ TEST_F(RegionalChange, TheTwoCornersAreRegionsThatNeverSeeEachOther) {
   const scene::FlatInstance& floor = *scene::find_instance(flat, "floor");
   const scene::FlatInstance& ceiling = *scene::find_instance(flat, "ceiling");
   glm::uvec2 above(0u), below(0u);
-  for (std::uint32_t p = floor.first_point; p < floor.first_point + floor.point_count; ++p) above |= regions.shown[p];
-  for (std::uint32_t p = ceiling.first_point; p < ceiling.first_point + ceiling.point_count; ++p) below |= regions.shown[p];
+  for (std::uint32_t p = floor.first_point; p < floor.first_point + floor.point_count; ++p)
+    above |= regions.shown[p];
+  for (std::uint32_t p = ceiling.first_point; p < ceiling.first_point + ceiling.point_count; ++p)
+    below |= regions.shown[p];
   EXPECT_NE(above, glm::uvec2(0u));
   EXPECT_NE(below, glm::uvec2(0u));
   EXPECT_EQ(above & below, glm::uvec2(0u)) << "the floor's and the ceiling's clusters share no region";

@@ -142,7 +142,9 @@ TEST_F(TwoSided, ReferenceModelsSendTheLightThrough) {
     options.samples = 65536;  // 3 standard errors of the glow: about 5 % of it
     options.views = {front, above};  // the card's back is estimated too, for the front's radiance
     const reference::ReferenceSolution direct = reference::reference_irradiance(flat, options);
-    if (model == reference::Model::Consistent) EXPECT_NEAR(direct.radiance[front].x, glow, 3 * 0.01 * glow);
+    if (model == reference::Model::Consistent) {
+      EXPECT_NEAR(direct.radiance[front].x, glow, 3 * 0.01 * glow);
+    }
     options.bounces = 1;
     const reference::ReferenceSolution bounced = reference::reference_irradiance(flat, options);
     return std::pair(bounced.irradiance[above].x - direct.irradiance[above].x,
