@@ -144,10 +144,9 @@ void UpdateScheduler::set_points(std::uint32_t first, const std::vector<gpu::Gpu
   for (std::uint32_t i = first; i < first + points.size(); ++i) moved_regions_ |= shown_[i];
 }
 
-std::uint32_t UpdateScheduler::budget_for(const FrameInput& in) const {
-  if (!(in.budget_ms > 0) || !(ms_per_view_ > 0)) return in.budget;
-  const double views = std::floor(in.budget_ms / ms_per_view_);
-  return static_cast<std::uint32_t>(std::clamp(views, 1.0, double(std::max<std::uint32_t>(in.budget, 1))));
+std::uint32_t UpdateScheduler::views_in_time(const FrameInput& in) const {
+  if (!(in.budget_ms > 0) || !(ms_per_view_ > 0)) return 0xffffffffu;
+  return static_cast<std::uint32_t>(std::clamp(std::floor(in.budget_ms / ms_per_view_), 1.0, 1e9));
 }
 
 FrameStats UpdateScheduler::update(const FrameInput& in) {
@@ -196,14 +195,18 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
   glUniform3fv(uniform(passes_->priority, "u_camera"), 1, glm::value_ptr(in.camera));
   glUniform1f(uniform(passes_->priority, "u_near"), config_.near_distance);
   glUniform1f(uniform(passes_->priority, "u_offscreen_weight"), config_.offscreen_weight);
-  glUniform1ui(uniform(passes_->priority, "u_max_wait"), config_.max_wait);
+  // A time budget replaces the staleness bound: no point is overdue, all are taken by priority,
+  // in which the frames waited weigh (an overdue class taken in point order would crowd out the
+  // visible points whenever the time allows fewer views than reach the bound).
+  const std::uint32_t timed = views_in_time(in);
+  glUniform1ui(uniform(passes_->priority, "u_max_wait"), timed != 0xffffffffu ? 0xffffffffu : config_.max_wait);
   glUniform1f(uniform(passes_->priority, "u_wait_distance"), config_.wait_distance);
   glUniform1ui(uniform(passes_->priority, "u_lights_changed_frame"), lights_changed_frame_);
   glDispatchCompute(groups, 1, 1);
   glMemoryBarrier(kBarrier);
 
   per_point(passes_->select);
-  stats.budget = budget_for(in);
+  stats.budget = std::min(in.budget, timed);
   glUniform1ui(uniform(passes_->select, "u_budget"), stats.budget);
   glUniform1ui(uniform(passes_->select, "u_slice_count"), slice_count_);
   glDispatchCompute(1, 1, 1);
@@ -263,10 +266,12 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
   stats.schedule_ms = schedule_timer.elapsed_ms();
   stats.kernel_ms = kernel_timer.elapsed_ms();
   stats.resolve_ms = resolve_timer.elapsed_ms();
-  // The time per view for the next frames' budget in milliseconds: smoothed, as one frame's
+  // The time per view for the next frames' budget in milliseconds: the schedule passes' and the
+  // kernel's together (llvmpipe books the kernel's time in either interval), per view, so that a
+  // frame's fixed part counts in too and the two converge on the budget; smoothed, as one frame's
   // timing on a shared GPU is noisy.
   if (stats.queued > 0) {
-    const double per_view = stats.kernel_ms / stats.queued;
+    const double per_view = (stats.schedule_ms + stats.kernel_ms) / stats.queued;
     ms_per_view_ = ms_per_view_ > 0 ? 0.75 * ms_per_view_ + 0.25 * per_view : per_view;
   }
   return stats;

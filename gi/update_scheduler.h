@@ -16,7 +16,7 @@
 //  4. select: the class where the budget runs out (in views, and in milliseconds of kernel time
 //     when asked: the views the last frames' time per view allows); the overdue class (waited its
 //     staleness bound, which grows with distance when asked) is always taken, so that no point
-//     waits longer than its bound.
+//     waits longer than its bound; a time budget replaces the bound.
 //  5-7. count, scan, emit: the queue of views in point order, by prefix sums (deterministic).
 //  Then the hemisphere kernel, dispatched indirectly on the queue.
 //  8. apply: the new irradiance becomes each rendered point's lit value, and the regions its view
@@ -64,8 +64,11 @@ struct FrameInput {
   glm::vec3 camera{0.0f};          // the player's eye, world space
   glm::mat4 view_projection{1.0f}; // of the player camera (for the frustum)
   std::uint32_t budget = 256;      // views this frame (the overdue ones are taken beyond it)
-  // Kernel time this frame, milliseconds (0: no limit): at most the views the measured time per
-  // view of the last frames allows, never more than `budget`, at least one.
+  // GI time this frame, milliseconds (0: no limit): the schedule passes and the kernel. At most
+  // the views (at least one) the last frames' time per view allows (their schedule and kernel
+  // time over their views: the passes' fixed part counts in, so frames converge on the budget),
+  // and at most `budget`. A time budget replaces the staleness bound: every point is taken by
+  // priority, in which the frames it waited weigh, and none is overdue.
   double budget_ms = 0.0;
   // Everything may have changed (an emitter changed its emission, the scene was edited): every
   // point wakes. Points moved with set_points need not say so: they wake what they concern.
@@ -128,7 +131,8 @@ class UpdateScheduler {
     glm::vec4 bounds{0.0f};  // of the points' new positions: centre, radius
   };
   void bind_tables() const;
-  std::uint32_t budget_for(const FrameInput& input) const;
+  // The views budget_ms allows at the measured time per view (0xffffffff: no time budget).
+  std::uint32_t views_in_time(const FrameInput& input) const;
 
   const scene::FlatScene& scene_;
   SchedulerConfig config_;
@@ -139,7 +143,7 @@ class UpdateScheduler {
   std::vector<Move> moves_;
   glm::uvec2 moved_regions_{0u};    // regions whose views saw the moved points
   float origin_slack_ = 0.0f;       // metres: how far a view origin may lie from its point
-  double ms_per_view_ = 0.0;        // kernel time per view, smoothed over the frames (0: none yet)
+  double ms_per_view_ = 0.0;        // schedule and kernel time per view, smoothed (0: none yet)
   std::unique_ptr<Passes> passes_;
   std::unique_ptr<HemisphereKernel> kernel_, capture_kernel_;
   LodRoots roots_;

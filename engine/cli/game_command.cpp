@@ -124,7 +124,7 @@ void add_game_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--coverage", a->coverage, "Kernel coverage mode")->check(CLI::IsMember({"area", "point"}));
   cmd->add_option("--budget", a->budget, "Views per frame (points past the staleness bound are added)");
   cmd->add_option("--budget-ms", a->budget_ms,
-                  "And at most the views that fit this much kernel time (ms, measured per view; 0: no limit)")
+                  "And at most the views that fit this much GI time (schedule and kernel ms; 0: no limit)")
       ->check(finite_in(0.0, 1e5));
   cmd->add_option("--max-wait", a->max_wait, "Staleness bound: frames a needed point may wait")->check(whole_in(1, 65535));
   cmd->add_option("--wait-distance", a->wait_distance,

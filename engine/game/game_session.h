@@ -18,7 +18,7 @@ namespace nusselt::game {
 struct GameOptions {
   gi::SchedulerConfig scheduler;
   std::uint32_t budget = 256;      // views per frame
-  double budget_ms = 0.0;          // and at most this much kernel time per frame (0: no limit)
+  double budget_ms = 0.0;          // and at most this much GI time per frame, ms (0: no limit)
   int width = 640, height = 360;
   double start_time_s = 0;         // scene time of the first frame (the sun's place)
   double time_speed = 1;           // scene seconds per game second (0 holds the sun)

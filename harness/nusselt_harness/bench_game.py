@@ -55,8 +55,8 @@ def run(nusselt: Path, scene: str, budget: int, resolution: int, width: int, hei
     def latency(share):
         """Frames (the jump's own included) and their wall time until `share` of the visible are relit."""
         done = next((i for i, r in enumerate(after) if int(r["visible_pending"]) <= (1 - share) * visible), None)
-        if done is None:
-            raise SystemExit(f"budget {budget}: {share:.0%} not refreshed within {frames} frames")
+        if done is None:  # a time budget (--budget-ms) may hold points past the staleness bound
+            return None
         return done + 1, sum(float(r["cpu_ms"]) for r in after[:done + 1]) / 1000
     frame_ms = sum(float(r["cpu_ms"]) for r in after) / len(after)
     # llvmpipe's timestamps land the kernel's time in the schedule or the kernel interval from
@@ -66,7 +66,8 @@ def run(nusselt: Path, scene: str, budget: int, resolution: int, width: int, hei
     return {"budget": budget, "warm_views": int(rows[0]["views"]), "warm_s": float(rows[0]["cpu_ms"]) / 1000,
             "visible": int(after[0]["visible"]), "needed": int(after[0]["needed"]), "frame_ms": frame_ms,
             "gi_ms": gi_ms, "display_ms": display_ms, "latency": [latency(s) for s in (0.5, 0.9, 1.0)],
-            "views_per_s": sum(int(r["views"]) for r in after) / (frame_ms * len(after) / 1000), "max_wait": max_wait}
+            "views_per_s": sum(int(r["views"]) for r in after) / (frame_ms * len(after) / 1000), "max_wait": max_wait,
+            "frames": len(after)}
 
 
 def main():
@@ -92,7 +93,7 @@ def main():
           "display (GPU) | views/s | 50 % of the visible relit after a sun jump | 90 % | all (staleness bound) |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in results:
-        lat = [f"{f} frames, {s:.1f} s" for f, s in r["latency"]]
+        lat = [f"{x[0]} frames, {x[1]:.1f} s" if x else f"not within {r['frames']} frames" for x in r["latency"]]
         print(f"| {r['budget']} | {r['needed']:,} | {r['visible']:,} | {r['warm_views']:,} views, {r['warm_s']:.1f} s | "
               f"{r['frame_ms']:.0f} ms | {r['gi_ms']:.0f} ms | {r['display_ms']:.1f} ms | {r['views_per_s']:.0f} | "
               f"{lat[0]} | {lat[1]} | {lat[2]} ({r['max_wait']} frames) |")

@@ -202,13 +202,15 @@ TEST_F(RegionalChange, TheStalenessBoundGrowsWithDistance) {
   EXPECT_GT(far, 100u);
 }
 
-// A budget in milliseconds: once the kernel's time per view is known, a budget far below one
-// view takes one view a frame, and one far above the view budget takes the view budget.
+// A budget in milliseconds: once the time per view is known, a budget far below one view takes one
+// view a frame, and one far above the view budget takes the view budget; the time budget replaces
+// the staleness bound (no point is overdue), which a view budget alone keeps.
 TEST_F(RegionalChange, ABudgetInMillisecondsTakesTheViewsItsTimeAllows) {
   const scene::Scene s = two_corners();
   const scene::FlatScene flat = scene::flatten(s);
   SchedulerConfig config;
   config.resolution = 8;
+  config.max_wait = 2;
   UpdateScheduler scheduler(flat, config);
   FrameInput in = frame_input(s, 20);
   in.lights_moved = true;  // every point always waiting
@@ -218,11 +220,16 @@ TEST_F(RegionalChange, ABudgetInMillisecondsTakesTheViewsItsTimeAllows) {
     const FrameStats stats = scheduler.update(in);
     EXPECT_EQ(stats.budget, 1u);
     EXPECT_EQ(stats.queued, 1u);
+    EXPECT_EQ(stats.overdue, 0u);
   }
   in.budget_ms = 1e6;
-  const FrameStats stats = scheduler.update(in);
+  FrameStats stats = scheduler.update(in);
   EXPECT_EQ(stats.budget, 20u);
   EXPECT_EQ(stats.queued, 20u);
+  in.budget_ms = 0;
+  stats = scheduler.update(in);
+  EXPECT_GT(stats.overdue, 20u) << "the points that waited through the time budget's frames";
+  EXPECT_EQ(stats.queued, stats.overdue) << "the overdue ones beyond the view budget";
 }
 
 }  // namespace
