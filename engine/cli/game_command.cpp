@@ -25,7 +25,9 @@ struct GameArgs {
   int frames = 0, width = 0, height = 0, resolution = 16, step_frame = -1;  // 0 x 0: the mode's default size
   std::uint32_t budget = 256, max_wait = 120;
   double frame_time = 1.0 / 30.0, time = 0, time_speed = 10, blend = 0.25, lod_scale = 1, step = 0, budget_ms = 0;
-  float wait_distance = 0;
+  // The staleness bound holds within this many metres (BENCHMARKS.md, "The game before and after
+  // issue 16": frames 0.72x as long, visible points relit sooner on the valley).
+  float wait_distance = 150;
   float cloud_softness = render::CloudLook{}.softness_m;
 };
 
@@ -129,6 +131,7 @@ void add_game_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--max-wait", a->max_wait, "Staleness bound: frames a needed point may wait")->check(whole_in(1, 65535));
   cmd->add_option("--wait-distance", a->wait_distance,
                   "Metres within which the staleness bound holds; beyond, it grows with distance (0: everywhere)")
+      ->capture_default_str()
       ->check(finite_in(0.0, 1e7));
   cmd->add_option("--blend", a->blend, "Seconds for new lighting to blend in (1 - 1/e of the way); 0: at once")
       ->check(finite_in(0.0, 60.0));

@@ -2,7 +2,7 @@
 
     PYTHONPATH=harness .venv/bin/python -m nusselt_harness.bench_game                 # valley, 640 x 360, budget 256
     PYTHONPATH=harness .venv/bin/python -m nusselt_harness.bench_game --budgets 256 1024
-    PYTHONPATH=harness .venv/bin/python -m nusselt_harness.bench_game --game-option=--wait-distance=150
+    PYTHONPATH=harness .venv/bin/python -m nusselt_harness.bench_game --game-option=--budget-ms=300
 
 Per budget, one run: the warm start lights every needed point (frame 0), the sun holds still,
 and at frame 1 its clock jumps by 30 s (3 % of the valley's day, about 11 degrees of sun). The
@@ -81,7 +81,7 @@ def main():
     parser.add_argument("--step", type=float, default=30.0, help="seconds the sun's clock jumps")
     parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
     parser.add_argument("--game-option", action="append", default=[],
-                        help="passed on to `nusselt game` (repeatable), e.g. --game-option=--wait-distance=150")
+                        help="passed on to `nusselt game` (repeatable), e.g. --game-option=--budget-ms=300")
     args = parser.parse_args()
     results = [run(args.bin, args.scene, b, args.res, args.width, args.height, args.step, args.max_wait,
                    args.game_option) for b in args.budgets]
