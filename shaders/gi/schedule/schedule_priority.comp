@@ -20,14 +20,15 @@ layout(local_size_x = NU_SCHEDULE_GROUP) in;
 uniform vec3 u_camera;
 uniform float u_near;
 uniform float u_offscreen_weight;
-uniform uint u_max_wait;
+uniform uint u_max_wait;         // 0xffffffff: no bound (a time budget, gi/update_scheduler.h)
 uniform float u_wait_distance;
+uniform uint u_lights_changed_frame;  // the frame the lights last moved
 
+// Frames a point waits at most at distance d. Waits count to 0xffff: a longer bound is none.
 uint staleness_bound(float d) {
   if (!(u_wait_distance > 0.0) || d <= u_wait_distance) return u_max_wait;
-  return uint(min(float(u_max_wait) * d / u_wait_distance, 65535.0));
+  return uint(min(float(u_max_wait) * (d / u_wait_distance), 4.0e9));
 }
-uniform uint u_lights_changed_frame;  // the frame the lights last moved
 
 void main() {
   uint p = point_index();
