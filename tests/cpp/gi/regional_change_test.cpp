@@ -17,12 +17,6 @@
 namespace nusselt::gi {
 namespace {
 
-class RegionalChange : public ::testing::Test {
- protected:
-  void SetUp() override { context_ = test::debug_context(gl::Backend::Egl); }
-  std::unique_ptr<gl::Context> context_;
-};
-
 scene::ParamSet quad(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec3 p3, const char* material) {
   return scene::ParamSet{{"p0", p0}, {"p1", p1}, {"p2", p2}, {"p3", p3}, {"subdivisions", 8.0},
                          {"material", std::string(material)}};
@@ -93,8 +87,22 @@ std::uint32_t relit_since(const UpdateScheduler& scheduler, const scene::FlatSce
   return n;
 }
 
+// Every test lights the two corners with views of 8 x 8.
+class RegionalChange : public ::testing::Test {
+ protected:
+  void SetUp() override { context_ = test::debug_context(gl::Backend::Egl); }
+  static SchedulerConfig config() {
+    SchedulerConfig c;
+    c.resolution = 8;
+    return c;
+  }
+  std::unique_ptr<gl::Context> context_;
+  const scene::Scene s = two_corners();
+  const scene::FlatScene flat = scene::flatten(s);
+  const std::uint32_t n = static_cast<std::uint32_t>(flat.points.size());
+};
+
 TEST_F(RegionalChange, TheTwoCornersAreRegionsThatNeverSeeEachOther) {
-  const scene::FlatScene flat = scene::flatten(two_corners());
   ASSERT_FALSE(flat.cluster_tree.empty());
   const ChangeRegions regions = build_change_regions(flat, build_lighting_lod(flat));
   const scene::FlatInstance& floor = *scene::find_instance(flat, "floor");
@@ -113,12 +121,7 @@ TEST_F(RegionalChange, TheTwoCornersAreRegionsThatNeverSeeEachOther) {
 // never; then the lamp below moves and the ceiling is relit. Saying that everything changed
 // wakes both (so the ceiling's idleness was the regions' doing).
 TEST_F(RegionalChange, AChangeFarAwayLeavesPointsIdleAndOneTheySeeWakesThem) {
-  const scene::Scene s = two_corners();
-  const scene::FlatScene flat = scene::flatten(s);
-  const auto n = static_cast<std::uint32_t>(flat.points.size());
-  SchedulerConfig config;
-  config.resolution = 8;
-  UpdateScheduler scheduler(flat, config);
+  UpdateScheduler scheduler(flat, config());
   settle(scheduler, s, n);
   const std::uint32_t floor_points = scene::find_instance(flat, "floor")->point_count;
   const std::uint32_t ceiling_points = scene::find_instance(flat, "ceiling")->point_count;
@@ -148,12 +151,7 @@ TEST_F(RegionalChange, AChangeFarAwayLeavesPointsIdleAndOneTheySeeWakesThem) {
 // A lamp that moves from below the floor's plane to above it: no floor view walked into it before,
 // and the floor wakes because it is now above the floor's horizon.
 TEST_F(RegionalChange, MovedPointsWakeThoseThatNowHaveThemAboveTheirHorizon) {
-  const scene::Scene s = two_corners();
-  const scene::FlatScene flat = scene::flatten(s);
-  const auto n = static_cast<std::uint32_t>(flat.points.size());
-  SchedulerConfig config;
-  config.resolution = 8;
-  UpdateScheduler scheduler(flat, config);
+  UpdateScheduler scheduler(flat, config());
   // The lamp below starts under the floor...
   settle(scheduler, s, n);
   const std::uint32_t before = scheduler.frame();
@@ -167,10 +165,7 @@ TEST_F(RegionalChange, MovedPointsWakeThoseThatNowHaveThemAboveTheirHorizon) {
 // staleness bound. With a wait distance, that is max_wait frames within it and max_wait * d /
 // wait_distance beyond: near points first, far ones frames later, each at its own bound.
 TEST_F(RegionalChange, TheStalenessBoundGrowsWithDistance) {
-  const scene::Scene s = two_corners();
-  const scene::FlatScene flat = scene::flatten(s);
-  SchedulerConfig config;
-  config.resolution = 8;
+  SchedulerConfig config = RegionalChange::config();
   config.max_wait = 2;
   config.wait_distance = 2.0f;
   UpdateScheduler scheduler(flat, config);
@@ -206,10 +201,7 @@ TEST_F(RegionalChange, TheStalenessBoundGrowsWithDistance) {
 // view a frame, and one far above the view budget takes the view budget; the time budget replaces
 // the staleness bound (no point is overdue), which a view budget alone keeps.
 TEST_F(RegionalChange, ABudgetInMillisecondsTakesTheViewsItsTimeAllows) {
-  const scene::Scene s = two_corners();
-  const scene::FlatScene flat = scene::flatten(s);
-  SchedulerConfig config;
-  config.resolution = 8;
+  SchedulerConfig config = RegionalChange::config();
   config.max_wait = 2;
   UpdateScheduler scheduler(flat, config);
   FrameInput in = frame_input(s, 20);
