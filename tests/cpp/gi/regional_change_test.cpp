@@ -148,6 +148,21 @@ TEST_F(RegionalChange, AChangeFarAwayLeavesPointsIdleAndOneTheySeeWakesThem) {
   EXPECT_EQ(relit_since(scheduler, flat, "ceiling", before), ceiling_points);
 }
 
+// Without the kernel's LOD the views walk from triangle ranges, not from the view hierarchy's
+// nodes: they stand in no regions and report them all, so a change anywhere wakes every point, as
+// before regions.
+TEST_F(RegionalChange, ViewsThatWalkNoHierarchySeeEveryRegion) {
+  SchedulerConfig config = RegionalChange::config();
+  config.lod = false;
+  UpdateScheduler scheduler(flat, config);
+  settle(scheduler, s, n);
+  const std::uint32_t before = scheduler.frame();
+  scheduler.set_points(scene::find_instance(flat, "lamp_above")->first_point, moved(flat, "lamp_above", {0.3f, 0, 0}));
+  scheduler.update(frame_input(s, n));
+  EXPECT_EQ(relit_since(scheduler, flat, "floor", before), scene::find_instance(flat, "floor")->point_count);
+  EXPECT_EQ(relit_since(scheduler, flat, "ceiling", before), scene::find_instance(flat, "ceiling")->point_count);
+}
+
 // A lamp that moves from below the floor's plane to above it: no floor view walked into it before,
 // and the floor wakes because it is now above the floor's horizon.
 TEST_F(RegionalChange, MovedPointsWakeThoseThatNowHaveThemAboveTheirHorizon) {
