@@ -286,8 +286,8 @@ struct GpuScheduleCounters {
   uint visible;           // needed and inside the view frustum
   uint visible_pending;   // of those, not lit since the last change of the lights
   uint changed;           // some view of this frame changed its point beyond the tolerance
-  uint changed_before;    // the same for the previous frame (what this frame's passes read)
   uint peak_irradiance;   // float bits of the largest irradiance channel any view wrote (kept)
+  uint padding;           // the uvec2s at a multiple of 8 bytes
   uvec2 changed_regions;         // the regions those changes affect (GpuPointState.affects)
   uvec2 changed_regions_before;  // the previous frame's, and what the host moved: what this frame reads
 };

@@ -143,7 +143,7 @@ void check_layouts(SelfTestReport& report) {
                {{"apply_groups_x", offsetof(GpuScheduleCounters, apply_groups_x)},
                 {"queued", offsetof(GpuScheduleCounters, queued)},
                 {"visible_pending", offsetof(GpuScheduleCounters, visible_pending)},
-                {"changed_before", offsetof(GpuScheduleCounters, changed_before)},
+                {"changed", offsetof(GpuScheduleCounters, changed)},
                 {"peak_irradiance", offsetof(GpuScheduleCounters, peak_irradiance)},
                 {"changed_regions", offsetof(GpuScheduleCounters, changed_regions)},
                 {"changed_regions_before", offsetof(GpuScheduleCounters, changed_regions_before)}});

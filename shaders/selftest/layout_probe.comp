@@ -35,7 +35,7 @@ void main() {
   counters[0].apply_groups_x += counters[1].apply_groups_y + counters[1].apply_groups_z + counters[1].queued +
                                  counters[1].threshold_bucket + counters[1].threshold_take + counters[1].needed +
                                  counters[1].waiting + counters[1].overdue + counters[1].visible +
-                                 counters[1].visible_pending + counters[1].changed + counters[1].changed_before +
+                                 counters[1].visible_pending + counters[1].changed + counters[1].padding +
                                  counters[1].peak_irradiance + counters[1].changed_regions.y +
                                  counters[1].changed_regions_before.y;
   nodes[0].centre += nodes[1].cone_axis * (nodes[1].radius + nodes[1].cone_cos);
