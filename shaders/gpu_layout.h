@@ -157,6 +157,10 @@ using glm::vec4;
 #define NU_SIDE_FRONT 1u
 #define NU_SIDE_BACK 2u
 
+// The display's crack-closing skirts (render/display_lod.h, shaders/display/skirt.vert): a corner
+// is a point index, with this bit set where it hangs into the surface.
+#define NU_SKIRT_HANG 0x80000000u
+
 // ---- std430 structs -------------------------------------------------------------------------
 // One lit point: a vertex of an LOD level (every level's vertices are points).
 struct GpuPoint {

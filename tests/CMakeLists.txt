@@ -20,6 +20,7 @@ add_executable(nusselt_tests
   cpp/gi/two_suns_test.cpp
   cpp/gi/update_scheduler_test.cpp
   cpp/reference/reference_test.cpp
+  cpp/render/display_lod_test.cpp
   cpp/render/display_pass_test.cpp
   cpp/reference/whitted_tracer_test.cpp
   cpp/scene/builtin_scenes_test.cpp

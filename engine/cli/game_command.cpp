@@ -29,6 +29,7 @@ struct GameArgs {
   // issue 16": frames 0.72x as long, visible points relit sooner on the valley).
   float wait_distance = 150;
   float cloud_softness = render::CloudLook{}.softness_m;
+  float display_error = 1;  // pixels (render/display_lod.h)
 };
 
 // Frame sizes when none is given: headless frames small enough for the benchmarks' display share on
@@ -60,6 +61,7 @@ void run(GameArgs a) {
   options.warm_start = !a.no_warm_start;
   options.exposure.fixed = parse_exposure(a.exposure);
   options.clouds.softness_m = a.cloud_softness;
+  options.display_error_px = a.display_error;
   scene::Scene s = content::load_scene(a.scene);
 
   gl::ContextOptions context_options;
@@ -145,6 +147,10 @@ void add_game_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--cloud-softness", a->cloud_softness,
                   "Metres over which the display blurs clouds' edges at their distance (0: exact, no blur)")
       ->check(finite_in(0.0, 1e4));
+  cmd->add_option("--display-error", a->display_error,
+                  "Pixels of geometric error the display's levels of detail may show (0: every finest level whole)")
+      ->capture_default_str()
+      ->check(finite_in(0.0, 64.0));
   cmd->add_option("--exposure", a->exposure, "Exposure, or 'auto' (adapts to the frame's mean log luminance)");
   cmd->add_flag("--points", a->points, "Headless: also write each frame's per-point table (points_NNNN.npy)");
   cmd->add_option("--step-at", a->step_frame, "Headless: at this frame the sun's clock jumps by --step seconds");

@@ -17,6 +17,7 @@ GameSession::GameSession(scene::Scene scene, const GameOptions& options)
   display_ = std::make_unique<render::DisplayPass>(flat_, scheduler_->points(), scheduler_->display(), options.width,
                                                    options.height);
   display_->set_cloud_look(options.clouds);
+  display_->set_lod_error(options.display_error_px);
 }
 
 GameSession::~GameSession() = default;
@@ -87,6 +88,7 @@ std::vector<std::uint8_t> GameSession::render_pixels(double dt_s) {
 void GameSession::add_display_times(std::chrono::steady_clock::time_point start) {
   last_.cpu_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   last_.display_ms = display_->gpu_ms();
+  last_.display = display_->draw_stats();
   last_.exposure = display_->exposure();
 }
 

@@ -25,6 +25,7 @@ struct GameOptions {
   bool warm_start = true;          // the first frame lights every needed point, whatever the budget
   render::ExposureSettings exposure;
   render::CloudLook clouds;  // how the display softens clouds
+  float display_error_px = 1;  // the display's levels of detail (render/display_lod.h; 0: finest levels)
 };
 
 struct FrameRecord {
@@ -34,6 +35,7 @@ struct FrameRecord {
   double sun_elevation_deg = 0;  // of the first sun, seen from its orbit centre
   double cpu_ms = 0;        // wall time of the frame's work: step() and the display (render or render_pixels)
   double display_ms = 0;    // GPU time of the display pass
+  render::DisplayDrawStats display;  // what its opaque pass drew
   float exposure = 1;
 };
 

@@ -110,6 +110,7 @@ void draw_overlay(GameSession& s, const FrameRecord& r, double fps, HemispherePa
                 r.gi.visible_pending);
     ImGui::Text("GPU ms: schedule %.1f kernel %.1f", r.gi.schedule_ms, r.gi.kernel_ms);
     ImGui::Text("        resolve %.1f display %.1f", r.gi.resolve_ms, r.display_ms);
+    ImGui::Text("display: %u triangles, %u skirts", r.display.triangles, r.display.skirts);
     ImGui::Text("exposure %.3g, scene time %.1f s", r.exposure, r.scene_time_s);
     float bins[NU_STALENESS_BINS];
     for (std::size_t i = 0; i < NU_STALENESS_BINS; ++i) bins[i] = float(r.gi.staleness[i]);
@@ -129,6 +130,9 @@ void draw_overlay(GameSession& s, const FrameRecord& r, double fps, HemispherePa
                       std::begin(resolutions));
     if (ImGui::Combo("resolution", &current, "8\0" "16\0" "32\0" "64\0"))
       s.scheduler().set_resolution(resolutions[current]);
+    float display_error = s.display().lod_error();
+    if (ImGui::SliderFloat("display LOD (px)", &display_error, 0.0f, 16.0f, display_error > 0 ? "%.2f" : "finest"))
+      s.display().set_lod_error(std::clamp(display_error, 0.0f, 16.0f));
     float speed = float(s.options().time_speed);
     if (ImGui::SliderFloat("time speed", &speed, 0.0f, 100.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
       s.options().time_speed = speed;

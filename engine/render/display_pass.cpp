@@ -2,6 +2,7 @@
 #include "render/display_pass.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
@@ -141,8 +142,11 @@ struct DisplayPass::Targets {
 DisplayPass::DisplayPass(const scene::FlatScene& scene, const gl::Buffer& points, const gl::Buffer& radiance, int width,
                          int height)
     : scene_(scene),
+      points_(points),
       radiance_(radiance),
+      lod_(scene),
       opaque_({{GL_VERTEX_SHADER, "display/mesh.vert"}, {GL_FRAGMENT_SHADER, "display/opaque.frag"}}),
+      skirt_({{GL_VERTEX_SHADER, "display/skirt.vert"}, {GL_FRAGMENT_SHADER, "display/opaque.frag"}}),
       see_through_({{GL_VERTEX_SHADER, "display/mesh.vert"}, {GL_FRAGMENT_SHADER, "display/see_through.frag"}}),
       cloud_({{GL_VERTEX_SHADER, "display/mesh.vert"}, {GL_FRAGMENT_SHADER, "display/cloud.frag"}}),
       cloud_blur_({{GL_VERTEX_SHADER, "display/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "display/cloud_blur.frag"}}),
@@ -212,6 +216,61 @@ void DisplayPass::draw_meshes(GLuint elements, GLsizei count) const {
   glBindVertexArray(0);
 }
 
+void DisplayPass::set_lod_error(float pixels, bool skirts) {
+  if (!(pixels >= 0 && pixels <= 64))
+    throw std::invalid_argument(fmt::format("display LOD error {} px is not in 0..64", pixels));
+  lod_error_px_ = pixels;
+  skirts_ = skirts;
+}
+
+void DisplayPass::draw_opaque(const glm::mat4& view_projection, const glm::vec3& eye, float focal) {
+  opaque_.use();
+  glUniformMatrix4fv(glGetUniformLocation(opaque_.id(), "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniform3fv(glGetUniformLocation(opaque_.id(), "u_eye"), 1, glm::value_ptr(eye));
+  if (lod_error_px_ == 0) {
+    draw_meshes(opaque_elements_.id(), opaque_count_);
+    draw_stats_ = {std::uint32_t(opaque_count_ / 3), 0, 0.0};
+    return;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  lod_.cut(view_projection, focal, lod_error_px_, cut_);
+  draw_stats_.cut_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  draw_stats_.triangles = std::uint32_t(cut_.elements.size() / 3);
+  draw_stats_.skirts = skirts_ ? std::uint32_t(cut_.skirts.size() / 6) : 0;
+  // Streamed each frame into buffers that grow by half again when a cut outgrows them.
+  auto upload = [](gl::Buffer& buffer, const std::vector<std::uint32_t>& items) {
+    const std::size_t bytes = std::max<std::size_t>(4, items.size() * sizeof(std::uint32_t));
+    if (buffer.size() < bytes) buffer = gl::Buffer(bytes + bytes / 2, nullptr, GL_STREAM_DRAW);
+    if (!items.empty()) buffer.write(items.data(), items.size() * sizeof(std::uint32_t));
+  };
+  upload(cut_elements_, cut_.elements);
+  upload(skirt_corners_, cut_.skirts);
+  draw_meshes(cut_elements_.id(), GLsizei(cut_.elements.size()));
+  if (cut_.skirts.empty() || !skirts_) return;
+  skirt_.use();
+  glUniformMatrix4fv(glGetUniformLocation(skirt_.id(), "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniform3fv(glGetUniformLocation(skirt_.id(), "u_eye"), 1, glm::value_ptr(eye));
+  // Twice the error allowed, in metres per metre of depth (render/display_lod.h).
+  glUniform1f(glGetUniformLocation(skirt_.id(), "u_hang_per_depth"), 2.0f * lod_error_px_ / focal);
+  points_.bind_storage(2);
+  skirt_corners_.bind_storage(3);
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(cut_.skirts.size()));
+  glBindVertexArray(0);
+}
+
+std::vector<float> DisplayPass::read_eye_distances() const {
+  std::vector<float> rgba(std::size_t(width_) * height_ * 4);
+  glBindFramebuffer(GL_FRAMEBUFFER, targets_->opaque_fbo);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rgba.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  std::vector<float> distances(std::size_t(width_) * height_);
+  for (std::size_t i = 0; i < distances.size(); ++i) distances[i] = rgba[4 * i + 3];
+  return distances;
+}
+
 void DisplayPass::draw_volumes(const gl::ShaderProgram& program, GLuint elements, GLsizei count,
                                const glm::mat4& view_projection, const glm::vec3& eye) const {
   program.use();
@@ -230,6 +289,10 @@ void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye,
   gl::GpuTimer timer;
   timer.begin();
   glViewport(0, 0, width_, height_);
+  // Pixels per unit of tan(angle): the projection's y scale (the length of the view-projection's
+  // second row, the view being a rotation and a translation) times half the height.
+  const float focal = 0.5f * float(height_) *
+                      glm::length(glm::vec3(view_projection[0][1], view_projection[1][1], view_projection[2][1]));
   glDisable(GL_CULL_FACE);  // cards are two-sided; closed meshes hide their back faces by depth
   materials_.bind_storage(0);
   radiance_.bind_storage(1);  // the vertex shader reads a card corner's back (its next point)
@@ -241,10 +304,7 @@ void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye,
   glClear(GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  opaque_.use();
-  glUniformMatrix4fv(glGetUniformLocation(opaque_.id(), "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
-  glUniform3fv(glGetUniformLocation(opaque_.id(), "u_eye"), 1, glm::value_ptr(eye));
-  draw_meshes(opaque_elements_.id(), opaque_count_);
+  draw_opaque(view_projection, eye, focal);
   glDisable(GL_DEPTH_TEST);
 
   // 2. See-through crossings, in any order (additive), each clamped to the opaque surface.
@@ -262,10 +322,6 @@ void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye,
   // 2b. Clouds into their own targets, then their blur by depth, along x and then y; all of it only
   // within the clouds' box on screen, a blur's reach wider (`box`; the targets are cleared a second
   // reach wider, what the second direction reads), which the composite alone reads.
-  // Pixels per unit of tan(angle): the projection's y scale (the length of the view-projection's
-  // second row, the view being a rotation and a translation) times half the height.
-  const float focal = 0.5f * float(height_) *
-                      glm::length(glm::vec3(view_projection[0][1], view_projection[1][1], view_projection[2][1]));
   const glm::ivec4 bounds = screen_bounds(view_projection, cloud_corners_, width_, height_);
   const glm::ivec4 box = scissor_box(bounds, 9, width_, height_);
   const bool clouds = box.z > 0 && box.w > 0;

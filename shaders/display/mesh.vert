@@ -1,6 +1,7 @@
 #version 430
-// The vertex-lit display: every finest-level triangle drawn with the radiance its points send
-// out (the scheduler's blended table), interpolated across it like the GI's own radiance model.
+// The vertex-lit display: every triangle drawn (the display's cut of the levels of detail, or the
+// finest levels) with the radiance its points send out (the scheduler's blended table),
+// interpolated across it like the GI's own radiance model.
 // A two-sided point's back (the next point, NU_SIDE_BACK in gpu_layout.h) gives what the back
 // face shows.
 #include "gpu_layout.h"

@@ -40,12 +40,16 @@ def test_headless_frames_with_a_moving_sun(nusselt_bin, tmp_path):
     assert len(rows) == 6
     assert list(rows[0]) == ("frame,game_time_s,scene_time_s,sun_elevation_deg,views,needed,waiting,overdue,visible,"
                              "visible_pending,changed,schedule_ms,kernel_ms,resolve_ms,display_ms,cpu_ms,exposure,budget,"
-                             "regions_changed"
+                             "regions_changed,display_triangles,display_cut_ms"
                              ).split(",")
     elevations = [float(r["sun_elevation_deg"]) for r in rows]
     assert all(b > a for a, b in zip(elevations, elevations[1:])), "the sun rises in the morning of this scene"
     assert 40 < elevations[0] < elevations[-1] < 70
     assert int(rows[0]["views"]) == int(rows[0]["needed"]), "the warm start lights every needed point"
+    for r in rows:
+        # The valley's finest opaque levels hold 300,912 triangles; within a pixel of a 320 x 180
+        # frame the display's levels of detail draw far fewer (render/display_lod.h).
+        assert 0 < int(r["display_triangles"]) < 300_912 // 4
     for r in rows[1:]:
         assert int(r["views"]) <= max(120, int(r["overdue"])), "the budget holds"
         assert int(r["changed"]) == 1

@@ -1,0 +1,33 @@
+#version 430
+// The skirts that close the display's cracks between levels of detail (render/display_lod.h): a
+// quad per edge where the cut changes level, hung from the edge into the surface, along minus its
+// corners' normals, by u_hang_per_depth times their view depth (twice the pixels of error the cut
+// allows, in metres at that depth). Its corners show their points' radiance, as the edge does.
+#include "gpu_layout.h"
+
+layout(std430, binding = 1) readonly buffer Radiance { vec4 radiance[]; };
+layout(std430, binding = 2) readonly buffer Points { GpuPoint points[]; };
+layout(std430, binding = 3) readonly buffer Skirts { uint skirts[]; };  // point index | NU_SKIRT_HANG
+
+uniform mat4 u_view_projection;
+uniform float u_hang_per_depth;
+
+out vec3 v_world;
+out vec3 v_radiance;
+out vec3 v_back_radiance;
+flat out uint v_material;
+
+void main() {
+  uint corner = skirts[gl_VertexID];
+  GpuPoint point = points[corner & ~NU_SKIRT_HANG];
+  vec3 x = point.position;
+  if ((corner & NU_SKIRT_HANG) != 0u) {
+    float depth = (u_view_projection * vec4(x, 1.0)).w;
+    x -= point.normal * (u_hang_per_depth * max(depth, 0.0));
+  }
+  v_world = x;
+  v_radiance = radiance[corner & ~NU_SKIRT_HANG].rgb;
+  v_back_radiance = v_radiance;
+  v_material = point.material;
+  gl_Position = u_view_projection * vec4(x, 1.0);
+}
