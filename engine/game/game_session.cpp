@@ -45,6 +45,7 @@ FrameRecord GameSession::step(double dt_s, const PlayerInput& input) {
       std::copy(moved.begin(), moved.end(), flat_.points.begin() + inst->first_point);
       scene::refit_cluster_tree(flat_, flat_.cluster_tree, static_cast<std::uint32_t>(inst - flat_.instances.data()));
       scheduler_->set_points(inst->first_point, moved);
+      display_->points_moved(*inst);
       suns_moved = true;
     }
     if (suns_moved) scheduler_->set_cluster_nodes(flat_.cluster_tree.nodes);

@@ -26,10 +26,6 @@ DisplayLod::DisplayLod(const scene::FlatScene& scene) {
     node.corners[0] = tri.a;
     node.corners[1] = tri.b;
     node.corners[2] = tri.c;
-    const glm::vec3 p[3] = {scene.points[tri.a].position, scene.points[tri.b].position, scene.points[tri.c].position};
-    node.centre = (p[0] + p[1] + p[2]) / 3.0f;
-    node.radius = std::max({glm::distance(node.centre, p[0]), glm::distance(node.centre, p[1]),
-                            glm::distance(node.centre, p[2])});
     // The refinement distance is 16 x the error (gpu_layout.h, GpuChildRange).
     node.error = c.count > 0 ? c.distance_threshold / 16.0f : 0.0f;
     node.first_child = c.first;
@@ -38,14 +34,7 @@ DisplayLod::DisplayLod(const scene::FlatScene& scene) {
     node.drawn = kind < NU_MATERIAL_TRANSPARENT;
     node.surface = kind == NU_MATERIAL_DIFFUSE;
   }
-  // Subtrees' spheres, finest first: a triangle's children lie on the next level, later in the table.
-  for (std::size_t t = n; t-- > 0;) {
-    Node& node = nodes_[t];
-    for (std::uint32_t k = 0; k < node.child_count; ++k) {
-      const Node& child = nodes_[node.first_child + k];
-      node.radius = std::max(node.radius, glm::distance(node.centre, child.centre) + child.radius);
-    }
-  }
+  bound(scene, 0, std::uint32_t(n));
   // Neighbours on each level: the triangles that share an edge's two points (the first two where
   // more do).
   std::unordered_map<std::uint64_t, std::uint32_t> open_edges;
@@ -75,6 +64,32 @@ DisplayLod::DisplayLod(const scene::FlatScene& scene) {
     for (std::uint32_t t = coarsest.first_triangle; t < coarsest.first_triangle + coarsest.triangle_count; ++t)
       roots_.push_back(t);
   }
+}
+
+void DisplayLod::bound(const scene::FlatScene& scene, std::uint32_t first, std::uint32_t end) {
+  for (std::uint32_t t = first; t < end; ++t) {
+    Node& node = nodes_[t];
+    const glm::vec3 p[3] = {scene.points[node.corners[0]].position, scene.points[node.corners[1]].position,
+                            scene.points[node.corners[2]].position};
+    node.centre = (p[0] + p[1] + p[2]) / 3.0f;
+    node.radius = std::max({glm::distance(node.centre, p[0]), glm::distance(node.centre, p[1]),
+                            glm::distance(node.centre, p[2])});
+  }
+  // A triangle's children lie on the next level, later in the table.
+  for (std::uint32_t t = end; t-- > first;) {
+    Node& node = nodes_[t];
+    for (std::uint32_t k = 0; k < node.child_count; ++k) {
+      const Node& child = nodes_[node.first_child + k];
+      node.radius = std::max(node.radius, glm::distance(node.centre, child.centre) + child.radius);
+    }
+  }
+}
+
+void DisplayLod::refit(const scene::FlatScene& scene, const scene::FlatInstance& instance) {
+  if (instance.level_count == 0) return;
+  const gpu::GpuLodLevel& coarsest = scene.levels[instance.first_level];
+  const gpu::GpuLodLevel& finest = scene.levels[instance.first_level + instance.level_count - 1];
+  bound(scene, coarsest.first_triangle, finest.first_triangle + finest.triangle_count);
 }
 
 void DisplayLod::cut(const glm::mat4& view_projection, float focal, float max_error_px, DisplayCut& out) {

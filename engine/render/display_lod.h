@@ -56,6 +56,10 @@ class DisplayLod {
   // pixels (> 0).
   void cut(const glm::mat4& view_projection, float focal, float max_error_px, DisplayCut& out);
 
+  // The bounds of `instance`'s triangles (every level) from its points in `scene` as they are now
+  // (a moving sun); the triangles and levels must be those the cut was built from.
+  void refit(const scene::FlatScene& scene, const scene::FlatInstance& instance);
+
  private:
   struct Node {
     glm::vec3 centre;       // of the triangle's subtree's bounding sphere
@@ -67,6 +71,9 @@ class DisplayLod {
     bool drawn;             // opaque
     bool surface;           // hangs skirts
   };
+  // Each triangle's sphere in [first, end) from its corners, then its subtree's, finest first.
+  void bound(const scene::FlatScene& scene, std::uint32_t first, std::uint32_t end);
+
   std::vector<Node> nodes_;               // parallel to the scene's triangle table
   std::vector<std::uint32_t> roots_;      // coarsest-level triangles that are drawn
   // Scratch of cut(): per triangle the last cut that drew it, and the walk's stack.

@@ -77,6 +77,9 @@ class DisplayPass {
   void set_lod_error(float pixels, bool skirts = true);
   float lod_error() const { return lod_error_px_; }
   const DisplayDrawStats& draw_stats() const { return draw_stats_; }
+  // The scene's points of `instance` moved (a sun): the cut's bounds follow them. The points
+  // buffer given at construction must hold them too.
+  void points_moved(const scene::FlatInstance& instance) { lod_.refit(scene_, instance); }
   // The last frame's distance from the eye per pixel (1e30 where nothing opaque is), rows bottom to
   // top, for tests.
   std::vector<float> read_eye_distances() const;

@@ -4,6 +4,7 @@
 // goes to zero. Drawn, no pixel of the terrain shows the background (its skirts close the cracks,
 // which without them are there), the surface each pixel shows lies within the error allowed of
 // the finest level's, and at a vanishing error the frame is the finest level's, byte for byte.
+// The cut's bounds follow points that move (a sun).
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -128,6 +129,28 @@ TEST_F(DisplayLodCut, ACutIsTheSameEveryTime) {
   lod.cut(camera(), focal(), 2.0f, again);
   EXPECT_EQ(first.triangles, again.triangles);
   EXPECT_EQ(first.skirts, again.skirts);
+}
+
+// A sun's points move every frame: the cut's bounds follow them when told (refit).
+TEST(DisplayLodBounds, FollowPointsThatMoved) {
+  scene::Scene s;
+  scene::Material lamp;
+  lamp.id = "lamp";
+  s.materials = {lamp};
+  // Behind the camera, then moved to halfway along its view axis.
+  s.add_instance(s.add_generated_mesh(
+      "lamp", "quad",
+      scene::ParamSet{{"p0", glm::vec3(-1, 139, -200)}, {"p1", glm::vec3(1, 139, -200)}, {"p2", glm::vec3(1, 141, -200)},
+                      {"p3", glm::vec3(-1, 141, -200)}, {"material", std::string("lamp")}}));
+  scene::FlatScene flat = scene::flatten(s);
+  DisplayLod lod(flat);
+  DisplayCut cut;
+  lod.cut(camera(), focal(), 1.0f, cut);
+  EXPECT_TRUE(cut.triangles.empty()) << "the lamp is behind the camera";
+  for (gpu::GpuPoint& p : flat.points) p.position += glm::vec3(0, 70, -25) - glm::vec3(0, 140, -200);
+  lod.refit(flat, flat.instances.front());
+  lod.cut(camera(), focal(), 1.0f, cut);
+  EXPECT_EQ(cut.triangles.size(), 2u) << "the lamp moved into view";
 }
 
 class DisplayLodFrame : public DisplayLodCut {
