@@ -15,7 +15,6 @@ uniform float u_hang_per_depth;
 out vec3 v_world;
 out vec3 v_radiance;
 out vec3 v_back_radiance;
-flat out uint v_material;
 
 void main() {
   uint corner = skirts[gl_VertexID];
@@ -28,6 +27,5 @@ void main() {
   v_world = x;
   v_radiance = radiance[corner & ~NU_SKIRT_HANG].rgb;
   v_back_radiance = v_radiance;
-  v_material = point.material;
   gl_Position = u_view_projection * vec4(x, 1.0);
 }
