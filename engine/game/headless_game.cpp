@@ -13,7 +13,8 @@ namespace nusselt::game {
 
 const char* const kStatsColumns =
     "frame,game_time_s,scene_time_s,sun_elevation_deg,views,needed,waiting,overdue,visible,visible_pending,changed,"
-    "schedule_ms,kernel_ms,resolve_ms,display_ms,cpu_ms,exposure,budget,regions_changed,display_triangles,display_cut_ms";
+    "schedule_ms,kernel_ms,resolve_ms,display_ms,cpu_ms,exposure,budget,regions_changed,display_triangles,"
+    "display_cut_ms";
 
 FrameRecord run_headless(GameSession& session, const HeadlessOptions& options) {
   if (options.frames < 1) throw std::invalid_argument("--frames must be at least 1");
@@ -35,7 +36,8 @@ FrameRecord run_headless(GameSession& session, const HeadlessOptions& options) {
       scene::write_point_table(options.out / fmt::format("points_{:04d}.npy", f), session.flat(), {e, l});
     }
     const gi::FrameStats& g = r.gi;
-    csv += fmt::format("{},{:.6f},{:.6f},{:.4f},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.6g},{},{},{},{:.3f}\n",
+    csv += fmt::format("{},{:.6f},{:.6f},{:.4f},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.6g},{},{},"
+                       "{},{:.3f}\n",
                        f,
                        r.game_time_s, r.scene_time_s, r.sun_elevation_deg, g.queued, g.needed, g.waiting, g.overdue,
                        g.visible, g.visible_pending, g.changed ? 1 : 0, g.schedule_ms, g.kernel_ms, g.resolve_ms,

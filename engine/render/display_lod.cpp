@@ -120,7 +120,8 @@ void DisplayLod::cut(const glm::mat4& view_projection, float focal, float max_er
     ++out.visited;
     const Node& node = nodes_[t];
     bool outside = false;
-    for (const glm::vec4& plane : planes) outside = outside || glm::dot(glm::vec3(plane), node.centre) + plane.w < -node.radius;
+    for (const glm::vec4& plane : planes)
+      outside = outside || glm::dot(glm::vec3(plane), node.centre) + plane.w < -node.radius;
     if (outside) {
       ++out.culled;
       continue;

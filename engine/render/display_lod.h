@@ -75,7 +75,7 @@ class DisplayLod {
   void bound(const scene::FlatScene& scene, std::uint32_t first, std::uint32_t end);
 
   std::vector<Node> nodes_;               // parallel to the scene's triangle table
-  std::vector<std::uint32_t> roots_;      // coarsest-level triangles that are drawn
+  std::vector<std::uint32_t> roots_;      // every instance's coarsest-level triangles
   // Scratch of cut(): per triangle the last cut that drew it, and the walk's stack.
   std::vector<std::uint32_t> drawn_in_;
   std::uint32_t cuts_ = 0;

@@ -225,7 +225,8 @@ void DisplayPass::set_lod_error(float pixels, bool skirts) {
 
 void DisplayPass::draw_opaque(const glm::mat4& view_projection, const glm::vec3& eye, float focal) {
   opaque_.use();
-  glUniformMatrix4fv(glGetUniformLocation(opaque_.id(), "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniformMatrix4fv(glGetUniformLocation(opaque_.id(), "u_view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(view_projection));
   glUniform3fv(glGetUniformLocation(opaque_.id(), "u_eye"), 1, glm::value_ptr(eye));
   if (lod_error_px_ == 0) {
     draw_meshes(opaque_elements_.id(), opaque_count_);
@@ -248,7 +249,8 @@ void DisplayPass::draw_opaque(const glm::mat4& view_projection, const glm::vec3&
   draw_meshes(cut_elements_.id(), GLsizei(cut_.elements.size()));
   if (cut_.skirts.empty() || !skirts_) return;
   skirt_.use();
-  glUniformMatrix4fv(glGetUniformLocation(skirt_.id(), "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniformMatrix4fv(glGetUniformLocation(skirt_.id(), "u_view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(view_projection));
   glUniform3fv(glGetUniformLocation(skirt_.id(), "u_eye"), 1, glm::value_ptr(eye));
   // Twice the error allowed, in metres per metre of depth (render/display_lod.h).
   glUniform1f(glGetUniformLocation(skirt_.id(), "u_hang_per_depth"), 2.0f * lod_error_px_ / focal);

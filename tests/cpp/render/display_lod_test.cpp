@@ -56,13 +56,15 @@ struct Hierarchy {
   std::vector<std::uint32_t> level, parent;
 };
 Hierarchy hierarchy(const scene::FlatScene& flat) {
-  Hierarchy h{std::vector<std::uint32_t>(flat.triangles.size()), std::vector<std::uint32_t>(flat.triangles.size(), ~0u)};
-  for (std::uint32_t l = 0; l < flat.levels.size(); ++l)
-    for (std::uint32_t t = flat.levels[l].first_triangle; t < flat.levels[l].first_triangle + flat.levels[l].triangle_count;
-         ++t) {
+  const std::size_t n = flat.triangles.size();
+  Hierarchy h{std::vector<std::uint32_t>(n), std::vector<std::uint32_t>(n, ~0u)};
+  for (std::uint32_t l = 0; l < flat.levels.size(); ++l) {
+    const gpu::GpuLodLevel& level = flat.levels[l];
+    for (std::uint32_t t = level.first_triangle; t < level.first_triangle + level.triangle_count; ++t) {
       h.level[t] = l;
       for (std::uint32_t k = 0; k < flat.children[t].count; ++k) h.parent[flat.children[t].first + k] = t;
     }
+  }
   return h;
 }
 
@@ -140,8 +142,9 @@ TEST(DisplayLodBounds, FollowPointsThatMoved) {
   // Behind the camera, then moved to halfway along its view axis.
   s.add_instance(s.add_generated_mesh(
       "lamp", "quad",
-      scene::ParamSet{{"p0", glm::vec3(-1, 139, -200)}, {"p1", glm::vec3(1, 139, -200)}, {"p2", glm::vec3(1, 141, -200)},
-                      {"p3", glm::vec3(-1, 141, -200)}, {"material", std::string("lamp")}}));
+      scene::ParamSet{{"p0", glm::vec3(-1, 139, -200)}, {"p1", glm::vec3(1, 139, -200)},
+                      {"p2", glm::vec3(1, 141, -200)}, {"p3", glm::vec3(-1, 141, -200)},
+                      {"material", std::string("lamp")}}));
   scene::FlatScene flat = scene::flatten(s);
   DisplayLod lod(flat);
   DisplayCut cut;
@@ -160,8 +163,10 @@ class DisplayLodFrame : public DisplayLodCut {
     points_ = gl::Buffer::from(flat_->points);
     // Radiance 1 to 2 varying over the terrain, so that a coarse level's shading differs a little.
     std::vector<glm::vec4> radiance;
-    for (const gpu::GpuPoint& p : flat_->points)
-      radiance.emplace_back(glm::vec3(1.5f + 0.5f * std::sin(p.position.x / 17.0f) * std::cos(p.position.z / 23.0f)), 0);
+    for (const gpu::GpuPoint& p : flat_->points) {
+      const float wave = std::sin(p.position.x / 17.0f) * std::cos(p.position.z / 23.0f);
+      radiance.emplace_back(glm::vec3(1.5f + 0.5f * wave), 0);
+    }
     radiance_ = gl::Buffer::from(radiance);
     pass_ = std::make_unique<DisplayPass>(*flat_, points_, radiance_, kWidth, kHeight);
   }
