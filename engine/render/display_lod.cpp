@@ -96,7 +96,7 @@ void DisplayLod::cut(const glm::mat4& view_projection, float focal, float max_er
   out.triangles.clear();
   out.elements.clear();
   out.skirts.clear();
-  out.visited = out.culled = 0;
+  out.culled = 0;
   if (++cuts_ == 0) {  // the stamps wrapped round
     std::fill(drawn_in_.begin(), drawn_in_.end(), 0);
     cuts_ = 1;
@@ -117,7 +117,6 @@ void DisplayLod::cut(const glm::mat4& view_projection, float focal, float max_er
   while (!stack_.empty()) {
     const std::uint32_t t = stack_.back();
     stack_.pop_back();
-    ++out.visited;
     const Node& node = nodes_[t];
     bool outside = false;
     for (const glm::vec4& plane : planes)

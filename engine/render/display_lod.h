@@ -40,8 +40,7 @@ struct DisplayCut {
   // Skirt corners, six per crack-closing edge (two triangles): a point index, with NU_SKIRT_HANG
   // set on the corners that hang into the surface (shaders/display/skirt.vert).
   std::vector<std::uint32_t> skirts;
-  std::uint32_t visited = 0;  // triangles the walk tested
-  std::uint32_t culled = 0;   // subtrees dropped outside the frustum
+  std::uint32_t culled = 0;  // subtrees dropped outside the frustum
 };
 
 class DisplayLod {

@@ -57,7 +57,8 @@ def main():
     print("| frame | display error | triangles drawn | display GPU ms | cut CPU ms | frame ms |")
     print("|---|---|---|---|---|---|")
     for (size, error), runs in results.items():
-        cell = lambda key, fmt: ", ".join(format(r[key], fmt) for r in runs)  # noqa: E731
+        def cell(key, fmt, runs=runs):
+            return ", ".join(format(r[key], fmt) for r in runs)
         label = "finest levels whole" if error == 0 else f"{error:g} px"
         print(f"| {size} | {label} | {cell('display_triangles', ',.0f')} | {cell('display_ms', '.1f')} | "
               f"{cell('display_cut_ms', '.2f')} | {cell('cpu_ms', '.0f')} |")

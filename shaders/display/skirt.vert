@@ -17,15 +17,15 @@ out vec3 v_radiance;
 out vec3 v_back_radiance;
 
 void main() {
-  uint corner = skirts[gl_VertexID];
-  GpuPoint point = points[corner & ~NU_SKIRT_HANG];
+  uint corner = skirts[gl_VertexID], p = corner & ~NU_SKIRT_HANG;
+  GpuPoint point = points[p];
   vec3 x = point.position;
   if ((corner & NU_SKIRT_HANG) != 0u) {
     float depth = (u_view_projection * vec4(x, 1.0)).w;
     x -= point.normal * (u_hang_per_depth * max(depth, 0.0));
   }
   v_world = x;
-  v_radiance = radiance[corner & ~NU_SKIRT_HANG].rgb;
+  v_radiance = radiance[p].rgb;
   v_back_radiance = v_radiance;
   gl_Position = u_view_projection * vec4(x, 1.0);
 }

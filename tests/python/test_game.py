@@ -70,6 +70,20 @@ def test_bad_arguments_are_refused_with_the_reason(nusselt_bin, tmp_path):
     assert not (tmp_path / "o" / "stats.csv").exists()
 
 
+def test_display_error_chooses_the_cut_and_zero_draws_the_finest_levels(nusselt_bin, tmp_path):
+    args = ["--frames", "2", "--no-warm-start", "--budget", "0", "--width", "96", "--height", "54"]
+    game(nusselt_bin, tmp_path / "finest", *args, "--display-error", "0")
+    game(nusselt_bin, tmp_path / "cut", *args, "--display-error", "4")
+    finest, cut = stats(tmp_path / "finest")[-1], stats(tmp_path / "cut")[-1]
+    assert int(finest["display_triangles"]) == 1504, "the hillside's finest levels, whole"
+    assert float(finest["display_cut_ms"]) == 0
+    assert 0 < int(cut["display_triangles"]) < 1504
+    done = subprocess.run([str(nusselt_bin), "game", str(HILLSIDE), "--headless", "--frames", "1", "--display-error",
+                           "-1", "--out", str(tmp_path / "bad")], capture_output=True, text=True, timeout=60)
+    assert done.returncode != 0 and "--display-error" in done.stdout + done.stderr
+    assert not (tmp_path / "bad" / "stats.csv").exists()
+
+
 def test_without_a_display_the_window_says_to_run_headless(nusselt_bin):
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
     done = subprocess.run([str(nusselt_bin), "game", str(HILLSIDE), "--frames", "1"], capture_output=True, text=True,
