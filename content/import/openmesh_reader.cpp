@@ -38,6 +38,7 @@ struct PlyProperty {
   bool list = false;
   std::uint32_t count_size = 0, item_size = 0;  // bytes (a list's count; a scalar's or list item's)
   std::string name;
+  bool item_float = false;  // a scalar's or list item's type is float or double
 };
 struct PlyElement {
   std::string name;
@@ -110,6 +111,7 @@ PlyHeader check_ply_header(const std::filesystem::path& file) {
     if (t == "double" || t == "float64") return 8;
     return 4;
   };
+  auto is_float = [](const std::string& t) { return t == "float" || t == "float32" || t == "double" || t == "float64"; };
   bool in_element = false, fixed = true, ended = false;
   std::uint64_t count = 0, record = 0, body_needed = 0, total_elements = 0;
   while (next()) {
@@ -141,12 +143,13 @@ PlyHeader check_ply_header(const std::filesystem::path& file) {
             (fields >> rest))
           bad_ply(file, number, "expected 'property list COUNT_TYPE ITEM_TYPE NAME'", header.warnings);
         fixed = false;
-        header.elements.back().properties.push_back(PlyProperty{true, size_of(count_type), size_of(item_type), name});
+        header.elements.back().properties.push_back(
+            PlyProperty{true, size_of(count_type), size_of(item_type), name, is_float(item_type)});
       } else {
         if (!kTypes.count(type) || !(fields >> name) || (fields >> rest))
           bad_ply(file, number, "expected 'property TYPE NAME' with a known type", header.warnings);
         record += size_of(type);
-        header.elements.back().properties.push_back(PlyProperty{false, 0, size_of(type), name});
+        header.elements.back().properties.push_back(PlyProperty{false, 0, size_of(type), name, is_float(type)});
       }
       continue;
     }
@@ -198,6 +201,33 @@ PlyHeader check_ply_header(const std::filesystem::path& file) {
 // and the byte offset.
 constexpr std::uint64_t kMaxPlyList = 1024;
 
+// Whether an ASCII PLY token is one number of its type, whole: OpenMesh reads numbers with >>,
+// which stops inside a token such as "1-2" and reads the rest as the next number, so the records
+// after it shift and a coordinate becomes a list count (found by tests/fuzz/fuzz_mesh_import.cpp:
+// an out-of-memory). Integers: an optional sign and digits; floats: also a fraction and an exponent.
+bool is_ply_number(std::string_view t, bool floating) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t start = i;
+    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+    return i - start;
+  };
+  if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+  std::size_t mantissa = digits();
+  if (!floating) return mantissa > 0 && i == t.size();
+  if (i < t.size() && t[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return false;
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == t.size();
+}
+
 void check_ply_body(const std::filesystem::path& file, const PlyHeader& header) {
   const std::string body = [&] {
     std::ifstream in(file, std::ios::binary);
@@ -223,13 +253,23 @@ void check_ply_body(const std::filesystem::path& file, const PlyHeader& header) 
           std::uint64_t start = 0;
           std::string_view t = token(start);
           if (t.empty()) fail(start, e, r, "the file ends inside it");
-          std::uint64_t items = 1;
-          if (p.list) {
-            if (t.size() > 6 || !std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
-                (items = std::stoull(std::string(t))) > kMaxPlyList)
-              fail(start, e, r, fmt::format("list count '{}' is not a whole number in [0, {}]", t.substr(0, 20), kMaxPlyList));
-            for (std::uint64_t k = 0; k < items; ++k)
-              if (token(start).empty()) fail(start, e, r, "the file ends inside its list");
+          auto check_number = [&](std::string_view v) {
+            if (!is_ply_number(v, p.item_float))
+              fail(start, e, r, fmt::format("'{}' is not {} ({})", v.substr(0, 20), p.item_float ? "a number" : "a whole number",
+                                            p.name));
+          };
+          if (!p.list) {
+            check_number(t);
+            continue;
+          }
+          std::uint64_t items = 0;
+          if (t.size() > 6 || !std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
+              (items = std::stoull(std::string(t))) > kMaxPlyList)
+            fail(start, e, r, fmt::format("list count '{}' is not a whole number in [0, {}]", t.substr(0, 20), kMaxPlyList));
+          for (std::uint64_t k = 0; k < items; ++k) {
+            const std::string_view item = token(start);
+            if (item.empty()) fail(start, e, r, "the file ends inside its list");
+            check_number(item);
           }
         }
     return;

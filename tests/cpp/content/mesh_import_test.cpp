@@ -314,6 +314,8 @@ TEST(MeshImport, FilesThatBrokeOpenMeshAreClearErrors) {
       {"short_body.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\nend_header\n"},
       {"huge_list.ply", kPlyTriangleHeader + "0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n"},
       {"ends_in_list.ply", kPlyTriangleHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n"},
+      // "1-2": OpenMesh read 1, then -2 as the next face's vertex count (an out-of-memory).
+      {"split_number.ply", kPlyTriangleHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1-2\n"},
       {"no_face_list.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                            "element face 1\nproperty uchar red\nend_header\n0 0 0\n1 0 0\n0 1 0\n9\n"},
       // Words after the format's version (here after a vertical tab): OpenMesh looped forever.
@@ -334,6 +336,8 @@ TEST(MeshImport, FilesThatBrokeOpenMeshAreClearErrors) {
   EXPECT_THAT([&] { import_mesh_file(dir.path() / "huge_list.ply"); },
               ThrowsMessage<SceneError>(HasSubstr("element 'face' record 0: list count '4000000000' is not a whole "
                                                   "number in [0, 1024]")));
+  EXPECT_THAT([&] { import_mesh_file(dir.path() / "split_number.ply"); },
+              ThrowsMessage<SceneError>(HasSubstr("element 'face' record 0: '1-2' is not a whole number (vertex_indices)")));
   EXPECT_THAT([&] { import_mesh_file(dir.path() / "ends_in_list.ply"); },
               ThrowsMessage<SceneError>(HasSubstr("element 'face' record 0: the file ends inside its list")));
   EXPECT_THAT([&] { import_mesh_file(dir.path() / "no_face_list.ply"); },
