@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "scene/mesh.h"
+#include "scene/two_sided_points.h"
 
 namespace nusselt::gi {
 
@@ -42,13 +43,12 @@ LightingLod build_lighting_lod(const scene::FlatScene& scene) {
       lod.level_count = levels;
       lod.flags = (m.albedo.x > 0 || m.albedo.y > 0 || m.albedo.z > 0) ? NU_POINT_RECEIVER : 0u;
       if ((scene.points[p].flags & NU_SIDE_BACK) != 0u) {
-        // A back is no triangle's corner: it takes its front's sources, each corner's back in place
-        // of the corner (every corner of a card triangle is two-sided, scene/flatten.h).
+        // A back is no triangle's corner: it takes its front's sources, each corner's other side in
+        // place of the corner (every corner of a card triangle is two-sided, scene/flatten.h).
         const gpu::GpuPointLod& front = out.points[p - 1];
         for (std::uint32_t l = 0; l < levels; ++l) {
           gpu::GpuPointSource s = out.sources[front.first_source + l];
-          for (std::uint32_t* v : {&s.a, &s.b, &s.c})
-            if ((scene.points[*v].flags & NU_SIDE_FRONT) != 0u) *v += 1;
+          for (std::uint32_t* v : {&s.a, &s.b, &s.c}) *v = scene::other_side(scene, *v);
           out.sources.push_back(s);
         }
         continue;
@@ -71,6 +71,12 @@ LightingLod build_lighting_lod(const scene::FlatScene& scene) {
               s = gpu::GpuPointSource{tri.a, tri.b, tri.c, 0u, w, inst.first_level + l};
             }
           }
+          // A card's side takes the side of the stand-in that faces the nearer way (stand-ins
+          // turn at random): the light on a card follows the way it faces far more than where it
+          // stands.
+          if ((scene.points[p].flags & NU_SIDE_FRONT) != 0u &&
+              glm::dot(scene.points[s.a].normal, scene.points[p].normal) < 0.0f)
+            for (std::uint32_t* v : {&s.a, &s.b, &s.c}) *v = scene::other_side(scene, *v);
         }
         out.sources.push_back(s);
       }

@@ -3,7 +3,8 @@
 // one shared point table, so a level's vertices are real points whose views can be rendered; a
 // point that is not a vertex of a level takes its irradiance from the level's triangle nearest to
 // it: the ancestor, at that level, of one of its own finest triangles, weighted by the barycentric
-// coordinates of the closest point of that triangle. The scheduler (gi/update_scheduler.h) picks a
+// coordinates of the closest point of that triangle; a card's side takes the side of that triangle
+// that faces its way (foliage stand-ins turn at random). The scheduler (gi/update_scheduler.h) picks a
 // level per point by its distance to the player camera and renders views only for the vertices
 // that the chosen levels need.
 #pragma once

@@ -4,7 +4,8 @@
 // Every frame, on the GPU (shaders/gi/schedule/, one pass per file, in this order):
 //  1. begin: reset the counters and histograms.
 //  2. levels: each point's lighting level from its distance to the player camera (far meshes are
-//     lit on a coarser level, gi/lighting_lod.h), whether it is in the view frustum, whether its
+//     lit on a coarser level, gi/lighting_lod.h, beyond its GpuLodLevel::lighting_distance: where
+//     its geometry refines, or nearer for foliage stand-ins), whether it is in the view frustum, whether its
 //     inputs changed, and whose views the chosen level needs (the point, or its source triangle's
 //     corners). Inputs change per region (gi/change_regions.h): a point wakes when a view of the
 //     last frame changed its point beyond the tolerance in a region the point's last view walked
@@ -51,7 +52,7 @@ struct SchedulerConfig {
   // the distance, max_wait * d / wait_distance: far points' updates come less often.
   float wait_distance = 0.0f;
   float blend_time_s = 0.25f;     // displayed radiance moves 1 - 1/e of the way in this time (0: at once)
-  float lod_scale = 1.0f;         // multiplies each level's refinement distance for lighting levels
+  float lod_scale = 1.0f;         // multiplies each level's lighting distance
   float near_distance = 100.0f;   // metres at which distance halves a point's priority
   float offscreen_weight = 0.0625f;  // priority factor of points outside the view frustum
   float tolerance = 1e-3f;        // relative irradiance change that counts as an input change

@@ -193,6 +193,10 @@ struct GpuLodLevel {
   uint triangle_count;
   float distance_threshold;  // metres; refine closer than this (0 on the finest level)
   float geometric_error;     // metres; largest distance of the finer surface from this level
+  // Metres: the scheduler lights a point from this level (or a coarser one) where it is at least
+  // this far from the player camera (gi/update_scheduler.h); at most distance_threshold, nearer
+  // where the level lights what it stands for from farther than its geometry must show it.
+  float lighting_distance;
 };
 
 // The children of one triangle of a non-finest level: a contiguous range of the next level, as
@@ -299,7 +303,7 @@ struct GpuScheduleCounters {
 static_assert(sizeof(GpuPoint) == 32, "GpuPoint must match its std430 layout");
 static_assert(sizeof(GpuMaterial) == 32, "GpuMaterial must match its std430 layout");
 static_assert(sizeof(GpuTriangle) == 16, "GpuTriangle must match its std430 layout");
-static_assert(sizeof(GpuLodLevel) == 16, "GpuLodLevel must match its std430 layout");
+static_assert(sizeof(GpuLodLevel) == 20, "GpuLodLevel must match its std430 layout");
 static_assert(sizeof(GpuChildRange) == 12, "GpuChildRange must match its std430 layout");
 static_assert(sizeof(GpuViewStats) == 32, "GpuViewStats must match its std430 layout");
 static_assert(sizeof(GpuClusterNode) == 48, "GpuClusterNode must match its std430 layout");

@@ -104,7 +104,8 @@ void check_layouts(SelfTestReport& report) {
                {{"first_triangle", offsetof(GpuLodLevel, first_triangle)},
                 {"triangle_count", offsetof(GpuLodLevel, triangle_count)},
                 {"distance_threshold", offsetof(GpuLodLevel, distance_threshold)},
-                {"geometric_error", offsetof(GpuLodLevel, geometric_error)}});
+                {"geometric_error", offsetof(GpuLodLevel, geometric_error)},
+                {"lighting_distance", offsetof(GpuLodLevel, lighting_distance)}});
   check_struct(report, probe.id(), "children", sizeof(GpuChildRange),
                {{"first", offsetof(GpuChildRange, first)},
                 {"count", offsetof(GpuChildRange, count)},

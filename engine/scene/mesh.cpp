@@ -167,8 +167,10 @@ std::string validate(const Mesh& mesh) {
   for (std::size_t l = 0; l < mesh.levels.size(); ++l) {
     const LodLevel& level = mesh.levels[l];
     if (!std::isfinite(level.distance_threshold) || level.distance_threshold < 0 ||
-        !std::isfinite(level.geometric_error) || level.geometric_error < 0)
-      return fmt::format("level {}: distance threshold and geometric error must be finite and >= 0", l);
+        !std::isfinite(level.geometric_error) || level.geometric_error < 0 ||
+        !std::isfinite(level.lighting_distance) || level.lighting_distance < 0)
+      return fmt::format("level {}: distance threshold, geometric error and lighting distance must be finite and >= 0",
+                         l);
     for (std::size_t t = 0; t < level.triangles.size(); ++t) {
       const MeshTriangle& tri = level.triangles[t];
       for (std::uint32_t v : tri.v)

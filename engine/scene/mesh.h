@@ -55,6 +55,11 @@ struct LodLevel {
   // (a flat patch's coarse levels are exact in shape: their cells' size sets where they refine);
   // a triangle refines by the larger of the two. 0 where the generator does not set it.
   float shading_error = 0.0f;
+  // Metres: where the scheduler moves the lighting to a finer level (gi/update_scheduler.h), when
+  // that is nearer than distance_threshold (where the geometry refines): a level whose geometry a
+  // view must keep to a distance may still light what it stands for from farther away (foliage's
+  // stand-ins). 0: where the geometry refines.
+  float lighting_distance = 0.0f;
 };
 
 struct Mesh {

@@ -26,7 +26,7 @@ constexpr char kPointsMagic[8] = {'N', 'U', 'S', 'P', 'N', 'T', '\r', '\n'};
 constexpr char kLodMagic[8] = {'N', 'U', 'S', 'L', 'O', 'D', '\r', '\n'};
 constexpr char kMetaMagic[8] = {'N', 'U', 'S', 'M', 'E', 'T', '\r', '\n'};
 constexpr std::uint32_t kPointRecordBytes = 40;  // position, normal, colour (3 x vec3), material
-constexpr std::uint32_t kLevelRecordBytes = 20;
+constexpr std::uint32_t kLevelRecordBytes = 24;
 constexpr std::uint32_t kTriangleRecordBytes = 16;
 constexpr std::uint32_t kChildRecordBytes = 8;
 constexpr std::size_t kMaxString = 4096;
@@ -91,6 +91,7 @@ MeshSetBytes encode_mesh_set(const Mesh& mesh, const std::string& base_name) {
     lod.f32(level.distance_threshold);
     lod.f32(level.geometric_error);
     lod.f32(level.shading_error);
+    lod.f32(level.lighting_distance);
   }
   for (const LodLevel& level : mesh.levels)
     for (const MeshTriangle& t : level.triangles) lod.u32(t.v[0]), lod.u32(t.v[1]), lod.u32(t.v[2]), lod.u32(t.material);
@@ -249,10 +250,12 @@ std::vector<LodLevel> decode_mesh_lod(std::string_view bytes, std::uint32_t poin
     levels[l].distance_threshold = in.f32(what + " distance threshold");
     levels[l].geometric_error = in.f32(what + " geometric error");
     levels[l].shading_error = in.f32(what + " shading error");
+    levels[l].lighting_distance = in.f32(what + " lighting distance");
     if (!std::isfinite(levels[l].distance_threshold) || levels[l].distance_threshold < 0 ||
         !std::isfinite(levels[l].geometric_error) || levels[l].geometric_error < 0 ||
-        !std::isfinite(levels[l].shading_error) || levels[l].shading_error < 0)
-      in.fail(what, "distance threshold, geometric and shading error must be finite and >= 0");
+        !std::isfinite(levels[l].shading_error) || levels[l].shading_error < 0 ||
+        !std::isfinite(levels[l].lighting_distance) || levels[l].lighting_distance < 0)
+      in.fail(what, "distance threshold, geometric and shading error and lighting distance must be finite and >= 0");
     payload += std::uint64_t(counts[l]) * kTriangleRecordBytes;
     if (l + 1 < level_count) payload += std::uint64_t(counts[l]) * kChildRecordBytes;
   }

@@ -22,7 +22,7 @@
 
 namespace nusselt::scene {
 
-inline constexpr std::uint32_t kMeshFormatVersion = 3;
+inline constexpr std::uint32_t kMeshFormatVersion = 4;
 inline constexpr std::string_view kPointsExtension = ".nupoints";
 inline constexpr std::string_view kLodExtension = ".nulod";
 inline constexpr std::string_view kMetaExtension = ".numeta";

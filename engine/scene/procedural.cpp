@@ -19,6 +19,9 @@ constexpr double kBig = 1e7;  // bound on coordinates generators accept (10,000 
 // A flat patch's coarse cell refines where its diagonal spans more than 1 / this many pixels of
 // an R = 32 view (add_patch_levels).
 constexpr float kPatchShadingError = 0.5f;
+// Radians: how far apart, seen from the camera, foliage stand-ins may be where they take over their
+// cards' lighting (make_foliage): the terrain's levels take over at 0.19-0.31 (BENCHMARKS.md).
+constexpr double kFoliageLightingAngle = 0.25;
 
 // ---- Deterministic randomness ----------------------------------------------------------------
 // splitmix64's finalizer: a well-mixed 64-bit hash of an integer.
@@ -527,6 +530,7 @@ Mesh make_foliage(const ParamSet& params, std::size_t max_triangles) {
   const double margin = params.number("margin", 50.0, 0.0, kBig);
   const std::uint64_t seed = static_cast<std::uint64_t>(params.integer("placement_seed", 7, 0, 1 << 30));
   const int levels = params.integer("levels", 1, 1, int(NU_MAX_LOD_LEVELS));
+  const double lighting_angle = params.number("lighting_angle", kFoliageLightingAngle, 0.0, 10.0);
   check_budget(2.0 * count * (levels > 1 ? 1.5 : 1.0), max_triangles);
   const double span = std::max(0.0, terrain.size - 2 * margin);
   std::vector<FoliageCard> cards;
@@ -613,6 +617,14 @@ Mesh make_foliage(const ParamSet& params, std::size_t max_triangles) {
     }
   }
   measure_level_errors(mesh);
+  // Lighting (gi/update_scheduler.h): a stand-in's geometric error is its cell (its cards moved to
+  // its centre), which keeps views from drawing it nearer than 16 cells; the light over a cell
+  // varies like the ground's under it, so the cards may take their light from the stand-ins from
+  // nearer: where the level's triangles (their mean spacing over the planting square) are
+  // lighting_angle apart seen from the camera (0: where the geometry refines).
+  for (LodLevel& level : mesh.levels)
+    if (lighting_angle > 0 && !level.children.empty())
+      level.lighting_distance = float(span / std::sqrt(double(level.triangles.size())) / lighting_angle);
   return mesh;
 }
 
@@ -655,8 +667,9 @@ const std::vector<Generator>& generators() {
        make_heightfield},
       {"foliage",
        "the heightfield's terrain parameters, count=2000, card_width=1.5, card_height=2, margin=50, "
-       "placement_seed=7, levels=1, material; each coarser level stands in for runs of four cards by an "
-       "upright triangle of their area",
+       "placement_seed=7, levels=1, lighting_angle=0.25, material; each coarser level stands in for runs of four "
+       "cards by an upright triangle of their area, and lights them where its stand-ins are lighting_angle "
+       "radians apart (0: where its geometry refines)",
        make_foliage},
       {"clouds",
        "count=5, extent=1600, altitude=450, min_radius=80, max_radius=200, segments=16, seed=3, levels=1, material; "

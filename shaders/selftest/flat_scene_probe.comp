@@ -43,10 +43,11 @@ void main() {
   }
   if (i < u_counts.z) {
     GpuLodLevel l = levels[i];
-    level_words[4u * i + 0u] = l.first_triangle;
-    level_words[4u * i + 1u] = l.triangle_count;
-    level_words[4u * i + 2u] = floatBitsToUint(l.distance_threshold);
-    level_words[4u * i + 3u] = floatBitsToUint(l.geometric_error);
+    level_words[5u * i + 0u] = l.first_triangle;
+    level_words[5u * i + 1u] = l.triangle_count;
+    level_words[5u * i + 2u] = floatBitsToUint(l.distance_threshold);
+    level_words[5u * i + 3u] = floatBitsToUint(l.geometric_error);
+    level_words[5u * i + 4u] = floatBitsToUint(l.lighting_distance);
   }
   if (i < u_counts.w) {
     GpuMaterial m = materials[i];

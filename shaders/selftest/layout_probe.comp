@@ -25,7 +25,8 @@ void main() {
   materials[0].albedo += materials[1].emission;
   materials[0].kind += uint(materials[1].param);
   triangles[0].a += triangles[1].b + triangles[1].c + triangles[1].material;
-  levels[0].first_triangle += levels[1].triangle_count + uint(levels[1].distance_threshold + levels[1].geometric_error);
+  levels[0].first_triangle += levels[1].triangle_count +
+                              uint(levels[1].distance_threshold + levels[1].geometric_error + levels[1].lighting_distance);
   children[0].first += children[1].count + uint(children[1].distance_threshold);
   stats[0].triangles_visited += stats[1].triangles_rasterized + stats[1].queue_overflows + stats[1].triangles_culled +
                               stats[1].triangles_recorded + stats[1].padding + stats[1].regions_seen.y;

@@ -1,6 +1,6 @@
 #version 430
 // Scheduler pass 2 (per point): the lighting level from the distance to the player camera (the
-// coarsest level whose refinement distance, times u_lod_scale, the point is beyond), whether the
+// coarsest level whose lighting distance, times u_lod_scale, the point is beyond), whether the
 // point is in the view frustum, and whether its inputs changed (inputs_changed). Then it
 // marks whose views that level needs: the point itself at a level it is a vertex of, else the
 // three corners of its source triangle. atomicOr, so that the marks are the same whatever the
@@ -44,7 +44,7 @@ void main() {
   float d = distance(x, u_camera);
   uint level = lod.level_count - 1u;
   for (uint l = 0u; l + 1u < lod.level_count; ++l)
-    if (d >= levels[lod.first_level + l].distance_threshold * u_lod_scale) {
+    if (d >= levels[lod.first_level + l].lighting_distance * u_lod_scale) {
       level = l;
       break;
     }

@@ -71,6 +71,44 @@ TEST(LightingLod, SourcesAreVerticesOrClosestPointsOfCoarserTriangles) {
   EXPECT_GT(interpolated, 500u) << "the terrain's coarse levels interpolate most of its points";
 }
 
+// A stand of foliage with three stand-in levels over the cards (500 cards on 400 m, the generator's
+// default lighting angle).
+scene::Scene foliage_stand() {
+  scene::Scene s;
+  scene::Material leaves;
+  leaves.id = "leaves";
+  leaves.kind = scene::MaterialKind::Card;
+  leaves.albedo = glm::vec3(0.2f, 0.35f, 0.1f);
+  leaves.param = 0.4f;
+  s.materials = {leaves};
+  s.add_instance(s.add_generated_mesh("foliage", "foliage",
+                                      scene::ParamSet{{"size", 400.0}, {"count", 500.0}, {"margin", 0.0},
+                                                      {"levels", 4.0}, {"material", std::string("leaves")}}));
+  return s;
+}
+
+// On a stand-in level each side of a card takes the stand-in's side that faces its way (within 90
+// degrees), its back the other sides of its front's: stand-ins turn at random, and the light on a
+// card follows the way it faces.
+TEST(LightingLod, CardSidesTakeTheStandInSideThatFacesTheirWay) {
+  const scene::FlatScene flat = scene::flatten(foliage_stand());
+  const LightingLod lod = build_lighting_lod(flat);
+  std::size_t same_side = 0, other_side = 0;
+  for (std::uint32_t p = 0; p < flat.points.size(); ++p) {
+    const gpu::GpuPointLod& pl = lod.points[p];
+    for (std::uint32_t l = 0; l + 1 < pl.level_count; ++l) {
+      const gpu::GpuPointSource& s = lod.sources[pl.first_source + l];
+      if (s.direct) continue;
+      for (const std::uint32_t v : {s.a, s.b, s.c}) {
+        EXPECT_GE(glm::dot(flat.points[v].normal, flat.points[p].normal), 0.0f) << "point " << p << " level " << l;
+        ((flat.points[v].flags ^ flat.points[p].flags) == 0u ? same_side : other_side) += 1;
+      }
+    }
+  }
+  EXPECT_GT(same_side, 1000u);
+  EXPECT_GT(other_side, 1000u);
+}
+
 TEST(LightingLod, ClosestPointWeightsOfEveryRegion) {
   const glm::vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
   auto near = [](glm::vec3 x, glm::vec3 y) { return glm::length(x - y) < 1e-6f; };
@@ -348,6 +386,38 @@ TEST_F(Scheduler, FarMeshesAreLitOnACoarseLevelAndInterpolated) {
   for (std::uint32_t p = terrain.first_point; p < terrain.first_point + terrain.point_count; ++p)
     brightest = std::max(brightest, e[p].y);
   EXPECT_GT(brightest, 10.0f);
+}
+
+// Foliage takes its light from a stand-in level nearer than its geometry refines: 300 m above the
+// stand, every card is lit on the coarsest level whose lighting distance it is beyond, coarser than
+// the level whose geometry a view there draws, and far fewer views are needed than card points.
+TEST_F(Scheduler, FoliageIsLitFromStandInsWhereItsCardsAreStillDrawn) {
+  const scene::FlatScene flat = scene::flatten(foliage_stand());
+  SchedulerConfig config;
+  config.resolution = 8;
+  UpdateScheduler scheduler(flat, config);
+  scene::Camera above;
+  above.position = glm::vec3(0, 300, 0);
+  above.target = glm::vec3(0, 0, 0);
+  above.up = glm::vec3(0, 0, -1);
+  const FrameStats stats = scheduler.update(looking_from(above, 0));
+  const std::vector<gpu::GpuPointState> states = scheduler.read_states();
+  const scene::FlatInstance& foliage = *find_instance(flat, "foliage");
+  const std::uint32_t finest = foliage.level_count - 1;
+  std::uint32_t points = 0, lit_coarser = 0;
+  for (std::uint32_t p = 0; p < flat.points.size(); ++p) {
+    const float d = glm::length(flat.points[p].position - above.position);
+    std::uint32_t lighting = finest, geometry = finest;
+    for (std::uint32_t l = finest; l-- > 0;) {
+      if (d >= flat.levels[foliage.first_level + l].lighting_distance) lighting = l;
+      if (d >= flat.levels[foliage.first_level + l].distance_threshold) geometry = l;
+    }
+    EXPECT_EQ(states[p].level, lighting) << "point " << p << " at " << d << " m";
+    ++points;
+    lit_coarser += lighting < geometry;
+  }
+  EXPECT_EQ(lit_coarser, points) << "every point is lit coarser than the views draw it";
+  EXPECT_LT(stats.needed, flat.points.size() / 8);
 }
 
 // The overlay's enlarged view: inside the furnace every disk pixel shows the radiance the walls

@@ -42,7 +42,8 @@ TEST_P(FlattenOnGpu, DriverReadsExactlyTheFlattenedBytes) {
                    children = gl::Buffer::from(flat.children), levels = gl::Buffer::from(flat.levels),
                    materials = gl::Buffer::from(flat.materials);
   gl::Buffer point_words(flat.points.size() * 32), triangle_words(flat.triangles.size() * 16),
-      child_words(flat.children.size() * sizeof(gpu::GpuChildRange)), level_words(flat.levels.size() * 16), material_words(flat.materials.size() * 32);
+      child_words(flat.children.size() * sizeof(gpu::GpuChildRange)),
+      level_words(flat.levels.size() * sizeof(gpu::GpuLodLevel)), material_words(flat.materials.size() * 32);
   const gl::Buffer* bound[] = {&points, &triangles, &children, &levels, &materials,
                                &point_words, &triangle_words, &child_words, &level_words, &material_words};
   for (GLuint i = 0; i < 10; ++i) bound[i]->bind_storage(i);

@@ -405,6 +405,43 @@ TEST(Generators, FoliageLevelsKeepTheCardAreaAndStayInTheirCells) {
   EXPECT_NEAR(area_of(plain, plain.levels[0]), cards, 1e-6 * cards);
 }
 
+// A stand-in level lights its cards from where its stand-ins (their mean spacing) are
+// lighting_angle apart, nearer than its geometry refines; 0 lights them where the geometry refines.
+// Flattened, every level's lighting distance is the nearer of the two, scaled like the geometry's.
+TEST(Generators, FoliageStandInsLightTheirCardsFromNearerThanTheirGeometryRefines) {
+  ParamSet params{{"size", 400.0}, {"count", 500.0}, {"margin", 0.0}, {"levels", 4.0}, {"lighting_angle", 0.5},
+                  {"material", std::string("leaves")}};
+  const Mesh m = generate("foliage", params);
+  ASSERT_EQ(m.levels.size(), 4u);
+  for (std::size_t l = 0; l + 1 < m.levels.size(); ++l) {
+    const double spacing = 400.0 / std::sqrt(double(m.levels[l].triangles.size()));
+    EXPECT_FLOAT_EQ(m.levels[l].lighting_distance, float(spacing / 0.5)) << "level " << l;
+    EXPECT_LT(m.levels[l].lighting_distance, 0.5f * m.levels[l].distance_threshold) << "level " << l;
+  }
+  EXPECT_EQ(m.finest().lighting_distance, 0.0f);
+  params.set("lighting_angle", 0.0);
+  for (const LodLevel& level : generate("foliage", params).levels) EXPECT_EQ(level.lighting_distance, 0.0f);
+
+  Scene s;
+  Material leaves;
+  leaves.id = "leaves";
+  leaves.kind = MaterialKind::Card;
+  s.materials = {leaves, Material{}};
+  s.materials[1].id = "ground";
+  params.set("lighting_angle", 0.5);
+  s.add_instance(s.add_generated_mesh("foliage", "foliage", params),
+                 Transform{glm::vec3(0.0f), glm::quat(1, 0, 0, 0), glm::vec3(2.0f)});
+  s.add_instance(s.add_generated_mesh("terrain", "heightfield",
+                                      ParamSet{{"size", 400.0}, {"levels", 3.0}, {"material", std::string("ground")}}));
+  const FlatScene flat = flatten(s);
+  const FlatInstance& foliage = *find_instance(flat, "foliage");
+  for (std::uint32_t l = 0; l < foliage.level_count; ++l)
+    EXPECT_FLOAT_EQ(flat.levels[foliage.first_level + l].lighting_distance, 2.0f * m.levels[l].lighting_distance);
+  const FlatInstance& terrain = *find_instance(flat, "terrain");
+  for (std::uint32_t l = terrain.first_level; l < terrain.first_level + terrain.level_count; ++l)
+    EXPECT_EQ(flat.levels[l].lighting_distance, flat.levels[l].distance_threshold) << "level " << l;
+}
+
 TEST(Flatten, RefusesAVolumeTooDenseForTheKernelsOpticalDepth) {
   // A 100 m fog bank at 50 per metre is an optical depth of 5000 across: beyond the kernel's
   // fixed-point sum (NU_MAX_VOLUME_OPTICAL_DEPTH); at 5 per metre (500) it is accepted.

@@ -33,6 +33,7 @@ Mesh small_terrain() {
   m.points.colours[3] = glm::vec3(0.5f, 0.25f, 1.0f);
   // The tracer's fields (format version 2): reflectance and a nested texture.
   m.materials[0].reflectance = glm::vec3(0.125f, 0.25f, 0.0f);
+  m.levels[0].lighting_distance = 12.5f;  // format version 4
   auto checker = std::make_shared<Texture>();
   checker->kind = Texture::Kind::Checker;
   checker->size = 0.75f;
@@ -57,7 +58,7 @@ TEST(MeshFormat, RoundTripsEveryFieldExactly) {
   test::expect_same_mesh(m, decode_mesh_set(bytes, "terrain.numeta"));
   // Sizes follow the documented layout (engine/scene/mesh-format.md).
   EXPECT_EQ(bytes.points.size(), 20 + 40 * m.points.size());
-  EXPECT_EQ(bytes.lod.size(), 24 + 20 * 3 + 16 * m.triangle_count() + 8 * (m.levels[0].triangles.size() + m.levels[1].triangles.size()));
+  EXPECT_EQ(bytes.lod.size(), 24 + 24 * 3 + 16 * m.triangle_count() + 8 * (m.levels[0].triangles.size() + m.levels[1].triangles.size()));
 }
 
 std::set<std::string> file_names(const std::filesystem::path& dir) {
@@ -182,7 +183,7 @@ TEST(MeshFormat, HeadersAreChecked) {
   meta = good.meta;
   put_u32(meta, 8, 7);
   EXPECT_THAT([&] { decode_mesh_meta(meta, "m"); },
-              ThrowsMessage<SceneError>(HasSubstr("m: format version 7, this build reads version 3")));
+              ThrowsMessage<SceneError>(HasSubstr("m: format version 7, this build reads version 4")));
   EXPECT_THAT([&] { decode_mesh_points(good.lod, 1, "p"); }, ThrowsMessage<SceneError>(HasSubstr("not a Nusselt mesh points file")));
   std::string points = good.points;
   put_u32(points, 12, 1000000);  // point count
@@ -196,13 +197,13 @@ TEST(MeshFormat, IndicesAndMaterialsOutOfRangeAreRefused) {
   const Mesh m = small_terrain();
   const MeshSetBytes good = encode_mesh_set(m, "terrain");
   const std::uint32_t points = static_cast<std::uint32_t>(m.points.size());
-  // The first triangle's first index sits right after the header (24) and level table (60).
+  // The first triangle's first index sits right after the header (24) and level table (72).
   std::string lod = good.lod;
-  put_u32(lod, 84, points);
+  put_u32(lod, 96, points);
   EXPECT_THAT([&] { decode_mesh_lod(lod, points, 1, "l"); },
-              ThrowsMessage<SceneError>(HasSubstr(fmt::format("l: byte 88: triangle point index: level 0 triangle 0: point {} but the set has {} points", points, points))));
+              ThrowsMessage<SceneError>(HasSubstr(fmt::format("l: byte 100: triangle point index: level 0 triangle 0: point {} but the set has {} points", points, points))));
   lod = good.lod;
-  put_u32(lod, 84 + 12, 1);
+  put_u32(lod, 96 + 12, 1);
   EXPECT_THAT([&] { decode_mesh_lod(lod, points, 1, "l"); },
               ThrowsMessage<SceneError>(HasSubstr("level 0 triangle 0: material 1 but the set has 1 materials")));
   // Counts that disagree with the other files.
@@ -228,7 +229,7 @@ TEST(MeshFormat, BrokenLodLinksAreRefused) {
   // ... and a file that says so anyway is refused on reading.
   const MeshSetBytes good = encode_mesh_set(m, "terrain");
   std::string lod = good.lod;
-  const std::size_t children = 24 + 60 + 16 * m.triangle_count();
+  const std::size_t children = 24 + 72 + 16 * m.triangle_count();
   std::memcpy(&lod[children + 8], &lod[children], 8);
   MeshSetBytes bad = good;
   bad.lod = lod;

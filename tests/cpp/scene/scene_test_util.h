@@ -51,6 +51,7 @@ inline void expect_same_mesh(const scene::Mesh& a, const scene::Mesh& b) {
     EXPECT_EQ(a.levels[l].distance_threshold, b.levels[l].distance_threshold);
     EXPECT_EQ(a.levels[l].geometric_error, b.levels[l].geometric_error);
     EXPECT_EQ(a.levels[l].shading_error, b.levels[l].shading_error);
+    EXPECT_EQ(a.levels[l].lighting_distance, b.levels[l].lighting_distance);
   }
 }
 
