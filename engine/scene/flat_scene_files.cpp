@@ -19,7 +19,8 @@ constexpr const char* kPointDescr = "[('position', '<f4', (3,)), ('material', '<
 constexpr const char* kTriangleDescr = "[('a', '<u4'), ('b', '<u4'), ('c', '<u4'), ('material', '<u4')]";
 constexpr const char* kChildDescr = "[('first', '<u4'), ('count', '<u4'), ('distance_threshold', '<f4')]";
 constexpr const char* kLevelDescr =
-    "[('first_triangle', '<u4'), ('triangle_count', '<u4'), ('distance_threshold', '<f4'), ('geometric_error', '<f4'), ('lighting_distance', '<f4')]";
+    "[('first_triangle', '<u4'), ('triangle_count', '<u4'), ('distance_threshold', '<f4'), ('geometric_error', '<f4'), "
+    "('lighting_distance', '<f4')]";
 constexpr const char* kMaterialDescr = "[('albedo', '<f4', (3,)), ('kind', '<u4'), ('emission', '<f4', (3,)), ('param', '<f4')]";
 constexpr const char* kVec4Descr = "[('xyzw', '<f4', (4,))]";
 constexpr const char* kNodeDescr =

@@ -3,8 +3,8 @@ lighting_angle): the points the game must light, its warm start, and what that c
 
     PYTHONPATH=harness .venv/bin/python -m nusselt_harness.bench_foliage_lighting [--angles 0 0.15 0.25 0.4]
 
-The valley is exported as a scene file once per angle (`nusselt scene export`, the foliage's
-lighting_angle set); each runs the headless game's warm start (frame 0: every needed point lit
+The valley is exported as a scene file (`nusselt scene export`) and written once per angle with
+the foliage's lighting_angle set; each runs the headless game's warm start (frame 0: every needed point lit
 once, from the sun alone) with the sun held and a fixed exposure. The reference is angle 0 with
 `--lod-scale 4`: every card lit at its own corners (and the terrain on finer levels). Per angle:
 needed points, the warm start's GI time, the frame's mean |difference| from the reference's (of
