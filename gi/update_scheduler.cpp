@@ -174,6 +174,7 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
   glUniformMatrix4fv(uniform(passes_->levels, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(in.view_projection));
   glUniform1f(uniform(passes_->levels, "u_lod_scale"), config_.lod_scale);
   glUniform1ui(uniform(passes_->levels, "u_lights_moved"), everything ? 1u : 0u);
+  glUniform1ui(uniform(passes_->levels, "u_visible_only"), in.visible_only ? 1u : 0u);
   {
     std::vector<glm::uvec2> ranges;
     std::vector<glm::vec4> bounds;

@@ -74,6 +74,11 @@ struct FrameInput {
   // Everything may have changed (an emitter changed its emission, the scene was edited): every
   // point wakes. Points moved with set_points need not say so: they wake what they concern.
   bool lights_moved = false;
+  // Only what the view frustum shows needs light this frame: the points in it and their levels'
+  // sources. For a warm start: every view of a frame sees the light as it was before the frame
+  // (the Jacobi step), so lighting the points out of view changes nothing the frame shows; they
+  // follow by priority in the next frames.
+  bool visible_only = false;
   double dt_s = 1.0 / 60.0;        // frame time, for blending
 };
 

@@ -58,6 +58,7 @@ FrameRecord GameSession::step(double dt_s, const PlayerInput& input) {
   const bool warm_start = options_.warm_start && frames_ == 0;
   in.budget = warm_start ? static_cast<std::uint32_t>(flat_.points.size()) : options_.budget;
   in.budget_ms = warm_start ? 0.0 : options_.budget_ms;
+  in.visible_only = warm_start;
   in.dt_s = dt_s;
   FrameRecord r;
   r.gi = scheduler_->update(in);

@@ -22,7 +22,9 @@ struct GameOptions {
   int width = 640, height = 360;
   double start_time_s = 0;         // scene time of the first frame (the sun's place)
   double time_speed = 1;           // scene seconds per game second (0 holds the sun)
-  bool warm_start = true;          // the first frame lights every needed point, whatever the budget
+  // The first frame lights every point it shows, whatever the budget (gi::FrameInput::visible_only:
+  // the points out of view follow by priority).
+  bool warm_start = true;
   render::ExposureSettings exposure;
   render::CloudLook clouds;  // how the display softens clouds
   float display_error_px = 1;  // the display's levels of detail (render/display_lod.h; 0: finest levels)

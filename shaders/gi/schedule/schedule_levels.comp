@@ -13,6 +13,7 @@ uniform vec3 u_camera;
 uniform mat4 u_view_projection;
 uniform float u_lod_scale;
 uniform uint u_lights_moved;  // everything changed
+uniform uint u_visible_only;  // only the points in the frustum mark what they need (FrameInput::visible_only)
 // The point ranges the host moved since the last frame, and their new bounding spheres.
 uniform uint u_move_count;
 uniform uvec2 u_move_ranges[NU_MAX_MOVES_PER_FRAME];  // first, count
@@ -58,6 +59,9 @@ void main() {
   states[p] = state;
 
   if ((lod.flags & NU_POINT_RECEIVER) == 0u) return;
+  // Visible only: see-through meshes (atmosphere shells, clouds) are marked whole, few points whose
+  // large triangles reach into view from corners far outside it.
+  if (u_visible_only != 0u && !visible && materials[point.material].kind < NU_MATERIAL_TRANSPARENT) return;
   uint mark = visible ? 3u : 1u;
   GpuPointSource s = sources[lod.first_source + level];
   atomicOr(marks[s.a].x, mark);

@@ -420,6 +420,58 @@ TEST_F(Scheduler, FoliageIsLitFromStandInsWhereItsCardsAreStillDrawn) {
   EXPECT_LT(stats.needed, flat.points.size() / 8);
 }
 
+// A warm start that lights only what the frustum shows: every point in view shows, bit for bit,
+// what it shows when every needed point is lit (each view sees the light as it was before the
+// frame), from fewer views; a see-through shell, whose large triangles reach into view from
+// corners far out of it, is lit whole; the next frame needs the rest.
+TEST_F(Scheduler, AVisibleOnlyWarmStartShowsWhatAFullOneShows) {
+  scene::Scene s = hillside();
+  scene::Material air;
+  air.id = "air";
+  air.kind = scene::MaterialKind::Atmosphere;
+  air.albedo = glm::vec3(0.35f, 0.55f, 0.9f);
+  air.param = 1e-4f;
+  s.materials.push_back(air);
+  s.add_instance(s.add_generated_mesh("sky", "sphere",
+                                      scene::ParamSet{{"radius", 400.0}, {"segments", 16.0}, {"rings", 8.0},
+                                                      {"inward", true}, {"material", std::string("air")}}));
+  const scene::FlatScene flat = scene::flatten(s);
+  SchedulerConfig config;
+  config.resolution = 8;
+  config.blend_time_s = 0;
+  const auto n = static_cast<std::uint32_t>(flat.points.size());
+  UpdateScheduler full(flat, config), in_view(flat, config);
+  FrameInput in = looking_from(s.cameras.at(0), n);
+  const FrameStats all = full.update(in);
+  in.visible_only = true;
+  const FrameStats shown = in_view.update(in);
+  EXPECT_EQ(all.queued, all.needed);
+  EXPECT_EQ(shown.queued, shown.needed);
+  EXPECT_LT(shown.needed, all.needed * 3 / 4) << all.needed;
+  const std::vector<gpu::GpuPointState> states = in_view.read_states();
+  const std::vector<glm::vec4> a = full.read_display(), b = in_view.read_display();
+  std::uint32_t visible = 0, same = 0;
+  for (std::uint32_t p = 0; p < n; ++p)
+    if (states[p].flags & NU_POINT_VISIBLE) {
+      ++visible;
+      same += std::memcmp(&a[p], &b[p], sizeof(glm::vec4)) == 0;
+    }
+  EXPECT_GT(visible, 100u);
+  EXPECT_EQ(same, visible);
+  const scene::FlatInstance& sky = *find_instance(flat, "sky");
+  std::uint32_t sky_out_of_view = 0;
+  for (std::uint32_t p = sky.first_point; p < sky.first_point + sky.point_count; ++p) {
+    EXPECT_TRUE(states[p].flags & NU_POINT_LIT) << "sky point " << p;
+    sky_out_of_view += (states[p].flags & NU_POINT_VISIBLE) == 0u;
+  }
+  EXPECT_GT(sky_out_of_view, sky.point_count / 4);
+  in.visible_only = false;
+  in.budget = 0;
+  const FrameStats next = in_view.update(in);
+  EXPECT_EQ(next.needed, all.needed);
+  EXPECT_GE(next.waiting, all.needed - shown.needed) << "the points out of view wait";
+}
+
 // The overlay's enlarged view: inside the furnace every disk pixel shows the radiance the walls
 // send out now (their emission 1 before any frame, 1 + 0.5 x pi / pi after one), the corners of
 // the square outside the disk are marked empty.
