@@ -122,10 +122,11 @@ def flicker(kernel, reference, weight):
 
 def run_flicker(nusselt_bin, tmp_path, scene, coverage, frames, reference_spp):
     out = tmp_path / coverage
-    # Every point relit every frame at its finest level, shown at once: the kernel's own stability.
+    # Every point relit every frame at its finest level, shown at once: the kernel's own stability
+    # (no warm start: it would light only what the first frame shows, and the rest in the second).
     game(nusselt_bin, out, "--frames", str(frames), "--res", "16", "--coverage", coverage, "--budget", "100000",
-         "--blend", "0", "--lod-scale", "0.001", "--time", "10", "--time-speed", "4", "--frame-time", "0.04",
-         "--points", "--width", "64", "--height", "36", scene=scene)
+         "--no-warm-start", "--blend", "0", "--lod-scale", "0.001", "--time", "10", "--time-speed", "4",
+         "--frame-time", "0.04", "--points", "--width", "64", "--height", "36", scene=scene)
     rows = stats(out)
     kernel = np.stack([np.load(out / f"points_{f:04d}.npy")[:, 7] for f in range(frames)])  # Eg
     return kernel, [float(r["scene_time_s"]) for r in rows]
