@@ -137,6 +137,34 @@ TEST(LodBuilder, MeshesMergeIntoOneHierarchy) {
               ::testing::ThrowsMessage<scene::SceneError>(::testing::HasSubstr("material 'clay' is defined differently")));
 }
 
+// A merged level lights from the farthest of its parts' lighting distances (a part's 0 being its
+// geometry's), and says 0 again where that is the merged level's own refinement distance.
+TEST(LodBuilder, MergedLevelsLightFromTheFarthestOfTheirParts) {
+  auto stand = [](double seed, double angle) {
+    return scene::generate("foliage", scene::ParamSet{{"size", 400.0}, {"count", 500.0}, {"levels", 3.0},
+                                                      {"placement_seed", seed}, {"lighting_angle", angle},
+                                                      {"material", std::string("leaves")}});
+  };
+  const scene::Mesh near = stand(1, 0.5), far = stand(2, 0.25), plain = stand(3, 0);
+  const scene::Mesh lit = merge_meshes({near, far});
+  const scene::Mesh mixed = merge_meshes({near, plain});
+  for (std::size_t l = 0; l + 1 < lit.levels.size(); ++l) {
+    ASSERT_GT(far.levels[l].lighting_distance, near.levels[l].lighting_distance);
+    ASSERT_LT(far.levels[l].lighting_distance,
+              std::max(near.levels[l].distance_threshold, far.levels[l].distance_threshold));
+    EXPECT_EQ(lit.levels[l].lighting_distance, far.levels[l].lighting_distance) << "level " << l;
+    // The plain part lights at its geometry's distance, farther than the near part's lighting.
+    const float plain_light = plain.levels[l].distance_threshold;
+    ASSERT_GT(plain_light, near.levels[l].lighting_distance);
+    const float threshold = std::max(near.levels[l].distance_threshold, plain_light);
+    EXPECT_EQ(mixed.levels[l].distance_threshold, threshold);
+    EXPECT_EQ(mixed.levels[l].lighting_distance, plain_light < threshold ? plain_light : 0.0f) << "level " << l;
+  }
+  EXPECT_EQ(lit.levels.back().lighting_distance, 0.0f);
+  for (const scene::LodLevel& level : merge_meshes({plain, stand(4, 0)}).levels)
+    EXPECT_EQ(level.lighting_distance, 0.0f) << "parts that light at their geometry's merge into one that does";
+}
+
 TEST(LodBuilder, RefusesBadOptions) {
   const scene::Mesh t = torus(12, 6);
   LodOptions o;
