@@ -65,12 +65,9 @@ scene::Mesh merge_meshes(const std::vector<scene::Mesh>& parts) {
       for (const scene::ChildRange& r : src.children) dst.children.push_back({r.first + child_base, r.count});
       // One refinement distance per level: the largest keeps every part's error under a pixel.
       dst.geometric_error = std::max(dst.geometric_error, src.geometric_error);
-      // The lighting's too: the farthest of the parts' (a part's 0 is its geometry's distance),
-      // and 0 again where that is the merged level's own.
-      auto lighting = [](const scene::LodLevel& v) {
-        return v.lighting_distance > 0 ? v.lighting_distance : v.distance_threshold;
-      };
-      const float light = std::max(lighting(dst), lighting(src));
+      // The lighting's too: the farthest of the parts', and 0 again where that is the merged
+      // level's own refinement distance.
+      const float light = std::max(scene::lighting_distance_of(dst), scene::lighting_distance_of(src));
       dst.distance_threshold = std::max(dst.distance_threshold, src.distance_threshold);
       dst.lighting_distance = light < dst.distance_threshold ? light : 0.0f;
     }

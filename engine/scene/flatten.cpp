@@ -79,11 +79,9 @@ class Flattener {
     for (std::size_t l = 0; l < mesh.levels.size(); ++l) {
       const LodLevel& level = mesh.levels[l];
       const std::uint32_t next_first = level_first + static_cast<std::uint32_t>(level.triangles.size());
-      const float lighting = level.lighting_distance > 0 ? std::min(level.lighting_distance, level.distance_threshold)
-                                                         : level.distance_threshold;
       out_.levels.push_back(gpu::GpuLodLevel{level_first, static_cast<std::uint32_t>(level.triangles.size()),
                                              level.distance_threshold * scale, level.geometric_error * scale,
-                                             lighting * scale});
+                                             lighting_distance_of(level) * scale});
       for (std::size_t t = 0; t < level.triangles.size(); ++t) {
         const MeshTriangle& tri = level.triangles[t];
         const std::uint32_t a = flat_of[tri.v[0]], b = flat_of[tri.v[1]], c = flat_of[tri.v[2]];

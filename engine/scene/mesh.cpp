@@ -53,6 +53,11 @@ Bounds Mesh::bounds() const {
 
 float distance_threshold_for(float geometric_error) { return 16.0f * geometric_error; }
 
+float lighting_distance_of(const LodLevel& level) {
+  return level.lighting_distance > 0 ? std::min(level.lighting_distance, level.distance_threshold)
+                                     : level.distance_threshold;
+}
+
 glm::vec3 closest_point_weights(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
   // The Voronoi regions of the vertices, then of the edges, then the face (Ericson 5.1.5), with
   // the weights instead of the point.

@@ -78,6 +78,9 @@ struct Mesh {
 // would subtend more than about one pixel of a 32 x 32 view. A pixel near the view's zenith
 // spans 2/32 of the unit disk, about 1/16 rad, so the threshold is 16 times the error.
 float distance_threshold_for(float geometric_error);
+// Metres: where the lighting moves to a level finer than `level` (LodLevel::lighting_distance
+// where it is set, at most the distance_threshold; else the distance_threshold).
+float lighting_distance_of(const LodLevel& level);
 
 // Distance from p to triangle (a, b, c), by the closest point's Voronoi region (Ericson,
 // Real-Time Collision Detection, 5.1.5).

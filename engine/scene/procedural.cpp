@@ -622,9 +622,10 @@ Mesh make_foliage(const ParamSet& params, std::size_t max_triangles) {
   // varies like the ground's under it, so the cards may take their light from the stand-ins from
   // nearer: where the level's triangles (their mean spacing over the planting square) are
   // lighting_angle apart seen from the camera (0: where the geometry refines).
-  for (LodLevel& level : mesh.levels)
-    if (lighting_angle > 0 && !level.children.empty())
-      level.lighting_distance = float(span / std::sqrt(double(level.triangles.size())) / lighting_angle);
+  if (lighting_angle > 0)
+    for (LodLevel& level : mesh.levels)
+      if (!level.children.empty())
+        level.lighting_distance = float(span / std::sqrt(double(level.triangles.size())) / lighting_angle);
   return mesh;
 }
 
