@@ -46,6 +46,7 @@ add_library(nusselt_gl STATIC
   gl/glfw_context.cpp
   gl/gpu_timer.cpp
   gl/osmesa_context.cpp
+  gl/renderer_kind.cpp
   gl/self_test.cpp
   gl/shader_program.cpp
   gl/shader_source.cpp)

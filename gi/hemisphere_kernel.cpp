@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "gl/renderer_kind.h"
+
 namespace nusselt::gi {
 
 HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config) {
@@ -17,6 +19,12 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
     throw std::invalid_argument(fmt::format("profile stage {} is not one of 0 to 4", config.profile_stage));
   if (!(config.lod_pixels > 0) || !std::isfinite(config.lod_pixels))
     throw std::invalid_argument(fmt::format("LOD error of {} pixels: expected a positive number", config.lod_pixels));
+  if (config.views_per_group < 0 || config.views_per_group > int(NU_MAX_VIEWS_PER_GROUP))
+    throw std::invalid_argument(fmt::format("{} views per workgroup: expected 0 (by the device) to {}",
+                                            config.views_per_group, NU_MAX_VIEWS_PER_GROUP));
+  views_per_group_ = config.views_per_group > 0 ? std::uint32_t(config.views_per_group)
+                     : gl::current_renderer_is_cpu() ? NU_MAX_VIEWS_PER_GROUP
+                                                     : 1u;
   program_ = gl::ShaderProgram::compute(
       "gi/hemisphere_view.comp",
       {{"NU_VIEW_RES", std::to_string(r)},
@@ -113,7 +121,7 @@ void HemisphereKernel::run(const KernelBuffers& b, std::uint32_t first, std::uin
                            const glm::vec3& background, float origin_offset) const {
   if (chunk == 0) throw std::invalid_argument("chunk must be at least one view");
   bind(b, background, origin_offset);
-  const std::uint32_t groups = std::min({chunk, count, NU_KERNEL_GROUPS});
+  const std::uint32_t groups = std::min({chunk, (count + views_per_group_ - 1) / views_per_group_, NU_KERNEL_GROUPS});
   const std::uint32_t per_dispatch = std::min(chunk, groups * NU_MAX_VIEWS_PER_GROUP);
   bind_scratch(groups);
   cut_table_.bind_storage(15);  // unread (u_view_count_slot < 0), but bound

@@ -45,6 +45,11 @@ struct KernelConfig {
   // NU_PROFILE_STAGE, for timing each pass (0 walk only ... 4 the whole kernel, the default);
   // below 4 the output is not the irradiance.
   int profile_stage = 4;
+  // Views each workgroup of a dispatch renders, 1 to NU_MAX_VIEWS_PER_GROUP; 0: by the device,
+  // NU_MAX_VIEWS_PER_GROUP on a CPU rasterizer (each workgroup it starts has a fixed cost) and 1
+  // on a GPU (whose many cores want many workgroups; gl/renderer_kind.h). The views' results do
+  // not depend on it, bit for bit.
+  int views_per_group = 0;
 };
 
 // Whether a scene's materials need the NU_TRANSMITTANCE variant: any transparent sheet, cloud or
@@ -96,22 +101,25 @@ class HemisphereKernel {
   // Compiles the kernel; throws ShaderError, or std::invalid_argument for a bad resolution.
   explicit HemisphereKernel(const KernelConfig& config);
 
-  // Renders views [first, first + count) of `buffers.views`, `chunk` views per dispatch (at most
-  // NU_KERNEL_GROUPS workgroups, each looping over its share, and at most NU_MAX_VIEWS_PER_GROUP
-  // views per workgroup: a larger chunk is dispatched in parts). Each dispatch is flushed to the
-  // GPU before the next is recorded.
+  // Renders views [first, first + count) of `buffers.views`, `chunk` views per dispatch (one
+  // workgroup per views_per_group() views, at most NU_KERNEL_GROUPS, each looping over its share,
+  // and at most NU_MAX_VIEWS_PER_GROUP views per workgroup: a larger chunk is dispatched in parts).
+  // Each dispatch is flushed to the GPU before the next is recorded.
   void run(const KernelBuffers& buffers, std::uint32_t first, std::uint32_t count, std::uint32_t chunk,
            const glm::vec3& background, float origin_offset) const;
 
   // Renders the views of `buffers.views` the GPU counted: the uint at `count_offset` in `counts`
   // is the number of views; slice s, views [s, s + 1) * NU_KERNEL_SLICE_VIEWS of them, is one
   // indirect dispatch whose group count is the uvec3 at 12 s bytes in `slices` (at most
-  // NU_KERNEL_GROUPS, zero for a slice beyond the count). `slice_count` slices are dispatched.
+  // NU_KERNEL_GROUPS, zero for a slice beyond the count; views_per_group() views a workgroup is
+  // what the kernel was built for). `slice_count` slices are dispatched.
   void run_indirect(const KernelBuffers& buffers, const gl::Buffer& counts, GLintptr count_offset,
                     const gl::Buffer& slices, std::uint32_t slice_count, const glm::vec3& background,
                     float origin_offset) const;
 
   const KernelConfig& config() const { return config_; }
+  // KernelConfig::views_per_group, resolved for the device the kernel was compiled on.
+  std::uint32_t views_per_group() const { return views_per_group_; }
 
  private:
   void bind(const KernelBuffers& buffers, const glm::vec3& background, float origin_offset) const;
@@ -122,6 +130,7 @@ class HemisphereKernel {
   KernelConfig config_;
   gl::ShaderProgram program_;
   std::uint32_t cut_slots_;  // record entries per invocation (u_cut_slots)
+  std::uint32_t views_per_group_;
   mutable gl::Buffer cut_table_, winner_table_;
   mutable std::uint32_t scratch_groups_ = 0;
   GLint view_base_, view_count_, view_count_slot_, cut_slots_uniform_, root_count_, see_through_root_count_,

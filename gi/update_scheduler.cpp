@@ -106,6 +106,7 @@ UpdateScheduler::~UpdateScheduler() = default;
 void UpdateScheduler::set_resolution(int resolution) {
   KernelConfig kernel{resolution, config_.coverage, uses_transmittance(scene_), false};
   kernel.sharp_emitters = config_.sharp_emitters;
+  kernel.views_per_group = config_.views_per_group;
   kernel_ = std::make_unique<HemisphereKernel>(kernel);
   capture_kernel_.reset();
   config_.resolution = resolution;
@@ -210,6 +211,7 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
   stats.budget = std::min(in.budget, timed);
   glUniform1ui(uniform(passes_->select, "u_budget"), stats.budget);
   glUniform1ui(uniform(passes_->select, "u_slice_count"), slice_count_);
+  glUniform1ui(uniform(passes_->select, "u_views_per_group"), kernel_->views_per_group());
   glDispatchCompute(1, 1, 1);
   glMemoryBarrier(kBarrier);
 

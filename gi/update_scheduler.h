@@ -59,6 +59,7 @@ struct SchedulerConfig {
   float origin_offset = kDefaultOriginOffset;
   bool lod = true;                // the kernel's own LOD selection per view
   bool sharp_emitters = false;    // KernelConfig::sharp_emitters: emitters shaded below the pixel lattice
+  int views_per_group = 0;        // KernelConfig::views_per_group (0: by the device)
 };
 
 struct FrameInput {

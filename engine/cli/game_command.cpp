@@ -23,6 +23,7 @@ struct GameArgs {
   std::string scene = "valley", out, exposure = "auto", coverage = "area", screenshot, backend;
   bool headless = false, points = false, no_warm_start = false, no_overlay = false, sharp_emitters = false;
   int frames = 0, width = 0, height = 0, resolution = 16, step_frame = -1;  // 0 x 0: the mode's default size
+  int views_per_group = 0;  // gi::KernelConfig::views_per_group (0: by the device)
   std::uint32_t budget = 256, max_wait = 120;
   double frame_time = 1.0 / 30.0, time = 0, time_speed = 10, blend = 0.25, lod_scale = 1, step = 0, budget_ms = 0;
   // The staleness bound holds within this many metres (BENCHMARKS.md, "The game before and after
@@ -52,6 +53,7 @@ void run(GameArgs a) {
   options.scheduler.blend_time_s = float(a.blend);
   options.scheduler.lod_scale = float(a.lod_scale);
   options.scheduler.sharp_emitters = a.sharp_emitters;
+  options.scheduler.views_per_group = a.views_per_group;
   options.budget = a.budget;
   options.budget_ms = a.budget_ms;
   options.width = a.width;
@@ -139,6 +141,11 @@ void add_game_command(CLI::App& app, int& /*status*/) {
       ->check(finite_in(0.0, 60.0));
   cmd->add_flag("--sharp-emitters", a->sharp_emitters,
                 "Shade emitters from samples below the pixel lattice (exact partial occlusion at R <= 32; slower)");
+  cmd->add_option("--views-per-group", a->views_per_group,
+                  fmt::format("Views each kernel workgroup renders (1 to {0}; 0: by the device, {0} on a CPU "
+                              "rasterizer, 1 on a GPU)",
+                              NU_MAX_VIEWS_PER_GROUP))
+      ->check(whole_in(0, int(NU_MAX_VIEWS_PER_GROUP)));
   cmd->add_option("--lod-scale", a->lod_scale, "Multiplies the distances at which lighting moves to finer levels")
       ->check(finite_in(1e-3, 1e3));
   cmd->add_option("--time", a->time, "Scene time of the first frame, seconds (places the sun)");

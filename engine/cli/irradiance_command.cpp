@@ -18,7 +18,7 @@ namespace {
 
 struct IrradianceArgs {
   std::string scene, out, backend, coverage = "area", mode = "jacobi";
-  int res = 32, bounces = 0;
+  int res = 32, bounces = 0, views_per_group = 0;
   double tolerance = 0.0, time = 0.0, lod_pixels = gi::kDefaultLodPixels;
   std::uint32_t chunk = 1024, stride = 1;
   bool float64 = false, no_lod = false, profile = false, sharp_emitters = false, static_patches = false;
@@ -62,6 +62,7 @@ void run(const IrradianceArgs& a) {
   options.radiance_refinement = !a.static_patches;
   options.kernel.lod_pixels = static_cast<float>(a.lod_pixels);
   options.kernel.sharp_emitters = a.sharp_emitters;
+  options.kernel.views_per_group = a.views_per_group;
   if (a.stride > 1)
     for (std::uint32_t i = 0; i < flat.points.size(); i += a.stride) options.views.push_back(i);
   const gi::Solution solution = gi::solve_irradiance(flat, options);
@@ -109,6 +110,11 @@ void add_irradiance_command(CLI::App& app, int& /*status*/) {
                 "Flat patches refine by their levels' shading error alone, not by the radiance they show");
   cmd->add_flag("--sharp-emitters", a->sharp_emitters,
                 "Shade emitters from samples below the pixel lattice (exact partial occlusion at R <= 32; slower)");
+  cmd->add_option("--views-per-group", a->views_per_group,
+                  fmt::format("Views each kernel workgroup renders (1 to {0}; 0: by the device, {0} on a CPU "
+                              "rasterizer, 1 on a GPU)",
+                              NU_MAX_VIEWS_PER_GROUP))
+      ->check(whole_in(0, int(NU_MAX_VIEWS_PER_GROUP)));
   cmd->add_flag("--profile", a->profile,
                 "Also time each pass of the kernel on the same views (emitters only, every variant twice)");
   cmd->add_option("--lod-pixels", a->lod_pixels,

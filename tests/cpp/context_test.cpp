@@ -8,6 +8,7 @@
 
 #include "gl/gl.h"
 #include "gl/gl_error.h"
+#include "gl/renderer_kind.h"
 #include "gl_test_context.h"
 #include "gpu_layout.h"
 
@@ -23,6 +24,23 @@ TEST_P(HeadlessBackends, GivesCoreProfileOf43OrLater) {
   glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
   EXPECT_TRUE(profile & GL_CONTEXT_CORE_PROFILE_BIT);
   EXPECT_FALSE(info.renderer.empty());
+}
+
+// The kernel packs several views into a workgroup on a CPU rasterizer and one on a GPU
+// (gi::KernelConfig::views_per_group): the renderer strings of real drivers.
+TEST(RendererKind, TellsCpuRasterizersFromGpus) {
+  EXPECT_TRUE(gl::is_cpu_renderer("llvmpipe (LLVM 14.0.6, 256 bits)"));
+  EXPECT_TRUE(gl::is_cpu_renderer("softpipe"));
+  EXPECT_TRUE(gl::is_cpu_renderer("ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), "
+                                  "SwiftShader driver)"));
+  EXPECT_FALSE(gl::is_cpu_renderer("NVIDIA H100 80GB HBM3/PCIe/SSE2"));
+  EXPECT_FALSE(gl::is_cpu_renderer("AMD Radeon RX 7900 XTX (radeonsi, navi31, LLVM 15.0.7, DRM 3.54, 6.5.0)"));
+  EXPECT_FALSE(gl::is_cpu_renderer("Mesa Intel(R) UHD Graphics 630 (CFL GT2)"));
+  EXPECT_FALSE(gl::is_cpu_renderer(""));
+}
+
+TEST_P(HeadlessBackends, SaysWhetherItsRendererIsACpu) {
+  EXPECT_EQ(gl::current_renderer_is_cpu(), gl::is_cpu_renderer(context_->info().renderer));
 }
 
 TEST_P(HeadlessBackends, OffersTheComputeLimitsTheKernelAssumes) {

@@ -9,6 +9,8 @@ layout(local_size_x = 1) in;
 
 uniform uint u_budget;       // views per frame
 uniform uint u_slice_count;  // entries of kernel_slices
+// Views per kernel workgroup (gi::HemisphereKernel::views_per_group: several on a CPU, one on a GPU).
+uniform uint u_views_per_group;
 
 void main() {
   uint taken = histogram[NU_PRIORITY_OVERDUE];
@@ -27,11 +29,12 @@ void main() {
   counters.threshold_bucket = threshold;
   counters.threshold_take = take;
   // The kernel's slices: each dispatch's workgroups loop over at most NU_MAX_VIEWS_PER_GROUP
-  // views of its slice (the kernel reads queued); slices beyond the queue dispatch nothing.
+  // views of its slice (the kernel reads queued), u_views_per_group where the slice is not full;
+  // slices beyond the queue dispatch nothing.
   for (uint s = 0u; s < u_slice_count; ++s) {
     uint first = s * NU_KERNEL_SLICE_VIEWS;
     uint views = taken > first ? min(taken - first, NU_KERNEL_SLICE_VIEWS) : 0u;
-    kernel_slices[3u * s] = min(views, NU_KERNEL_GROUPS);
+    kernel_slices[3u * s] = min((views + u_views_per_group - 1u) / u_views_per_group, NU_KERNEL_GROUPS);
     kernel_slices[3u * s + 1u] = 1u;
     kernel_slices[3u * s + 2u] = 1u;
   }

@@ -126,6 +126,31 @@ TEST_F(Solver, SameInputGivesBitIdenticalOutputWhateverTheChunking) {
   EXPECT_LT(dark, flat.points.size() / 50);
 }
 
+// A CPU rasterizer's workgroups render several views each, a GPU's one (KernelConfig::
+// views_per_group): each view is its workgroup's alone, so the split changes no bit.
+TEST_F(Solver, SameInputGivesBitIdenticalOutputWhateverTheViewsPerWorkgroup) {
+  const scene::FlatScene flat = scene::flatten(scene::make_builtin_scene("cornell"));
+  SolveOptions options;
+  options.bounces = 1;
+  options.kernel.resolution = 16;
+  options.chunk = 500;
+  options.kernel.views_per_group = 1;
+  const Solution one = solve_irradiance(flat, options);
+  for (int views : {3, int(NU_MAX_VIEWS_PER_GROUP)}) {
+    options.kernel.views_per_group = views;
+    const Solution more = solve_irradiance(flat, options);
+    ASSERT_EQ(one.irradiance.size(), more.irradiance.size());
+    EXPECT_EQ(std::memcmp(one.irradiance.data(), more.irradiance.data(), one.irradiance.size() * sizeof(glm::vec3)), 0)
+        << views;
+    EXPECT_EQ(std::memcmp(one.radiance.data(), more.radiance.data(), one.radiance.size() * sizeof(glm::vec3)), 0)
+        << views;
+  }
+  options.kernel.views_per_group = int(NU_MAX_VIEWS_PER_GROUP) + 1;
+  EXPECT_THROW(solve_irradiance(flat, options), std::invalid_argument);
+  options.kernel.views_per_group = -1;
+  EXPECT_THROW(solve_irradiance(flat, options), std::invalid_argument);
+}
+
 TEST_F(Solver, RejectsBadOptions) {
   const scene::FlatScene flat = scene::flatten(scene::make_builtin_scene("furnace"));
   SolveOptions options;

@@ -145,8 +145,9 @@ scene::Scene one_level_cornell() {
 }
 
 // Frames 1 .. `frames` of the one-level Cornell box against the solver's passes 0 .. frames - 1,
-// to the bit, with the kernel variant `sharp_emitters` in both.
-void expect_the_jacobi_iteration(int frames, bool sharp_emitters) {
+// to the bit, with the kernel variant `sharp_emitters` in both; the scheduler's kernel renders
+// `views_per_group` views a workgroup (0: as the device wants), the solver's as the device wants.
+void expect_the_jacobi_iteration(int frames, bool sharp_emitters, int views_per_group = 0) {
   const scene::Scene s = one_level_cornell();
   const scene::FlatScene flat = scene::flatten(s);
   SchedulerConfig config;
@@ -154,6 +155,7 @@ void expect_the_jacobi_iteration(int frames, bool sharp_emitters) {
   config.blend_time_s = 0;
   config.tolerance = 0;
   config.sharp_emitters = sharp_emitters;
+  config.views_per_group = views_per_group;
   UpdateScheduler scheduler(flat, config);
   const auto n = static_cast<std::uint32_t>(flat.points.size());
   for (int frame = 1; frame <= frames; ++frame) {
@@ -188,6 +190,9 @@ void expect_the_jacobi_iteration(int frames, bool sharp_emitters) {
 }
 
 TEST_F(Scheduler, WithABudgetForEveryPointItIsTheJacobiIteration) { expect_the_jacobi_iteration(3, false); }
+
+// One view a workgroup (a GPU's split) against the solver's split for this device (a CPU's: four).
+TEST_F(Scheduler, OneViewPerWorkgroupIsTheSameJacobiIteration) { expect_the_jacobi_iteration(1, false, 1); }
 
 // The game's --sharp-emitters: the scheduler's kernel takes the variant the solver takes.
 TEST_F(Scheduler, WithSharpEmittersItIsTheirJacobiIteration) { expect_the_jacobi_iteration(1, true); }
