@@ -19,11 +19,12 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
     throw std::invalid_argument(fmt::format("profile stage {} is not one of 0 to 4", config.profile_stage));
   if (!(config.lod_pixels > 0) || !std::isfinite(config.lod_pixels))
     throw std::invalid_argument(fmt::format("LOD error of {} pixels: expected a positive number", config.lod_pixels));
-  if (config.views_per_group < 0 || config.views_per_group > int(NU_MAX_VIEWS_PER_GROUP))
-    throw std::invalid_argument(fmt::format("{} views per workgroup: expected 0 (by the device) to {}",
-                                            config.views_per_group, NU_MAX_VIEWS_PER_GROUP));
+  const std::uint32_t most_views = max_views_per_group(r);
+  if (config.views_per_group < 0 || config.views_per_group > int(most_views))
+    throw std::invalid_argument(fmt::format("{} views per workgroup: expected 0 (by the device) to {} at R = {}",
+                                            config.views_per_group, most_views, r));
   views_per_group_ = config.views_per_group > 0 ? std::uint32_t(config.views_per_group)
-                     : gl::current_renderer_is_cpu() ? NU_MAX_VIEWS_PER_GROUP
+                     : gl::current_renderer_is_cpu() ? most_views
                                                      : 1u;
   program_ = gl::ShaderProgram::compute(
       "gi/hemisphere_view.comp",
@@ -91,6 +92,8 @@ std::uint32_t disk_pixels(int resolution) {
   throw std::invalid_argument(fmt::format("view resolution {} is not one of 8, 16, 32, 64", resolution));
 }
 
+std::uint32_t max_views_per_group(int resolution) { return resolution == 64 ? 1u : NU_MAX_VIEWS_PER_GROUP; }
+
 // Views finer than NU_LOD_FINEST_CUT_RES (16) keep its cut: an R = 64 view's shared-memory lists hold only 192
 // entries, too few for a deeper cut of the valley (they overflow and draw coarse parents near the
 // view point: 18 % mean error on bench_accuracy), and at R = 32 the deeper cut was no more
@@ -122,7 +125,7 @@ void HemisphereKernel::run(const KernelBuffers& b, std::uint32_t first, std::uin
   if (chunk == 0) throw std::invalid_argument("chunk must be at least one view");
   bind(b, background, origin_offset);
   const std::uint32_t groups = std::min({chunk, (count + views_per_group_ - 1) / views_per_group_, NU_KERNEL_GROUPS});
-  const std::uint32_t per_dispatch = std::min(chunk, groups * NU_MAX_VIEWS_PER_GROUP);
+  const std::uint32_t per_dispatch = std::min(chunk, groups * max_views_per_group(config_.resolution));
   bind_scratch(groups);
   cut_table_.bind_storage(15);  // unread (u_view_count_slot < 0), but bound
   glUniform1i(view_count_slot_, -1);

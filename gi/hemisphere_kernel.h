@@ -45,10 +45,10 @@ struct KernelConfig {
   // NU_PROFILE_STAGE, for timing each pass (0 walk only ... 4 the whole kernel, the default);
   // below 4 the output is not the irradiance.
   int profile_stage = 4;
-  // Views each workgroup of a dispatch renders, 1 to NU_MAX_VIEWS_PER_GROUP; 0: by the device,
-  // NU_MAX_VIEWS_PER_GROUP on a CPU rasterizer (each workgroup it starts has a fixed cost) and 1
-  // on a GPU (whose many cores want many workgroups; gl/renderer_kind.h). The views' results do
-  // not depend on it, bit for bit.
+  // Views each workgroup of a dispatch renders, 1 to max_views_per_group(resolution); 0: by the
+  // device, that many on a CPU rasterizer (each workgroup it starts has a fixed cost) and 1 on a
+  // GPU (whose many cores want many workgroups; gl/renderer_kind.h). The views' results do not
+  // depend on it, bit for bit.
   int views_per_group = 0;
 };
 
@@ -139,6 +139,14 @@ class HemisphereKernel {
 
 // Pixel centres inside the disk of an R x R view (NU_DISK_PIXELS_R).
 std::uint32_t disk_pixels(int resolution);
+
+// Views one workgroup may render in one dispatch at resolution R: NU_MAX_VIEWS_PER_GROUP, but one
+// at R = 64. Its lists hold 192 entries and overflow on fine cuts, and an overflowing round is
+// decided again up to NU_LOD_TIGHTENINGS + 1 times: such a view alone takes more than half of
+// llvmpipe's 65,535 loop iterations per invocation, so a second view in its workgroup stopped
+// short and came out black (Lod.AnOverflowingListKeepsTheRefinementsNearestTheView at two views
+// a workgroup: every second view).
+std::uint32_t max_views_per_group(int resolution);
 
 
 // Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).

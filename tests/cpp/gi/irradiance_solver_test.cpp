@@ -149,6 +149,10 @@ TEST_F(Solver, SameInputGivesBitIdenticalOutputWhateverTheViewsPerWorkgroup) {
   EXPECT_THROW(solve_irradiance(flat, options), std::invalid_argument);
   options.kernel.views_per_group = -1;
   EXPECT_THROW(solve_irradiance(flat, options), std::invalid_argument);
+  // R = 64 views may take most of llvmpipe's loop budget alone (gi::max_views_per_group).
+  options.kernel.resolution = 64;
+  options.kernel.views_per_group = 2;
+  EXPECT_THROW(solve_irradiance(flat, options), std::invalid_argument);
 }
 
 TEST_F(Solver, RejectsBadOptions) {
