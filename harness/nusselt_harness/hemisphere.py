@@ -196,9 +196,10 @@ class HemisphereKernel:
             storage_buffer(self.ctx, table(np.zeros(0, GPU_CLUSTER_NODE) if nodes is None else nodes), binding=13),
         ]
         # The recorded cuts: one per workgroup, each looping over its share of a dispatch's views,
-        # at most NU_MAX_VIEWS_PER_GROUP of them (gi::HemisphereKernel::run, gpu_layout.h).
+        # at most NU_MAX_VIEWS_PER_GROUP of them, one at R = 64 (gi::max_views_per_group: an R = 64
+        # view whose lists overflow may take most of llvmpipe's loop budget alone).
         groups = max(1, min(chunk, len(views), self.max_groups))
-        chunk = min(chunk, groups * CONSTANTS["NU_MAX_VIEWS_PER_GROUP"])
+        chunk = min(chunk, groups * (1 if self.res == 64 else CONSTANTS["NU_MAX_VIEWS_PER_GROUP"]))
         cut_table = self.cut_table(groups)
         cut_table.bind_to_storage_buffer(14)
         cut_table.bind_to_storage_buffer(15)  # unread: the view count is a uniform here
