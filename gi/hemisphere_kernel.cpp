@@ -110,10 +110,10 @@ void HemisphereKernel::run_indirect(const KernelBuffers& buffers, const gl::Buff
   bind_scratch(NU_KERNEL_GROUPS);
   counts.bind_storage(15);
   glUniform1i(view_count_slot_, GLint(count_offset / 4));
-  glUniform1ui(view_count_, NU_KERNEL_SLICE_VIEWS);
+  glUniform1ui(view_count_, slice_views());
   glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, slices.id());
   for (std::uint32_t s = 0; s < slice_count; ++s) {
-    glUniform1ui(view_base_, s * NU_KERNEL_SLICE_VIEWS);
+    glUniform1ui(view_base_, s * slice_views());
     glDispatchComputeIndirect(GLintptr(s) * 3 * sizeof(std::uint32_t));
   }
   glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);

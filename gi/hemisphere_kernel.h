@@ -52,6 +52,14 @@ struct KernelConfig {
   int views_per_group = 0;
 };
 
+// Views one workgroup may render in one dispatch at resolution R: NU_MAX_VIEWS_PER_GROUP, but one
+// at R = 64. Its lists hold 192 entries and overflow on fine cuts, and an overflowing round is
+// decided again up to NU_LOD_TIGHTENINGS + 1 times: such a view alone takes more than half of
+// llvmpipe's 65,535 loop iterations per invocation, so a second view in its workgroup stopped
+// short and came out black (Lod.AnOverflowingListKeepsTheRefinementsNearestTheView at two views
+// a workgroup: every second view).
+std::uint32_t max_views_per_group(int resolution);
+
 // Whether a scene's materials need the NU_TRANSMITTANCE variant: any transparent sheet, cloud or
 // atmosphere. Other scenes get the kernel without it and never pay for it (DESIGN-NOTES section 5).
 bool uses_transmittance(const scene::FlatScene& scene);
@@ -109,7 +117,7 @@ class HemisphereKernel {
            const glm::vec3& background, float origin_offset) const;
 
   // Renders the views of `buffers.views` the GPU counted: the uint at `count_offset` in `counts`
-  // is the number of views; slice s, views [s, s + 1) * NU_KERNEL_SLICE_VIEWS of them, is one
+  // is the number of views; slice s, views [s, s + 1) * slice_views() of them, is one
   // indirect dispatch whose group count is the uvec3 at 12 s bytes in `slices` (at most
   // NU_KERNEL_GROUPS, zero for a slice beyond the count; views_per_group() views a workgroup is
   // what the kernel was built for). `slice_count` slices are dispatched.
@@ -120,6 +128,9 @@ class HemisphereKernel {
   const KernelConfig& config() const { return config_; }
   // KernelConfig::views_per_group, resolved for the device the kernel was compiled on.
   std::uint32_t views_per_group() const { return views_per_group_; }
+  // Views one indirect dispatch (a slice) renders at most: NU_KERNEL_GROUPS workgroups of
+  // max_views_per_group(resolution) views (NU_KERNEL_SLICE_VIEWS below R = 64).
+  std::uint32_t slice_views() const { return NU_KERNEL_GROUPS * max_views_per_group(config_.resolution); }
 
  private:
   void bind(const KernelBuffers& buffers, const glm::vec3& background, float origin_offset) const;
@@ -140,13 +151,6 @@ class HemisphereKernel {
 // Pixel centres inside the disk of an R x R view (NU_DISK_PIXELS_R).
 std::uint32_t disk_pixels(int resolution);
 
-// Views one workgroup may render in one dispatch at resolution R: NU_MAX_VIEWS_PER_GROUP, but one
-// at R = 64. Its lists hold 192 entries and overflow on fine cuts, and an overflowing round is
-// decided again up to NU_LOD_TIGHTENINGS + 1 times: such a view alone takes more than half of
-// llvmpipe's 65,535 loop iterations per invocation, so a second view in its workgroup stopped
-// short and came out black (Lod.AnOverflowingListKeepsTheRefinementsNearestTheView at two views
-// a workgroup: every second view).
-std::uint32_t max_views_per_group(int resolution);
 
 
 // Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).

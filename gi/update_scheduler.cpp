@@ -83,8 +83,9 @@ UpdateScheduler::UpdateScheduler(const scene::FlatScene& scene, const SchedulerC
   states_ = gl::Buffer::table(states);
   marks_ = gl::Buffer::table(std::vector<glm::uvec2>(point_count_, glm::uvec2(0u, NU_PRIORITY_NONE)));
   counters_ = gl::Buffer(sizeof(CountersBlock));
-  slice_count_ = std::max<std::uint32_t>((point_count_ + NU_KERNEL_SLICE_VIEWS - 1) / NU_KERNEL_SLICE_VIEWS, 1);
-  slices_ = gl::Buffer(slice_count_ * 3 * sizeof(std::uint32_t));
+  // Room for the most slices any resolution takes (R = 64's, of NU_KERNEL_GROUPS views each).
+  slices_ = gl::Buffer(std::max<std::uint32_t>((point_count_ + NU_KERNEL_GROUPS - 1) / NU_KERNEL_GROUPS, 1) * 3 *
+                       sizeof(std::uint32_t));
   blocks_ = gl::Buffer(std::max<std::uint32_t>(block_count_, 1) * sizeof(glm::uvec4));
   queue_ = gl::Buffer::table(std::vector<std::uint32_t>(point_count_, 0u));
   lit_ = gl::Buffer::table(zero);
@@ -107,7 +108,9 @@ void UpdateScheduler::set_resolution(int resolution) {
   KernelConfig kernel{resolution, config_.coverage, uses_transmittance(scene_), false};
   kernel.sharp_emitters = config_.sharp_emitters;
   kernel.views_per_group = config_.views_per_group;
+  kernel.lod_pixels = config_.lod_pixels;
   kernel_ = std::make_unique<HemisphereKernel>(kernel);
+  slice_count_ = std::max<std::uint32_t>((point_count_ + kernel_->slice_views() - 1) / kernel_->slice_views(), 1);
   capture_kernel_.reset();
   config_.resolution = resolution;
 }
@@ -212,6 +215,7 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
   glUniform1ui(uniform(passes_->select, "u_budget"), stats.budget);
   glUniform1ui(uniform(passes_->select, "u_slice_count"), slice_count_);
   glUniform1ui(uniform(passes_->select, "u_views_per_group"), kernel_->views_per_group());
+  glUniform1ui(uniform(passes_->select, "u_slice_views"), kernel_->slice_views());
   glDispatchCompute(1, 1, 1);
   glMemoryBarrier(kBarrier);
 

@@ -60,6 +60,7 @@ struct SchedulerConfig {
   bool lod = true;                // the kernel's own LOD selection per view
   bool sharp_emitters = false;    // KernelConfig::sharp_emitters: emitters shaded below the pixel lattice
   int views_per_group = 0;        // KernelConfig::views_per_group (0: by the device)
+  float lod_pixels = kDefaultLodPixels;  // KernelConfig::lod_pixels: the views' refinement tolerance
 };
 
 struct FrameInput {
@@ -144,7 +145,8 @@ class UpdateScheduler {
   const scene::FlatScene& scene_;
   SchedulerConfig config_;
   std::uint32_t point_count_ = 0, block_count_ = 0, frame_ = 0, lights_changed_frame_ = 0;
-  // The kernel's slices of NU_KERNEL_SLICE_VIEWS views: enough for every point to be queued.
+  // The kernel's slices of HemisphereKernel::slice_views() views: enough for every point to be
+  // queued (set with the resolution).
   std::uint32_t slice_count_ = 0;
   std::vector<glm::uvec2> shown_;   // per point: ChangeRegions::shown
   std::vector<Move> moves_;

@@ -29,7 +29,7 @@ layout(std430, binding = 14) buffer Display { vec4 display[]; };        // L ble
 // declare at most 16 storage blocks (llvmpipe counts the unused ones too).
 #ifdef NU_SCHEDULE_KERNEL_SLICES
 // Not per point: the kernel's indirect dispatches, one group count (x, 1, 1) per slice of
-// NU_KERNEL_SLICE_VIEWS queued views (see NU_MAX_VIEWS_PER_GROUP in gpu_layout.h).
+// gi::HemisphereKernel::slice_views() queued views (see NU_MAX_VIEWS_PER_GROUP in gpu_layout.h).
 layout(std430, binding = 15) buffer KernelSlices { uint kernel_slices[]; };
 #endif
 #ifdef NU_SCHEDULE_VIEW_STATS

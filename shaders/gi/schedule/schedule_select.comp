@@ -9,8 +9,10 @@ layout(local_size_x = 1) in;
 
 uniform uint u_budget;       // views per frame
 uniform uint u_slice_count;  // entries of kernel_slices
-// Views per kernel workgroup (gi::HemisphereKernel::views_per_group: several on a CPU, one on a GPU).
+// Views per kernel workgroup (gi::HemisphereKernel::views_per_group: several on a CPU, one on a GPU),
+// and per slice (HemisphereKernel::slice_views: NU_KERNEL_SLICE_VIEWS, or NU_KERNEL_GROUPS at R = 64).
 uniform uint u_views_per_group;
+uniform uint u_slice_views;
 
 void main() {
   uint taken = histogram[NU_PRIORITY_OVERDUE];
@@ -32,8 +34,8 @@ void main() {
   // views of its slice (the kernel reads queued), u_views_per_group where the slice is not full;
   // slices beyond the queue dispatch nothing.
   for (uint s = 0u; s < u_slice_count; ++s) {
-    uint first = s * NU_KERNEL_SLICE_VIEWS;
-    uint views = taken > first ? min(taken - first, NU_KERNEL_SLICE_VIEWS) : 0u;
+    uint first = s * u_slice_views;
+    uint views = taken > first ? min(taken - first, u_slice_views) : 0u;
     kernel_slices[3u * s] = min((views + u_views_per_group - 1u) / u_views_per_group, NU_KERNEL_GROUPS);
     kernel_slices[3u * s + 1u] = 1u;
     kernel_slices[3u * s + 2u] = 1u;

@@ -243,6 +243,47 @@ TEST_F(Scheduler, AFrameOfSeveralSlicesIsTheJacobiIteration) {
   EXPECT_EQ(lit_floor, 65u * 65u);
 }
 
+// R = 64 views whose lists overflow decide their rounds again and may take more than half of
+// llvmpipe's loop budget each (gi::max_views_per_group), so at R = 64 a slice holds one view per
+// workgroup. Inside an emitting sphere every view sees pi; a frame of more views than a slice
+// holds lit every one (with four views a workgroup, views after the first of a workgroup came
+// out black).
+TEST_F(Scheduler, OverflowingR64ViewsAreEachLitInAFrameOfSeveralSlices) {
+  scene::Scene s;
+  scene::Material shell;
+  shell.id = "shell";
+  shell.albedo = glm::vec3(0.5f);
+  shell.emission = glm::vec3(1.0f);
+  s.materials = {shell};
+  s.add_instance(s.add_generated_mesh("shell", "sphere",
+                                      scene::ParamSet{{"radius", 1.0}, {"segments", 256.0}, {"rings", 128.0},
+                                                      {"levels", 5.0}, {"inward", true},
+                                                      {"material", std::string("shell")}}));
+  s.cameras.push_back(scene::Camera{"inside", glm::vec3(0), glm::vec3(0, 0, -1), {0, 1, 0}, 60.0f});
+  const scene::FlatScene flat = scene::flatten(s);
+  const auto n = static_cast<std::uint32_t>(flat.points.size());
+  SchedulerConfig config;
+  config.resolution = 64;
+  config.lod_pixels = 0.01f;  // lists overflow (Lod.AnOverflowingListKeepsTheRefinementsNearestTheView)
+  config.blend_time_s = 0;
+  config.tolerance = 0;
+  config.lod_scale = 1e3f;  // every point lit from its finest level: more views than a slice
+  UpdateScheduler scheduler(flat, config);
+  FrameInput in = looking_from(s.cameras.at(0), n);
+  in.budget = NU_KERNEL_GROUPS + 64;  // two slices at R = 64
+  const FrameStats stats = scheduler.update(in);
+  ASSERT_GT(stats.queued, NU_KERNEL_GROUPS);
+  const std::vector<glm::vec4> e = scheduler.read_irradiance();
+  std::uint32_t lit = 0, dark = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (e[i].x == 0.0f) continue;  // not queued this frame
+    ++lit;
+    if (std::abs(e[i].x - 3.14159265f) > 0.003f) ++dark;
+  }
+  EXPECT_EQ(lit, stats.queued);
+  EXPECT_EQ(dark, 0u);
+}
+
 // A small budget and a staleness bound: every frame renders at most the budget plus the overdue
 // points, no point waits the bound or longer, and every needed point is lit within the bound.
 TEST_F(Scheduler, KeepsTheBudgetAndTheStalenessBound) {
