@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "emitting_shell.h"
 #include "gi/irradiance_solver.h"
 #include "gl_test_context.h"
 #include "scene/flatten.h"
@@ -126,15 +127,7 @@ TEST_F(Lod, AFullListDrawsTheParentAndCountsTheOverflow) {
 // came out black (0.3 % of pi). With the round decided again at tighter distances they keep
 // their refinement.
 TEST_F(Lod, AnOverflowingListKeepsTheRefinementsNearestTheView) {
-  scene::Scene s;
-  scene::Material shell;
-  shell.id = "shell";
-  shell.emission = glm::vec3(1.0f);
-  s.materials = {shell};
-  s.add_instance(s.add_generated_mesh("shell", "sphere",
-                                      scene::ParamSet{{"radius", 1.0}, {"segments", 256.0}, {"rings", 128.0},
-                                                      {"levels", 5.0}, {"inward", true},
-                                                      {"material", std::string("shell")}}));
+  const scene::Scene s = test::emitting_shell(0.0f);
   SolveOptions options;
   options.kernel.resolution = 64;
   options.kernel.lod_pixels = 0.01f;

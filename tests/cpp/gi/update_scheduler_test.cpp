@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "emitting_shell.h"
 #include "gi/irradiance_solver.h"
 #include "gi/lighting_lod.h"
 #include "gi/update_scheduler.h"
@@ -249,16 +250,7 @@ TEST_F(Scheduler, AFrameOfSeveralSlicesIsTheJacobiIteration) {
 // holds lit every one (with four views a workgroup, views after the first of a workgroup came
 // out black).
 TEST_F(Scheduler, OverflowingR64ViewsAreEachLitInAFrameOfSeveralSlices) {
-  scene::Scene s;
-  scene::Material shell;
-  shell.id = "shell";
-  shell.albedo = glm::vec3(0.5f);
-  shell.emission = glm::vec3(1.0f);
-  s.materials = {shell};
-  s.add_instance(s.add_generated_mesh("shell", "sphere",
-                                      scene::ParamSet{{"radius", 1.0}, {"segments", 256.0}, {"rings", 128.0},
-                                                      {"levels", 5.0}, {"inward", true},
-                                                      {"material", std::string("shell")}}));
+  scene::Scene s = test::emitting_shell(0.5f);
   s.cameras.push_back(scene::Camera{"inside", glm::vec3(0), glm::vec3(0, 0, -1), {0, 1, 0}, 60.0f});
   const scene::FlatScene flat = scene::flatten(s);
   const auto n = static_cast<std::uint32_t>(flat.points.size());
