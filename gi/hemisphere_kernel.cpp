@@ -124,7 +124,9 @@ void HemisphereKernel::run(const KernelBuffers& b, std::uint32_t first, std::uin
                            const glm::vec3& background, float origin_offset) const {
   if (chunk == 0) throw std::invalid_argument("chunk must be at least one view");
   bind(b, background, origin_offset);
-  const std::uint32_t groups = std::min({chunk, (count + views_per_group_ - 1) / views_per_group_, NU_KERNEL_GROUPS});
+  // A dispatch's views (a chunk, or fewer), views_per_group_ to a workgroup.
+  const std::uint32_t dispatch_views = std::min(chunk, count);
+  const std::uint32_t groups = std::min((dispatch_views + views_per_group_ - 1) / views_per_group_, NU_KERNEL_GROUPS);
   const std::uint32_t per_dispatch = std::min(chunk, groups * max_views_per_group(config_.resolution));
   bind_scratch(groups);
   cut_table_.bind_storage(15);  // unread (u_view_count_slot < 0), but bound

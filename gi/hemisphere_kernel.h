@@ -111,7 +111,7 @@ class HemisphereKernel {
 
   // Renders views [first, first + count) of `buffers.views`, `chunk` views per dispatch (one
   // workgroup per views_per_group() views, at most NU_KERNEL_GROUPS, each looping over its share,
-  // and at most NU_MAX_VIEWS_PER_GROUP views per workgroup: a larger chunk is dispatched in parts).
+  // and at most max_views_per_group(R) views per workgroup: a larger chunk is dispatched in parts).
   // Each dispatch is flushed to the GPU before the next is recorded.
   void run(const KernelBuffers& buffers, std::uint32_t first, std::uint32_t count, std::uint32_t chunk,
            const glm::vec3& background, float origin_offset) const;
@@ -119,8 +119,8 @@ class HemisphereKernel {
   // Renders the views of `buffers.views` the GPU counted: the uint at `count_offset` in `counts`
   // is the number of views; slice s, views [s, s + 1) * slice_views() of them, is one
   // indirect dispatch whose group count is the uvec3 at 12 s bytes in `slices` (at most
-  // NU_KERNEL_GROUPS, zero for a slice beyond the count; views_per_group() views a workgroup is
-  // what the kernel was built for). `slice_count` slices are dispatched.
+  // NU_KERNEL_GROUPS, zero for a slice beyond the count; the caller sizes them for
+  // views_per_group() views a workgroup). `slice_count` slices are dispatched.
   void run_indirect(const KernelBuffers& buffers, const gl::Buffer& counts, GLintptr count_offset,
                     const gl::Buffer& slices, std::uint32_t slice_count, const glm::vec3& background,
                     float origin_offset) const;
