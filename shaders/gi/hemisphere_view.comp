@@ -79,6 +79,14 @@
 // tested exactly against the triangles that may stand in front, instead of from the pixels they
 // win: their partial occlusion no longer depends on R (gi/sharp_emitters.glsl).
 //
+// Cost on a CPU rasterizer: llvmpipe runs eight invocations in the lanes of one SIMD register, and
+// every read or write of a table or of shared memory whose address is not a constant, every
+// atomic too, becomes a loop over the lanes (about three quarters of the kernel's time on the
+// valley). So the kernel reads each table entry once where it can and passes it on (a triangle,
+// its corners, a row of the disk table, a see-through triangle's material and corner radiance),
+// reads a winner's set-up only as far as a test needs it, and counts per invocation instead of
+// with an atomic per triangle. On a GPU these cost little either way.
+//
 // Defines: NU_VIEW_RES (8, 16, 32, 64; default 32), NU_COVERAGE (default NU_COVERAGE_AREA),
 // NU_PROFILE_STAGE (see below), NU_TRANSMITTANCE (0 or 1; default 0), NU_SHARP_EMITTERS (0 or 1;
 // default 0), NU_CAPTURE (0 or 1; default 0: 1 also writes every pixel's
@@ -224,6 +232,10 @@ bool recorded;
 // The regions of change detection (GpuClusterNode.region) of the nodes this invocation's part of
 // the depth pass's walk entered, a bit each; all when the walk started from triangle ranges.
 uvec2 regions_walked;
+// What this invocation drew and culled in this view (summed into the shared counters once, at the
+// end of the view: an atomic per triangle is a loop over the SIMD lanes on llvmpipe).
+uint drawn_count;
+uint culled_count;
 
 // Corner `v` of a triangle in view space.
 vec3 view_corner(uint v) { return to_view_space(view_rotation, points[v].position, view_point, view_offset); }
@@ -253,20 +265,30 @@ shared uint lod_refused;  // nonzero: a refinement of the round found the next l
 // refinement distance (atomicOr from every invocation).
 shared uint lod_refines[2];
 shared uint emit_scan[NU_VIEW_THREADS];
-shared uint emit_ballot[2][NU_VIEW_THREADS / 32u];  // a bit per invocation that starts an entry, per step parity
-shared uint join_ballot[2][NU_VIEW_THREADS / 32u];  // a bit per invocation whose range joins the one before
+// Per step parity, a bit per invocation (NU_VIEW_THREADS = 64: two words, read as one uvec2):
+shared uvec2 emit_ballot[2];  // the invocations that start an entry
+shared uvec2 join_ballot[2];  // the invocations whose range joins the one before
 shared uint step_level[NU_VIEW_THREADS];  // the level of each invocation's range in the step (ballot_step)
 shared uint list_counts;  // the recorded cut's list: sub-pixel entries | see-through entries << 16
 
-// Loads triangle `index` into view space and sets it up; false when it cannot cover a pixel.
-// With `want_bounds` it also computes the pixel bound the rasterizer walks (shading skips it).
-bool load_triangle(uint index, bool want_bounds, out SphericalTriangle t, out vec4 bounds) {
-  GpuTriangle tri = triangles[index];
-  vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
+// Brings triangle `tri` into view space (its corners a, b, c) and sets it up; false when it cannot
+// cover a pixel. With `want_bounds` it also computes the pixel bound the rasterizer walks (shading
+// skips it).
+bool load_triangle_corners(GpuTriangle tri, bool want_bounds, out SphericalTriangle t, out vec4 bounds, out vec3 a,
+                           out vec3 b, out vec3 c) {
+  a = view_corner(tri.a);
+  b = view_corner(tri.b);
+  c = view_corner(tri.c);
   bounds = vec4(0.0);
   if (!spherical_triangle_setup(a, b, c, t)) return false;
   if (want_bounds) bounds = spherical_triangle_bounds(a, b, c, t);
   return true;
+}
+
+// The same for triangle `index`, without its corners.
+bool load_triangle(uint index, bool want_bounds, out SphericalTriangle t, out vec4 bounds) {
+  vec3 a, b, c;
+  return load_triangle_corners(triangles[index], want_bounds, t, bounds, a, b, c);
 }
 
 // The triangle pixel k shows (NU_NO_TRIANGLE: the background). With a recorded cut the id pass
@@ -338,14 +360,17 @@ uvec2 pixel_range(float lo, float hi) {
   return uvec2(clamp(first, 0, NU_VIEW_RES - 1), clamp(last, -1, NU_VIEW_RES - 1));
 }
 
-// The radiance triangle `index` (set up as t) sends along d: its corners' interpolated, or with
+// The radiance triangle `tri` (set up as t) sends along d: its corners' interpolated, or with
 // `back` (a two-sided triangle seen from behind) that of its corners' backs, the next points.
-vec3 interpolate_radiance(uint index, SphericalTriangle t, vec3 d, bool back) {
-  GpuTriangle tri = triangles[index];
+vec3 interpolate_radiance_of(GpuTriangle tri, SphericalTriangle t, vec3 d, bool back) {
   uint side = back ? 1u : 0u;
   vec3 w = spherical_triangle_barycentrics(t, d);
   return w.x * radiance_in[tri.a + side].rgb + w.y * radiance_in[tri.b + side].rgb +
          w.z * radiance_in[tri.c + side].rgb;
+}
+// The same for triangle `index`.
+vec3 interpolate_radiance(uint index, SphericalTriangle t, vec3 d, bool back) {
+  return interpolate_radiance_of(triangles[index], t, d, back);
 }
 
 #include "gi/see_through.glsl"
@@ -359,33 +384,51 @@ vec3 interpolate_radiance(uint index, SphericalTriangle t, vec3 d, bool back) {
 // it covers in front of their opaque surface.
 // PASS_ID claims with `claim` (the triangle index, or its slot in the recorded cut) and counts the
 // covered pixels.
-void rasterize(uint index, uint claim, SphericalTriangle t, vec4 bounds, int pass, bool two_sided, inout uint covered,
-               inout uint won, inout vec3 seen) {
+void rasterize(uint index, GpuTriangle tri, uint claim, SphericalTriangle t, vec4 bounds, int pass, bool two_sided,
+               inout uint covered, inout uint won, inout vec3 seen) {
 #if NU_TRANSMITTANCE
-  bool glows = (pass == PASS_SHADE || pass == PASS_GLOW) && see_through(index);
+  bool glows = (pass == PASS_SHADE || pass == PASS_GLOW) && see_through_material(tri.material);
+  // What every covered pixel reads of a see-through triangle, read once (each table read is a
+  // loop over the SIMD lanes on llvmpipe): its corners' radiance for the glow, its material for
+  // the optical depth.
+  vec3 glow_a = vec3(0.0), glow_b = vec3(0.0), glow_c = vec3(0.0);
+  if (glows) {
+    glow_a = radiance_in[tri.a].rgb;
+    glow_b = radiance_in[tri.b].rgb;
+    glow_c = radiance_in[tri.c].rgb;
+  }
+  GpuMaterial clear_material = GpuMaterial(vec3(0.0), 0u, vec3(0.0), 0.0);
+  if (pass == PASS_OPTICAL_DEPTH) clear_material = materials[tri.material];
 #endif
   uvec2 cols = pixel_range(bounds.x, bounds.z);
   uvec2 rows = pixel_range(bounds.y, bounds.w);
   if (int(cols.y) < int(cols.x) || int(rows.y) < int(rows.x)) return;
   for (uint j = rows.x; j <= rows.y; ++j) {
-    uint first = max(cols.x, disk_row_first[j]);
-    uint last = min(cols.y, uint(NU_VIEW_RES) - 1u - disk_row_first[j]);
+    // The row's table entries, read once per row (each shared-memory read is a loop over the
+    // SIMD lanes on llvmpipe): disk pixel k of column i is row_base + i.
+    uint row_first = disk_row_first[j];
+    uint row_base = disk_row_start[j] - row_first;
+    uint first = max(cols.x, row_first);
+    uint last = min(cols.y, uint(NU_VIEW_RES) - 1u - row_first);
     for (uint i = first; i <= last; ++i) {
       vec3 d = disk_direction(i, j);
       if (!spherical_triangle_covers(t, d)) continue;
-      uint k = disk_index(i, j);
+      uint k = row_base + i;
 #if NU_TRANSMITTANCE
       if (glows) {
         ++covered;
         if (!(spherical_triangle_depth(t, d) < opaque_depth(k, d))) continue;
         float absorbed = 1.0 - pixel_transmittance(k);
-        if (absorbed > 0.0) seen += interpolate_radiance(index, t, d, false) * (absorbed / float(pixel_crossings(k)));
+        if (absorbed > 0.0) {
+          vec3 w = spherical_triangle_barycentrics(t, d);
+          seen += (w.x * glow_a + w.y * glow_b + w.z * glow_c) * (absorbed / float(pixel_crossings(k)));
+        }
         continue;
       }
       if (pass == PASS_OPTICAL_DEPTH) {
         float t_hit = spherical_triangle_depth(t, d), t_o = opaque_depth(k, d);
         if (!(t_hit > 0.0)) continue;
-        int steps = optical_depth_steps(index, t_hit, dot(t.normal, d), t_o);
+        int steps = optical_depth_steps(clear_material, t_hit, dot(t.normal, d), t_o);
         uint in_front = uint(t_hit < t_o);
         if (steps != 0 || in_front != 0u) atomicAdd(pixel_optics[k], (uint(steps) << NU_OPTICAL_COUNT_BITS) + in_front);
         continue;
@@ -396,7 +439,7 @@ void rasterize(uint index, uint claim, SphericalTriangle t, vec4 bounds, int pas
         if (pixel_triangle[k] != claim) continue;
         ++won;
         bool from_back = !(dot(t.normal, d) < 0.0);
-        if (!from_back || two_sided) seen += interpolate_radiance(index, t, d, from_back) * pixel_transmittance(k);
+        if (!from_back || two_sided) seen += interpolate_radiance_of(tri, t, d, from_back) * pixel_transmittance(k);
         continue;
       }
       uint depth = floatBitsToUint(spherical_triangle_depth(t, d));
@@ -413,12 +456,14 @@ void rasterize(uint index, uint claim, SphericalTriangle t, vec4 bounds, int pas
 // Whether an opaque triangle shows anything from the back: a card shows its corners' backs (their
 // own points, NU_SIDE_BACK in gpu_layout.h), any other surface nothing (one-sided).
 bool two_sided(uint index) { return materials[triangles[index].material].kind == NU_MATERIAL_CARD; }
+bool two_sided_material(uint material) { return materials[material].kind == NU_MATERIAL_CARD; }
 
 // The radiance pixel k (direction d) sees of triangle `index` set up as t, which it shows.
 vec3 shade_set_up(uint index, SphericalTriangle t, uint k, vec3 d) {
+  GpuTriangle tri = triangles[index];
   bool from_back = !(dot(t.normal, d) < 0.0);
-  return !from_back || two_sided(index) ? interpolate_radiance(index, t, d, from_back) * pixel_transmittance(k)
-                                        : vec3(0.0);
+  if (from_back && !two_sided_material(tri.material)) return vec3(0.0);
+  return interpolate_radiance_of(tri, t, d, from_back) * pixel_transmittance(k);
 }
 
 // Radiance pixel k (direction d) sees of what it shows (the see-through glow in front comes from
@@ -441,18 +486,28 @@ uint disk_pixel_at(int i, int j) {
 // centroid direction d: exactly, if it covers d and is in front there; with `plane_rule`, also if
 // by its plane, taken no nearer than its nearest vertex, it stands more than 1.5 times nearer. A
 // neighbour sharing a vertex never hides it.
+// The tests run cheapest first, each table read only where the answer still depends on it (a
+// read is a loop over the SIMD lanes on llvmpipe): the depth from the winner's plane, its edges
+// only where it is in front, its nearest corner only for the plane rule, its corners' indices
+// only where it would hide the triangle.
 bool hides(uint k, GpuTriangle tri, float own, vec3 d, bool plane_rule) {
-  uint shown = shown_triangle(k);
-  if (shown == NU_NO_TRIANGLE) return false;
-  GpuTriangle other = triangles[shown];
-  uvec3 corners = uvec3(other.a, other.b, other.c);
-  if (any(equal(corners, uvec3(tri.a))) || any(equal(corners, uvec3(tri.b))) || any(equal(corners, uvec3(tri.c))))
-    return false;
-  PixelWinner w = pixel_winner(k);
-  float in_front = spherical_triangle_depth(w.t, d);
+  uint claim = pixel_triangle[k];
+  if (claim == NU_NO_TRIANGLE) return false;
+  uint at = winner_slot(k);
+  vec4 plane = winner_table[at];
+  float in_front = plane.w / dot(plane.xyz, d);  // spherical_triangle_depth
   if (!(in_front > 0.0)) return false;
-  if (spherical_triangle_covers(w.t, d) && in_front < own) return true;
-  return plane_rule && own > 1.5 * max(in_front, w.nearest);
+  bool hidden = false;
+  if (in_front < own) {
+    PixelWinner w = pixel_winner(k);
+    hidden = spherical_triangle_covers(w.t, d);
+  }
+  if (!hidden && plane_rule) hidden = own > 1.5 * max(in_front, winner_table[at + 1u].w);
+  if (!hidden) return false;
+  GpuTriangle other = triangles[recorded ? cut[cut_base + claim].triangle : claim];  // shown_triangle(k)
+  uvec3 corners = uvec3(other.a, other.b, other.c);
+  return !(any(equal(corners, uvec3(tri.a))) || any(equal(corners, uvec3(tri.b))) ||
+           any(equal(corners, uvec3(tri.c))));
 }
 
 // Projected solid angle of the triangle with view-space corners a, b, c, in pixels of the disk.
@@ -474,8 +529,8 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
   if (!(area > 0.0)) return;
   uint covered = 0u, won = 0u;
   vec3 seen = vec3(0.0);
-  rasterize(index, index, t, spherical_triangle_bounds(a, b, c, t), PASS_SHADE, two_sided(index), covered, won,
-            seen);
+  rasterize(index, tri, index, t, spherical_triangle_bounds(a, b, c, t), PASS_SHADE,
+            two_sided_material(tri.material), covered, won, seen);
   if (covered > 0u) {
     sum += seen * (area / float(covered));
     weight += area * (float(won) / float(covered));
@@ -492,7 +547,7 @@ void shade_sub_pixel(uint index, float area, inout vec3 sum, inout float weight)
   SphericalTriangle t;
   if (!spherical_triangle_setup(a, b, c, t)) return;
 #if NU_TRANSMITTANCE
-  if (see_through(index)) {
+  if (see_through_material(tri.material)) {
     // A sub-pixel sheet or volume facet glows like the crossings of the pixel its centroid falls
     // in, if it is in front of that pixel's opaque surface (its optical depth is the pixel's).
     vec3 d = normalize(normalize(a) + normalize(b) + normalize(c));
@@ -518,7 +573,7 @@ void shade_sub_pixel(uint index, float area, inout vec3 sum, inout float weight)
   vec3 d = normalize(normalize(a) + normalize(b) + normalize(c));
   d.z = max(d.z, 1e-6);
   bool from_back = !(dot(t.normal, d) < 0.0);
-  if (from_back && !two_sided(index)) return;
+  if (from_back && !two_sided_material(tri.material)) return;
   uint side = from_back ? 1u : 0u;  // a card's back face: its corners' backs
   vec2 at = (d.xy + 1.0) * (0.5 * float(NU_VIEW_RES));  // in pixels; centres at k + 0.5
   int i0 = int(floor(at.x - 0.5)), j0 = int(floor(at.y - 0.5));
@@ -562,10 +617,9 @@ void record(uint entry, float weight, uint pixels) {
 // pass counted: area-weighted, a_T / c_T, or -a_T when it covers none (0 or -0 when its area is
 // not positive); point-sampled, 1 or -0. Its sign bit says that it covers no pixel centre: the id
 // pass skips it and the shade pass shades it per triangle.
-float recorded_weight(uint index, uint covered) {
+float recorded_weight(vec3 a, vec3 b, vec3 c, uint covered) {
 #if NU_COVERAGE == NU_COVERAGE_AREA
-  GpuTriangle tri = triangles[index];
-  float area = area_in_pixels(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c));
+  float area = area_in_pixels(a, b, c);
   if (!(area > 0.0)) area = 0.0;
   return covered > 0u ? area / float(covered) : -area;
 #else
@@ -580,12 +634,12 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
 #if NU_PROFILE_STAGE == 0
   return;
 #endif
+  GpuTriangle tri = triangles[index];
 #if NU_TRANSMITTANCE
-  bool clear = see_through(index);
+  bool clear = see_through_material(tri.material);
   if (pass == PASS_DEPTH && clear) {
     // Recorded when some corner is above the horizon; else no pixel can see it (its set-up would
     // fail in every later pass), as for most of an atmosphere shell's lower half.
-    GpuTriangle tri = triangles[index];
     if (view_corner(tri.a).z > 0.0 || view_corner(tri.b).z > 0.0 || view_corner(tri.c).z > 0.0)
       record(index | NU_CUT_SEE_THROUGH, 0.0, 0u);
   }
@@ -597,13 +651,15 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
   }
   SphericalTriangle t;
   vec4 bounds;
-  if (!load_triangle(index, true, t, bounds)) return;
-  if (pass == PASS_DEPTH || pass == PASS_OPTICAL_DEPTH) atomicAdd(rasterized, 1u);
+  vec3 a, b, c;
+  if (!load_triangle_corners(tri, true, t, bounds, a, b, c)) return;
+  if (pass == PASS_DEPTH || pass == PASS_OPTICAL_DEPTH) ++drawn_count;
   uint covered = 0u, unused_won = 0u;
   vec3 seen = vec3(0.0);
-  rasterize(index, index, t, bounds, pass, false, covered, unused_won, seen);
+  rasterize(index, tri, index, t, bounds, pass, false, covered, unused_won, seen);
   sum += seen;  // point-sampled glow (PASS_GLOW); zero otherwise
-  if (pass == PASS_DEPTH && u_cut_slots > 0u) record(index, recorded_weight(index, covered), pack_pixel_box(bounds));
+  if (pass == PASS_DEPTH && u_cut_slots > 0u)
+    record(index, recorded_weight(a, b, c, covered), pack_pixel_box(bounds));
 }
 
 #include "gi/lod_walk.glsl"
@@ -621,10 +677,12 @@ void claim_recorded(uint n) {
   if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u || covers_no_pixel(e.weight)) return;
   SphericalTriangle t;
   vec4 bounds;
-  load_triangle(e.triangle, true, t, bounds);  // it succeeded in the depth pass, which recorded it
+  vec3 a, b, c;
+  GpuTriangle tri = triangles[e.triangle];
+  load_triangle_corners(tri, true, t, bounds, a, b, c);  // it succeeded in the depth pass, which recorded it
   uint unused_covered = 0u, unused_won = 0u;
   vec3 unused_seen = vec3(0.0);
-  rasterize(e.triangle, slot, t, bounds, PASS_ID, false, unused_covered, unused_won, unused_seen);
+  rasterize(e.triangle, tri, slot, t, bounds, PASS_ID, false, unused_covered, unused_won, unused_seen);
 }
 
 // Gathers the recorded cut's see-through triangles and the opaque ones that cover no pixel centre
@@ -740,6 +798,8 @@ void render_view(uint view) {
   vec3 sum = vec3(0.0);
   float weight = 0.0;
   regions_walked = uvec2(0u);
+  drawn_count = 0u;
+  culled_count = 0u;
   walk(PASS_DEPTH, sum, weight);  // and records the cut
   if (cut_count > 0u) atomicAdd(cut_entries, cut_count);
   if (regions_walked.x != 0u) atomicOr(regions_seen[0], regions_walked.x);
@@ -795,6 +855,8 @@ void render_view(uint view) {
   draw_cut(PASS_GLOW, sum, weight);  // the glow of see-through crossings, per pixel
 #endif
 #endif
+  if (drawn_count > 0u) atomicAdd(rasterized, drawn_count);
+  if (culled_count > 0u) atomicAdd(culled, culled_count);
   partial_sum[thread] = sum;
   partial_weight[thread] = weight;
   barrier();

@@ -39,14 +39,21 @@ uint workgroup_inclusive_scan(uint value) {
 
 uvec2 lod_entry(uint list, uint e) { return list == 2u ? roots[e] : lod_list[list][e]; }
 
-// The entry e of the list walked now that holds its k-th item: lod_prefix[e] <= k < lod_prefix[e + 1].
-uint lod_entry_of(uint k, uint entries) {
-  uint lo = 0u, hi = entries - 1u;
+// The entry e of the list walked now that holds its k-th item: lod_prefix[e] <= k < lod_prefix[e + 1]
+// (x), and lod_prefix[e] (y; lod_prefix[0] is 0).
+uvec2 lod_entry_of(uint k, uint entries) {
+  uint lo = 0u, hi = entries - 1u, lo_prefix = 0u;
   while (lo < hi) {
     uint mid = (lo + hi + 1u) / 2u;
-    if (lod_prefix[mid] <= k) lo = mid; else hi = mid - 1u;
+    uint at = lod_prefix[mid];
+    if (at <= k) {
+      lo = mid;
+      lo_prefix = at;
+    } else {
+      hi = mid - 1u;
+    }
   }
-  return lo;
+  return uvec2(lo, lo_prefix);
 }
 
 // One item of the list walked now (the k-th of `total`): a node's or a triangle's `index`, and
@@ -66,9 +73,9 @@ bool hands_on(WalkItem item, float tighten) { return item.reach >= 0.0 && item.d
 WalkItem walk_item(uint k, uint total, uint source, uint entries, bool first_visit) {
   WalkItem item = WalkItem(0u, false, 0.0, -1.0, uvec2(0u));
   if (k >= total) return item;
-  uint e = lod_entry_of(k, entries);
-  uvec2 entry = lod_entry(source, e);
-  item.index = entry.x + (k - lod_prefix[e]);
+  uvec2 at = lod_entry_of(k, entries);
+  uvec2 entry = lod_entry(source, at.x);
+  item.index = entry.x + (k - at.y);
   uint level = entry.y & 0xffffu;
   item.node = level == NU_NODE_LEVEL;
   if (item.node) {
@@ -79,7 +86,7 @@ WalkItem walk_item(uint k, uint total, uint source, uint entries, bool first_vis
       if (first_visit && n.region < NU_CHANGE_REGIONS)
         regions_walked[n.region / 32u] |= 1u << (n.region % 32u);
     } else if (first_visit) {
-      atomicAdd(culled, n.triangles);
+      culled_count += n.triangles;
     }
   } else {
     GpuChildRange range = children[item.index];
@@ -104,8 +111,9 @@ WalkItem walk_item(uint k, uint total, uint source, uint entries, bool first_vis
 // up to the step's length, and the items they enumerate stay the same, in the same order). Each
 // invocation that starts an entry sets its bit in a ballot; x: the slot of this item's entry
 // counted from the list's fill (for a start the starts below it, for a joining item its start's),
-// y: the entries the step adds. Every invocation must call it, then end_step.
-uvec2 ballot_step(bool emit, uvec2 child, uint step) {
+// y: the entries the step adds, z: 1 where this item starts an entry. Every invocation must call it,
+// then end_step.
+uvec3 ballot_step(bool emit, uvec2 child, uint step) {
   uint thread = gl_LocalInvocationID.x;
   uint ballot = step & 1u;
   uint count = child.y >> 16;
@@ -116,17 +124,21 @@ uvec2 ballot_step(bool emit, uvec2 child, uint step) {
   bool joins = emit && count <= NU_LOD_MERGE_MAX_COUNT && thread > 0u && emit_scan[thread - 1u] == child.x &&
                step_level[thread - 1u] == (child.y & 0xffffu);
   bool starts = emit && !joins;
-  if (starts) atomicOr(emit_ballot[ballot][thread / 32u], 1u << (thread % 32u));
-  if (joins) atomicOr(join_ballot[ballot][thread / 32u], 1u << (thread % 32u));
-  barrier();
-  uint upto = 0u, entries = 0u;  // starts at or below this invocation; starts in all
-  for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) {
-    uint word = emit_ballot[ballot][w];
-    entries += bitCount(word);
-    if (w < thread / 32u) upto += bitCount(word);
-    else if (w == thread / 32u) upto += bitCount(word & ((2u << (thread % 32u)) - 1u));  // bits 0 .. thread % 32
+  if (starts) {
+    if (thread < 32u) atomicOr(emit_ballot[ballot].x, 1u << thread);
+    else atomicOr(emit_ballot[ballot].y, 1u << (thread - 32u));
   }
-  return uvec2(emit ? upto - 1u : 0u, entries);
+  if (joins) {
+    if (thread < 32u) atomicOr(join_ballot[ballot].x, 1u << thread);
+    else atomicOr(join_ballot[ballot].y, 1u << (thread - 32u));
+  }
+  barrier();
+  uvec2 words = emit_ballot[ballot];  // NU_VIEW_THREADS = 64
+  uint entries = bitCount(words.x) + bitCount(words.y);  // starts in all
+  // starts at or below this invocation (bits 0 .. thread % 32 of its word, and the word below)
+  uint upto = thread < 32u ? bitCount(words.x & ((2u << thread) - 1u))
+                           : bitCount(words.x) + bitCount(words.y & ((2u << (thread - 32u)) - 1u));
+  return uvec3(emit ? upto - 1u : 0u, entries, starts ? 1u : 0u);
 }
 
 // The entry a start writes: its range extended over the items that join it, those right after
@@ -137,7 +149,8 @@ uvec2 merged_entry(uvec2 child, uint step) {
   uint ballot = step & 1u;
   // The first item after this one that does not join: the end of the run.
   uint after = thread + 1u, stop = NU_VIEW_THREADS;
-  uint w0 = join_ballot[ballot][0], w1 = join_ballot[ballot][1];  // NU_VIEW_THREADS = 64: two words
+  uvec2 joined = join_ballot[ballot];  // NU_VIEW_THREADS = 64: two words
+  uint w0 = joined.x, w1 = joined.y;
   uint gaps0 = after < 32u ? ~w0 & ~((1u << after) - 1u) : 0u;  // non-joining items >= after, word 0
   uint gaps1 = after >= NU_VIEW_THREADS ? 0u : ~w1 & (after <= 32u ? 0xffffffffu : ~((1u << (after - 32u)) - 1u));
   if (gaps0 != 0u) stop = uint(findLSB(gaps0));
@@ -152,7 +165,7 @@ void end_step(inout uint step, uint target, uint emitted) {
   barrier();
   if (gl_LocalInvocationID.x == 0u) {
     lod_filled[target] = min(lod_filled[target] + emitted, NU_LOD_LIST_CAPACITY);
-    for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) emit_ballot[(step & 1u) ^ 1u][w] = join_ballot[(step & 1u) ^ 1u][w] = 0u;
+    emit_ballot[(step & 1u) ^ 1u] = join_ballot[(step & 1u) ^ 1u] = uvec2(0u);
   }
   barrier();
   ++step;
@@ -185,7 +198,7 @@ void walk(int pass, inout vec3 sum, inout float weight) {
   if (thread == 0u) {
     lod_refines[0] = 0u;
     lod_refused = 0u;
-    for (uint w = 0u; w < NU_VIEW_THREADS / 32u; ++w) emit_ballot[0][w] = join_ballot[0][w] = 0u;
+    emit_ballot[0] = join_ballot[0] = uvec2(0u);
   }
   barrier();
   for (uint round = 0u; round <= NU_MAX_LOD_LEVELS + NU_MAX_CLUSTER_TREE_DEPTH && entries > 0u; ++round) {
@@ -224,8 +237,8 @@ void walk(int pass, inout vec3 sum, inout float weight) {
     if (lod_refines[round & 1u] == 0u) {
       // Finest levels only (or LOD off): draw every triangle, no list to fill.
       for (uint k = thread; k < total; k += NU_VIEW_THREADS) {
-        uint e = lod_entry_of(k, entries);
-        draw(lod_entry(source, e).x + (k - lod_prefix[e]), pass, sum, weight);
+        uvec2 at = lod_entry_of(k, entries);
+        draw(lod_entry(source, at.x).x + (k - at.y), pass, sum, weight);
       }
       break;
     }
@@ -243,10 +256,10 @@ void walk(int pass, inout vec3 sum, inout float weight) {
         uint k = base + thread;
         WalkItem item = walk_item(k, total, source, entries, pass == PASS_DEPTH && phase == WALK_FIRST);
         bool emit = hands_on(item, tighten);
-        uvec2 slots = ballot_step(emit, item.child, step);
+        uvec3 slots = ballot_step(emit, item.child, step);
         uint slot = lod_filled[target] + slots.x;
         bool queued = emit && slot < NU_LOD_LIST_CAPACITY;
-        bool starts = (emit_ballot[step & 1u][thread / 32u] & (1u << (thread % 32u))) != 0u;
+        bool starts = slots.z != 0u;
         if (queued && starts && phase != WALK_COUNT) lod_list[target][slot] = merged_entry(item.child, step);
         // FIRST draws what refines at no distance; FINAL what would refine but was left out (one
         // call of draw(): each is a copy of the rasterizer in the compiled kernel).

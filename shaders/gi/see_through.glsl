@@ -3,7 +3,8 @@
 // pixel holds after PASS_OPTICAL_DEPTH, and what one crossing adds to it. Without the variant a
 // pixel lets everything through. Included by the kernel after its buffers and pixel tables.
 #if NU_TRANSMITTANCE
-bool see_through(uint index) { return materials[triangles[index].material].kind >= NU_MATERIAL_TRANSPARENT; }
+bool see_through_material(uint material) { return materials[material].kind >= NU_MATERIAL_TRANSPARENT; }
+bool see_through(uint index) { return see_through_material(triangles[index].material); }
 
 // Distance to the opaque surface pixel k shows along d (+inf for the background), from the winner
 // table: at the pixel's centre exactly what the depth pass computed.
@@ -16,10 +17,9 @@ float pixel_tau(uint k) { return max(0.0, float(int(pixel_optics[k]) >> int(NU_O
 uint pixel_crossings(uint k) { return pixel_optics[k] & ((1u << NU_OPTICAL_COUNT_BITS) - 1u); }
 float pixel_transmittance(uint k) { return exp(-pixel_tau(k)); }
 
-// What see-through triangle `index`, hit at distance t_hit along d from the side given by
+// What a see-through triangle of material m, hit at distance t_hit along d from the side given by
 // `facing` (dot of its normal with d), adds to the optical depth of a pixel showing t_o.
-int optical_depth_steps(uint index, float t_hit, float facing, float t_o) {
-  GpuMaterial m = materials[triangles[index].material];
+int optical_depth_steps(GpuMaterial m, float t_hit, float facing, float t_o) {
   if (m.kind == NU_MATERIAL_TRANSPARENT) {
     if (!(t_hit < t_o)) return 0;
     float tau = min(-log(max(1.0 - m.param, 0.0)), NU_MAX_SHEET_OPTICAL_DEPTH);
