@@ -40,6 +40,7 @@ set_target_properties(nusselt_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(nusselt_gl STATIC
   gl/buffer.cpp
+  gl/buffer_texture.cpp
   gl/context.cpp
   gl/debug_output.cpp
   gl/egl_context.cpp

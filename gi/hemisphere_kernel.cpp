@@ -33,6 +33,7 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
        {"NU_TRANSMITTANCE", config.transmittance ? "1" : "0"},
        {"NU_CAPTURE", config.capture ? "1" : "0"},
        {"NU_SHARP_EMITTERS", config.sharp_emitters ? "1" : "0"},
+       {"NU_TEXEL_TABLES", config.texel_tables ? "1" : "0"},
        {"NU_PROFILE_STAGE", std::to_string(config.profile_stage)}});
   cut_slots_ = config.record_cut ? NU_CUT_SLOTS_PER_THREAD : 0;
   view_base_ = glGetUniformLocation(program_.id(), "u_view_base");
@@ -55,6 +56,15 @@ void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background,
   if (config_.capture) {
     if (!b.capture) throw std::invalid_argument("the capture kernel needs a capture buffer");
     b.capture->bind_storage(12);
+  }
+  if (config_.texel_tables) {  // the units of the kernel's samplers (NU_TEXEL_TABLES)
+    // Shaders before this dispatch may have written these tables as storage buffers (the last
+    // bounce's radiance, the scheduler's resolve pass): texel fetches see such writes only after
+    // this barrier.
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+    point_texels_.bind(0, *b.points, GL_RGBA32F, sizeof(glm::vec4));
+    triangle_texels_.bind(1, *b.triangles, GL_RGBA32UI, sizeof(gpu::GpuTriangle));
+    radiance_texels_.bind(2, *b.radiance_in, GL_RGBA32F, sizeof(glm::vec4));
   }
   program_.use();
   glUniform1ui(root_count_, b.root_count);

@@ -90,7 +90,9 @@
 // Defines: NU_VIEW_RES (8, 16, 32, 64; default 32), NU_COVERAGE (default NU_COVERAGE_AREA),
 // NU_PROFILE_STAGE (see below), NU_TRANSMITTANCE (0 or 1; default 0), NU_SHARP_EMITTERS (0 or 1;
 // default 0), NU_CAPTURE (0 or 1; default 0: 1 also writes every pixel's
-// radiance, what the view shows, to binding 12 for display; the sums are unchanged).
+// radiance, what the view shows, to binding 12 for display; the sums are unchanged), NU_TEXEL_TABLES
+// (0 or 1; default 0: 1 reads the point, triangle and radiance tables as buffer textures, the
+// engine's choice; the Python harness binds storage buffers only).
 #include "gpu_layout.h"
 
 #ifndef NU_VIEW_RES
@@ -107,6 +109,9 @@
 #endif
 #ifndef NU_SHARP_EMITTERS
 #define NU_SHARP_EMITTERS 0
+#endif
+#ifndef NU_TEXEL_TABLES
+#define NU_TEXEL_TABLES 0
 #endif
 // For profiling only (`nusselt irradiance --profile`): how far the view gets, so that the time of
 // each pass is the difference between two stages. 0 walks the cut without drawing, 1 adds the
@@ -187,7 +192,7 @@ layout(std430, binding = 11) readonly buffer Roots { uvec2 roots[]; };
 layout(std430, binding = 13) readonly buffer Nodes { GpuClusterNode nodes[]; };
 // Scratch: per workgroup, 2 * NU_VIEW_THREADS * u_cut_slots + NU_SHARP_OCCLUDER_ROWS entries: the record of
 // its view's cut (see "One walk per view" in the header; entry n of invocation i at
-// n * NU_VIEW_THREADS + i), the shade pass's list of record slots (shade_recorded), and the sharp
+// n * NU_VIEW_THREADS + i), the shade pass's list of copies of its entries (shade_recorded), and the sharp
 // emitters' occluder list (gi/sharp_emitters.glsl).
 layout(std430, binding = 14) coherent buffer Cuts { GpuCutEntry cut[]; };
 // Scratch: per workgroup, NU_WINNER_VEC4S per disk pixel, the winner table (fill_winners), then as
@@ -237,8 +242,28 @@ uvec2 regions_walked;
 uint drawn_count;
 uint culled_count;
 
+// The point, triangle and radiance tables, read through their accessors: with NU_TEXEL_TABLES as
+// buffer textures over the same buffers (gl::BufferTexture, texture units 0 to 2), else as the
+// storage buffers above. The same bits either way; on llvmpipe a texel fetch is one gather where a
+// storage-buffer read at a varying address is a loop over the SIMD lanes (see the header).
+#if NU_TEXEL_TABLES
+layout(binding = 0) uniform samplerBuffer point_texels;      // GpuPoint: two RGBA32F texels, position first
+layout(binding = 1) uniform usamplerBuffer triangle_texels;  // GpuTriangle: one RGBA32UI texel
+layout(binding = 2) uniform samplerBuffer radiance_texels;   // radiance_in: one RGBA32F texel a point
+vec3 point_position(uint v) { return texelFetch(point_texels, int(v * 2u)).xyz; }
+GpuTriangle triangle_at(uint i) {
+  uvec4 t = texelFetch(triangle_texels, int(i));
+  return GpuTriangle(t.x, t.y, t.z, t.w);
+}
+vec3 radiance_at(uint p) { return texelFetch(radiance_texels, int(p)).rgb; }
+#else
+vec3 point_position(uint v) { return points[v].position; }
+GpuTriangle triangle_at(uint i) { return triangles[i]; }
+vec3 radiance_at(uint p) { return radiance_in[p].rgb; }
+#endif
+
 // Corner `v` of a triangle in view space.
-vec3 view_corner(uint v) { return to_view_space(view_rotation, points[v].position, view_point, view_offset); }
+vec3 view_corner(uint v) { return to_view_space(view_rotation, point_position(v), view_point, view_offset); }
 
 shared uint pixel_depth[NU_DISK_PIXELS];     // float bits of the nearest distance
 // After the id pass, with NU_TRANSMITTANCE: the optical depth in front (see the header).
@@ -288,7 +313,7 @@ bool load_triangle_corners(GpuTriangle tri, bool want_bounds, out SphericalTrian
 // The same for triangle `index`, without its corners.
 bool load_triangle(uint index, bool want_bounds, out SphericalTriangle t, out vec4 bounds) {
   vec3 a, b, c;
-  return load_triangle_corners(triangles[index], want_bounds, t, bounds, a, b, c);
+  return load_triangle_corners(triangle_at(index), want_bounds, t, bounds, a, b, c);
 }
 
 // The triangle pixel k shows (NU_NO_TRIANGLE: the background). With a recorded cut the id pass
@@ -317,7 +342,7 @@ void fill_winners() {
   for (uint k = gl_LocalInvocationID.x; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS) {
     uint shown = shown_triangle(k);
     if (shown == NU_NO_TRIANGLE) continue;
-    GpuTriangle tri = triangles[shown];
+    GpuTriangle tri = triangle_at(shown);
     vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
     SphericalTriangle t;
     spherical_triangle_setup(a, b, c, t);  // it won a pixel, so it set up as in the depth pass
@@ -365,12 +390,12 @@ uvec2 pixel_range(float lo, float hi) {
 vec3 interpolate_radiance_of(GpuTriangle tri, SphericalTriangle t, vec3 d, bool back) {
   uint side = back ? 1u : 0u;
   vec3 w = spherical_triangle_barycentrics(t, d);
-  return w.x * radiance_in[tri.a + side].rgb + w.y * radiance_in[tri.b + side].rgb +
-         w.z * radiance_in[tri.c + side].rgb;
+  return w.x * radiance_at(tri.a + side) + w.y * radiance_at(tri.b + side) +
+         w.z * radiance_at(tri.c + side);
 }
 // The same for triangle `index`.
 vec3 interpolate_radiance(uint index, SphericalTriangle t, vec3 d, bool back) {
-  return interpolate_radiance_of(triangles[index], t, d, back);
+  return interpolate_radiance_of(triangle_at(index), t, d, back);
 }
 
 #include "gi/see_through.glsl"
@@ -393,9 +418,9 @@ void rasterize(uint index, GpuTriangle tri, uint claim, SphericalTriangle t, vec
   // the optical depth.
   vec3 glow_a = vec3(0.0), glow_b = vec3(0.0), glow_c = vec3(0.0);
   if (glows) {
-    glow_a = radiance_in[tri.a].rgb;
-    glow_b = radiance_in[tri.b].rgb;
-    glow_c = radiance_in[tri.c].rgb;
+    glow_a = radiance_at(tri.a);
+    glow_b = radiance_at(tri.b);
+    glow_c = radiance_at(tri.c);
   }
   GpuMaterial clear_material = GpuMaterial(vec3(0.0), 0u, vec3(0.0), 0.0);
   if (pass == PASS_OPTICAL_DEPTH) clear_material = materials[tri.material];
@@ -455,12 +480,12 @@ void rasterize(uint index, GpuTriangle tri, uint claim, SphericalTriangle t, vec
 
 // Whether an opaque triangle shows anything from the back: a card shows its corners' backs (their
 // own points, NU_SIDE_BACK in gpu_layout.h), any other surface nothing (one-sided).
-bool two_sided(uint index) { return materials[triangles[index].material].kind == NU_MATERIAL_CARD; }
+bool two_sided(uint index) { return materials[triangle_at(index).material].kind == NU_MATERIAL_CARD; }
 bool two_sided_material(uint material) { return materials[material].kind == NU_MATERIAL_CARD; }
 
 // The radiance pixel k (direction d) sees of triangle `index` set up as t, which it shows.
 vec3 shade_set_up(uint index, SphericalTriangle t, uint k, vec3 d) {
-  GpuTriangle tri = triangles[index];
+  GpuTriangle tri = triangle_at(index);
   bool from_back = !(dot(t.normal, d) < 0.0);
   if (from_back && !two_sided_material(tri.material)) return vec3(0.0);
   return interpolate_radiance_of(tri, t, d, from_back) * pixel_transmittance(k);
@@ -504,7 +529,7 @@ bool hides(uint k, GpuTriangle tri, float own, vec3 d, bool plane_rule) {
   }
   if (!hidden && plane_rule) hidden = own > 1.5 * max(in_front, winner_table[at + 1u].w);
   if (!hidden) return false;
-  GpuTriangle other = triangles[recorded ? cut[cut_base + claim].triangle : claim];  // shown_triangle(k)
+  GpuTriangle other = triangle_at(recorded ? cut[cut_base + claim].triangle : claim);  // shown_triangle(k)
   uvec3 corners = uvec3(other.a, other.b, other.c);
   return !(any(equal(corners, uvec3(tri.a))) || any(equal(corners, uvec3(tri.b))) ||
            any(equal(corners, uvec3(tri.c))));
@@ -521,7 +546,7 @@ void shade_sub_pixel(uint index, float area, inout vec3 sum, inout float weight)
 // `sum` and the disk share it takes, in pixels, to `weight`. With a recorded cut only see-through
 // triangles come here (the opaque ones are shaded per pixel, shade_recorded).
 void shade_triangle(uint index, inout vec3 sum, inout float weight) {
-  GpuTriangle tri = triangles[index];
+  GpuTriangle tri = triangle_at(index);
   vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
   SphericalTriangle t;
   if (!spherical_triangle_setup(a, b, c, t)) return;
@@ -542,7 +567,7 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
 // Shading of triangle `index` that covers no pixel centre, of projected solid angle `area` in
 // pixels (> 0).
 void shade_sub_pixel(uint index, float area, inout vec3 sum, inout float weight) {
-  GpuTriangle tri = triangles[index];
+  GpuTriangle tri = triangle_at(index);
   vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
   SphericalTriangle t;
   if (!spherical_triangle_setup(a, b, c, t)) return;
@@ -557,7 +582,7 @@ void shade_sub_pixel(uint index, float area, inout vec3 sum, inout float weight)
     uint crossings = pixel_crossings(k);
     if (crossings > 0u && spherical_triangle_depth(t, d) < opaque_depth(k, d))
       sum += (area * (1.0 - pixel_transmittance(k)) / float(crossings)) *
-             (radiance_in[tri.a].rgb + radiance_in[tri.b].rgb + radiance_in[tri.c].rgb) / 3.0;
+             (radiance_at(tri.a) + radiance_at(tri.b) + radiance_at(tri.c)) / 3.0;
     return;
   }
 #endif
@@ -587,7 +612,7 @@ void shade_sub_pixel(uint index, float area, inout vec3 sum, inout float weight)
   // Its radiance: the mean of its vertices' (it is smaller than a pixel).
   float through = pixel_transmittance(disk_pixel_at(ni, nj));
   sum += (area * through) *
-         (radiance_in[tri.a + side].rgb + radiance_in[tri.b + side].rgb + radiance_in[tri.c + side].rgb) / 3.0;
+         (radiance_at(tri.a + side) + radiance_at(tri.b + side) + radiance_at(tri.c + side)) / 3.0;
   weight += area;
 }
 
@@ -634,7 +659,7 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
 #if NU_PROFILE_STAGE == 0
   return;
 #endif
-  GpuTriangle tri = triangles[index];
+  GpuTriangle tri = triangle_at(index);
 #if NU_TRANSMITTANCE
   bool clear = see_through_material(tri.material);
   if (pass == PASS_DEPTH && clear) {
@@ -678,7 +703,7 @@ void claim_recorded(uint n) {
   SphericalTriangle t;
   vec4 bounds;
   vec3 a, b, c;
-  GpuTriangle tri = triangles[e.triangle];
+  GpuTriangle tri = triangle_at(e.triangle);
   load_triangle_corners(tri, true, t, bounds, a, b, c);  // it succeeded in the depth pass, which recorded it
   uint unused_covered = 0u, unused_won = 0u;
   vec3 unused_seen = vec3(0.0);
@@ -686,7 +711,7 @@ void claim_recorded(uint n) {
 }
 
 // Gathers the recorded cut's see-through triangles and the opaque ones that cover no pixel centre
-// into one list of the view (record slots, sub-pixel ones first; positions from a workgroup
+// into one list of the view (copies of their entries, sub-pixel ones first; positions from a workgroup
 // prefix sum: the same on every run), for the passes that deal them out round robin, so that
 // neighbouring invocations run the same code (SIMD lanes, llvmpipe's as a GPU's, serialise the
 // branches they split over). Every invocation must call it.
@@ -707,8 +732,8 @@ void build_triangle_list() {
   uint next_sub_pixel = before & 0xffffu, next_clear = (all & 0xffffu) + (before >> 16);
   for (uint n = 0u; n < cut_count; ++n) {
     GpuCutEntry e = cut[cut_base + cut_slot(n)];
-    if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u) cut[list + next_clear++].triangle = cut_slot(n);
-    else if (e.weight < 0.0) cut[list + next_sub_pixel++].triangle = cut_slot(n);
+    if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u) cut[list + next_clear++] = e;
+    else if (e.weight < 0.0) cut[list + next_sub_pixel++] = e;
   }
   if (gl_LocalInvocationID.x == 0u) list_counts = all;
   groupMemoryBarrier();  // the list
@@ -728,11 +753,11 @@ void shade_recorded(inout vec3 sum, inout float weight) {
   shade_sharp_emitters(sum, weight);
 #endif
   for (uint i = thread; i < sub_pixel_total; i += NU_VIEW_THREADS) {
-    GpuCutEntry e = cut[cut_base + cut[list + i].triangle];
+    GpuCutEntry e = cut[list + i];
     shade_sub_pixel(e.triangle, -e.weight, sum, weight);
   }
   for (uint i = thread; i < clear_total; i += NU_VIEW_THREADS) {
-    uint entry = cut[cut_base + cut[list + sub_pixel_total + i].triangle].triangle;
+    uint entry = cut[list + sub_pixel_total + i].triangle;
     shade_triangle(entry & ~NU_CUT_SEE_THROUGH, sum, weight);
   }
   for (uint p = gl_LocalInvocationID.x; p < uint(NU_VIEW_RES * NU_VIEW_RES); p += NU_VIEW_THREADS) {
@@ -762,7 +787,7 @@ void draw_cut(int pass, inout vec3 sum, inout float weight) {
   } else {
     uint list = cut_base + NU_VIEW_THREADS * u_cut_slots + (list_counts & 0xffffu);
     for (uint i = gl_LocalInvocationID.x; i < (list_counts >> 16); i += NU_VIEW_THREADS) {
-      uint entry = cut[cut_base + cut[list + i].triangle].triangle;
+      uint entry = cut[list + i].triangle;
       draw(entry & ~NU_CUT_SEE_THROUGH, pass, sum, weight);
     }
   }

@@ -37,7 +37,11 @@ uint workgroup_inclusive_scan(uint value) {
   return emit_scan[thread];
 }
 
-uvec2 lod_entry(uint list, uint e) { return list == 2u ? roots[e] : lod_list[list][e]; }
+// Entry e of list `list` (2: the roots). An if, not ?:, so that only the table asked for is read.
+uvec2 lod_entry(uint list, uint e) {
+  if (list == 2u) return roots[e];
+  return lod_list[list][e];
+}
 
 // The entry e of the list walked now that holds its k-th item: lod_prefix[e] <= k < lod_prefix[e + 1]
 // (x), and lod_prefix[e] (y; lod_prefix[0] is 0).
@@ -91,7 +95,7 @@ WalkItem walk_item(uint k, uint total, uint source, uint entries, bool first_vis
   } else {
     GpuChildRange range = children[item.index];
     if (range.count > 0u) {
-      GpuTriangle tri = triangles[item.index];
+      GpuTriangle tri = triangle_at(item.index);
       item.distance = distance_to_triangle(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c));
       item.reach = range.distance_threshold * u_lod_scale;
       item.child = uvec2(range.first, (range.count << 16) | (level + 1u));

@@ -75,12 +75,12 @@ void set_entry_bit(inout uvec2 bits, uint n) {
 }
 bool entry_bit(uvec2 bits, uint n) { return ((n < 32u ? bits.x >> n : bits.y >> (n - 32u)) & 1u) != 0u; }
 
-bool is_emitter(uint index) { return any(greaterThan(materials[triangles[index].material].emission, vec3(0.0))); }
+bool is_emitter(uint index) { return any(greaterThan(materials[triangle_at(index).material].emission, vec3(0.0))); }
 
 // Whether triangle `index` faces the view origin or is a card (which shows light from the back): a
 // back face of another kind shows nothing and is shaded as before (left out below a pixel).
 bool shows_light(uint index) {
-  GpuTriangle tri = triangles[index];
+  GpuTriangle tri = triangle_at(index);
   vec3 a = view_corner(tri.a);
   return dot(cross(view_corner(tri.b) - a, view_corner(tri.c) - a), a) < 0.0 || two_sided(index);
 }
@@ -152,7 +152,7 @@ uint occluder_setup(uint c) { return winner_slot(NU_DISK_PIXELS + c); }
 // Whether triangle `index` may hide a sharp emitter: not one of the same material when they all
 // have one; with a flat lamp, not one that lies on or behind its plane.
 bool may_hide(uint index, uint one_material, bool flat_lamp) {
-  GpuTriangle tri = triangles[index];
+  GpuTriangle tri = triangle_at(index);
   if (tri.material == one_material) return false;
   return !flat_lamp || before_lamp(view_corner(tri.a)) || before_lamp(view_corner(tri.b)) || before_lamp(view_corner(tri.c));
 }
@@ -177,7 +177,7 @@ void gather_occluders() {
   for (uint n = 0u; n < cut_count && next < NU_SHARP_OCCLUDERS; ++n) {
     if (!entry_bit(chosen, n)) continue;
     GpuCutEntry e = cut[cut_base + cut_slot(n)];
-    GpuTriangle tri = triangles[e.triangle];
+    GpuTriangle tri = triangle_at(e.triangle);
     SphericalTriangle t;
     spherical_triangle_setup(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c), t);  // as in the depth pass
     uint setup = occluder_setup(next);
@@ -271,7 +271,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
   // Each emitter's exact size, pixels, material and plane, NU_SHARP_PER_THREAD per invocation.
   uint lo = min(thread * NU_SHARP_PER_THREAD, count), hi = min(lo + NU_SHARP_PER_THREAD, count);
   for (uint e = lo; e < hi; ++e) {
-    GpuTriangle tri = triangles[cut[cut_base + sharp_slot[e]].triangle];
+    GpuTriangle tri = triangle_at(cut[cut_base + sharp_slot[e]].triangle);
     vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
     float area = area_in_pixels(a, b, c);
     sharp_area[e] = area > 0.0 ? area : 0.0;
@@ -296,7 +296,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
   if (thread == 0u) widest_tests = 0u;
   barrier();  // the plane
   for (uint e = lo; e < hi; ++e) {
-    GpuTriangle tri = triangles[cut[cut_base + sharp_slot[e]].triangle];
+    GpuTriangle tri = triangle_at(cut[cut_base + sharp_slot[e]].triangle);
     vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
     float tolerance = 1e-4 * max(max(length(a), length(b)), length(c));
     vec3 off = abs(vec3(dot(lamp_plane.xyz, a), dot(lamp_plane.xyz, b), dot(lamp_plane.xyz, c)) - lamp_plane.w);
@@ -305,7 +305,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
   barrier();
   gather_occluders();
   for (uint e = lo; e < hi; ++e) {
-    GpuTriangle tri = triangles[cut[cut_base + sharp_slot[e]].triangle];
+    GpuTriangle tri = triangle_at(cut[cut_base + sharp_slot[e]].triangle);
     uint tests = occluders_of(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c), tri.material);
     sharp_tests[e] = tests;
     if (tests != NU_SHARP_HIDDEN) atomicMax(widest_tests, (tests >> 16) - (tests & 0xffffu));
@@ -356,7 +356,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
       all = seen = lit = lit_u = lit_v = 0u;
       current = e;
       emitter_index = cut[cut_base + sharp_slot[e]].triangle;
-      GpuTriangle tri = triangles[emitter_index];
+      GpuTriangle tri = triangle_at(emitter_index);
       material = tri.material;
       a = view_corner(tri.a);
       b = view_corner(tri.b);
@@ -394,7 +394,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
     float area = sharp_area[e];
     if (!(area > 0.0)) continue;
     uint emitter = cut[cut_base + sharp_slot[e]].triangle;
-    GpuTriangle tri = triangles[emitter];
+    GpuTriangle tri = triangle_at(emitter);
     vec3 ea = view_corner(tri.a), eb = view_corner(tri.b), ec = view_corner(tri.c);
     // A triangle is planar: the side it shows is the same in every direction that sees it.
     vec3 centre = ea + eb + ec;
@@ -416,8 +416,8 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
     }
     weight += area * share;
     if (shows && through > 0.0)
-      sum += (area * through) * (mean.x * radiance_in[tri.a + side].rgb + mean.y * radiance_in[tri.b + side].rgb +
-                                 mean.z * radiance_in[tri.c + side].rgb);
+      sum += (area * through) * (mean.x * radiance_at(tri.a + side) + mean.y * radiance_at(tri.b + side) +
+                                 mean.z * radiance_at(tri.c + side));
   }
 }
 #endif

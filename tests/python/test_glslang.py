@@ -56,8 +56,10 @@ def test_glslang_rejects_a_broken_shader(tmp_path):
 # Every variant of the hemisphere kernel a host can compile (gi/hemisphere_kernel.cpp and the
 # harness): resolution x coverage x see-through x capture, the profiling stages, and the sharp
 # emitters (area-weighted; the game's scheduler and its captured view, `irradiance --profile`) at
-# every resolution with and without see-through and capture, and at every profiling stage.
-KERNEL_VARIANTS = [{"NU_VIEW_RES": str(res), "NU_COVERAGE": coverage, "NU_TRANSMITTANCE": str(see), "NU_CAPTURE": str(cap)}
+# every resolution with and without see-through and capture, and at every profiling stage; each
+# with the tables read as buffer textures (NU_TEXEL_TABLES, the engine's) and as storage buffers
+# (the harness's).
+_KERNEL_VARIANTS = [{"NU_VIEW_RES": str(res), "NU_COVERAGE": coverage, "NU_TRANSMITTANCE": str(see), "NU_CAPTURE": str(cap)}
                    for res in (8, 16, 32, 64) for coverage in ("NU_COVERAGE_AREA", "NU_COVERAGE_POINT")
                    for see in (0, 1) for cap in (0, 1)] + \
                   [{"NU_COVERAGE": coverage, "NU_TRANSMITTANCE": str(see), "NU_PROFILE_STAGE": str(stage)}
@@ -67,6 +69,7 @@ KERNEL_VARIANTS = [{"NU_VIEW_RES": str(res), "NU_COVERAGE": coverage, "NU_TRANSM
                    for res in (8, 16, 32, 64) for see in (0, 1) for cap in (0, 1)] + \
                   [{"NU_COVERAGE": "NU_COVERAGE_AREA", "NU_TRANSMITTANCE": str(see), "NU_PROFILE_STAGE": str(stage),
                     "NU_SHARP_EMITTERS": "1"} for see in (0, 1) for stage in range(4)]
+KERNEL_VARIANTS = [{**defines, "NU_TEXEL_TABLES": texels} for defines in _KERNEL_VARIANTS for texels in ("0", "1")]
 
 
 @pytest.mark.parametrize("defines", KERNEL_VARIANTS, ids=lambda d: "-".join(d.values()))

@@ -155,6 +155,35 @@ TEST_F(Solver, SameInputGivesBitIdenticalOutputWhateverTheViewsPerWorkgroup) {
   EXPECT_THROW(solve_irradiance(flat, options), std::invalid_argument);
 }
 
+// The kernel reads its point, triangle and radiance tables as buffer textures (KernelConfig::
+// texel_tables) or as storage buffers: the same bits, on the box with a bounce (the second pass
+// fetches the radiance the first one wrote) and on valley probes (see-through sky and clouds,
+// two-sided cards, the sun).
+TEST_F(Solver, TexelTablesGiveTheBitsOfStorageBuffers) {
+  const auto same = [](const Solution& a, const Solution& b) {
+    return a.irradiance.size() == b.irradiance.size() &&
+           std::memcmp(a.irradiance.data(), b.irradiance.data(), a.irradiance.size() * sizeof(glm::vec3)) == 0 &&
+           std::memcmp(a.radiance.data(), b.radiance.data(), a.radiance.size() * sizeof(glm::vec3)) == 0;
+  };
+  SolveOptions box;
+  box.bounces = 1;
+  box.kernel.resolution = 16;
+  const scene::FlatScene cornell = scene::flatten(scene::make_builtin_scene("cornell"));
+  const Solution texels = solve_irradiance(cornell, box);
+  box.kernel.texel_tables = false;
+  EXPECT_TRUE(same(texels, solve_irradiance(cornell, box)));
+
+  const scene::FlatScene valley = scene::flatten(scene::make_builtin_scene("valley"));
+  SolveOptions probes;
+  for (std::uint32_t p = 0; p < valley.points.size(); p += 4000) probes.views.push_back(p);
+  const Solution valley_texels = solve_irradiance(valley, probes);
+  probes.kernel.texel_tables = false;
+  EXPECT_TRUE(same(valley_texels, solve_irradiance(valley, probes)));
+  double lit = 0;
+  for (const glm::vec3& e : valley_texels.irradiance) lit += e.x > 0 ? 1 : 0;
+  EXPECT_GT(lit, 0.5 * probes.views.size());  // most probes see the sky: the comparison is not of zeros
+}
+
 TEST_F(Solver, RejectsBadOptions) {
   const scene::FlatScene flat = scene::flatten(scene::make_builtin_scene("furnace"));
   SolveOptions options;
