@@ -65,6 +65,8 @@ void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background,
     point_texels_.bind(0, *b.points, GL_RGBA32F, sizeof(glm::vec4));
     triangle_texels_.bind(1, *b.triangles, GL_RGBA32UI, sizeof(gpu::GpuTriangle));
     radiance_texels_.bind(2, *b.radiance_in, GL_RGBA32F, sizeof(glm::vec4));
+    material_texels_.bind(3, *b.materials, GL_RGBA32F, sizeof(glm::vec4));
+    child_texels_.bind(4, *b.children, GL_RGB32UI, sizeof(gpu::GpuChildRange));
   }
   program_.use();
   glUniform1ui(root_count_, b.root_count);

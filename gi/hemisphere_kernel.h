@@ -51,11 +51,11 @@ struct KernelConfig {
   // GPU (whose many cores want many workgroups; gl/renderer_kind.h). The views' results do not
   // depend on it, bit for bit.
   int views_per_group = 0;
-  // NU_TEXEL_TABLES: the kernel reads the point, triangle and radiance tables through buffer
-  // textures (texel fetches) instead of as storage buffers, the same bits either way. On llvmpipe
-  // a storage-buffer read at a varying address is a loop over the SIMD lanes and a texel fetch
-  // one gather: about 15 % of a valley view (BENCHMARKS.md). false: storage buffers, as the
-  // Python harness reads them, for tests that compare the two.
+  // NU_TEXEL_TABLES: the kernel reads the point, triangle, radiance, material and child-range
+  // tables through buffer textures (texel fetches) instead of as storage buffers, the same bits
+  // either way. On llvmpipe a storage-buffer read at a varying address is a loop over the SIMD
+  // lanes and a texel fetch one gather: about a fifth of a valley view (BENCHMARKS.md). false:
+  // storage buffers, as the Python harness reads them, for tests that compare the two.
   bool texel_tables = true;
 };
 
@@ -150,8 +150,9 @@ class HemisphereKernel {
   std::uint32_t cut_slots_;  // record entries per invocation (u_cut_slots)
   std::uint32_t views_per_group_;
   mutable gl::Buffer cut_table_, winner_table_;
-  // The texel views of the point, triangle and radiance tables (texture units 0, 1, 2).
-  mutable gl::BufferTexture point_texels_, triangle_texels_, radiance_texels_;
+  // The texel views of the point, triangle, radiance, material and child-range tables (texture
+  // units 0 to 4).
+  mutable gl::BufferTexture point_texels_, triangle_texels_, radiance_texels_, material_texels_, child_texels_;
   mutable std::uint32_t scratch_groups_ = 0;
   GLint view_base_, view_count_, view_count_slot_, cut_slots_uniform_, root_count_, see_through_root_count_,
       background_, origin_offset_, lod_scale_;

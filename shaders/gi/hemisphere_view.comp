@@ -89,9 +89,9 @@
 //
 // Defines: NU_VIEW_RES (8, 16, 32, 64; default 32), NU_COVERAGE (default NU_COVERAGE_AREA),
 // NU_PROFILE_STAGE (see below), NU_TRANSMITTANCE (0 or 1; default 0), NU_SHARP_EMITTERS (0 or 1;
-// default 0), NU_CAPTURE (0 or 1; default 0: 1 also writes every pixel's
-// radiance, what the view shows, to binding 12 for display; the sums are unchanged), NU_TEXEL_TABLES
-// (0 or 1; default 0: 1 reads the point, triangle and radiance tables as buffer textures, the
+// default 0), NU_CAPTURE (0 or 1; default 0: 1 also writes every pixel's radiance, what the view
+// shows, to binding 12 for display; the sums are unchanged), NU_TEXEL_TABLES (0 or 1; default 0:
+// 1 reads the point, triangle, radiance, material and child-range tables as buffer textures, the
 // engine's choice; the Python harness binds storage buffers only).
 #include "gpu_layout.h"
 
@@ -242,10 +242,11 @@ uvec2 regions_walked;
 uint drawn_count;
 uint culled_count;
 
-// The point, triangle and radiance tables, read through their accessors: with NU_TEXEL_TABLES as
-// buffer textures over the same buffers (gl::BufferTexture, texture units 0 to 2), else as the
-// storage buffers above. The same bits either way; on llvmpipe a texel fetch is one gather where a
-// storage-buffer read at a varying address is a loop over the SIMD lanes (see the header).
+// The point, triangle, radiance, material and child-range tables, read through their accessors:
+// with NU_TEXEL_TABLES as buffer textures over the same buffers (gl::BufferTexture, texture units
+// 0 to 4), else as the storage buffers above. The same bits either way; on llvmpipe a texel fetch
+// is one gather where a storage-buffer read at a varying address is a loop over the SIMD lanes
+// (see the header).
 #if NU_TEXEL_TABLES
 layout(binding = 0) uniform samplerBuffer point_texels;      // GpuPoint: two RGBA32F texels, position first
 layout(binding = 1) uniform usamplerBuffer triangle_texels;  // GpuTriangle: one RGBA32UI texel
@@ -256,10 +257,24 @@ GpuTriangle triangle_at(uint i) {
   return GpuTriangle(t.x, t.y, t.z, t.w);
 }
 vec3 radiance_at(uint p) { return texelFetch(radiance_texels, int(p)).rgb; }
+layout(binding = 3) uniform samplerBuffer material_texels;   // GpuMaterial: two RGBA32F texels
+layout(binding = 4) uniform usamplerBuffer child_texels;     // GpuChildRange: one RGB32UI texel
+uint material_kind(uint m) { return floatBitsToUint(texelFetch(material_texels, int(2u * m)).w); }
+GpuMaterial material_at(uint m) {
+  vec4 a = texelFetch(material_texels, int(2u * m)), b = texelFetch(material_texels, int(2u * m + 1u));
+  return GpuMaterial(a.xyz, floatBitsToUint(a.w), b.xyz, b.w);
+}
+GpuChildRange child_range(uint t) {
+  uvec3 c = texelFetch(child_texels, int(t)).xyz;
+  return GpuChildRange(c.x, c.y, uintBitsToFloat(c.z));
+}
 #else
 vec3 point_position(uint v) { return points[v].position; }
 GpuTriangle triangle_at(uint i) { return triangles[i]; }
 vec3 radiance_at(uint p) { return radiance_in[p].rgb; }
+uint material_kind(uint m) { return materials[m].kind; }
+GpuMaterial material_at(uint m) { return materials[m]; }
+GpuChildRange child_range(uint t) { return children[t]; }
 #endif
 
 // Corner `v` of a triangle in view space.
@@ -423,7 +438,7 @@ void rasterize(uint index, GpuTriangle tri, uint claim, SphericalTriangle t, vec
     glow_c = radiance_at(tri.c);
   }
   GpuMaterial clear_material = GpuMaterial(vec3(0.0), 0u, vec3(0.0), 0.0);
-  if (pass == PASS_OPTICAL_DEPTH) clear_material = materials[tri.material];
+  if (pass == PASS_OPTICAL_DEPTH) clear_material = material_at(tri.material);
 #endif
   uvec2 cols = pixel_range(bounds.x, bounds.z);
   uvec2 rows = pixel_range(bounds.y, bounds.w);
@@ -480,8 +495,8 @@ void rasterize(uint index, GpuTriangle tri, uint claim, SphericalTriangle t, vec
 
 // Whether an opaque triangle shows anything from the back: a card shows its corners' backs (their
 // own points, NU_SIDE_BACK in gpu_layout.h), any other surface nothing (one-sided).
-bool two_sided(uint index) { return materials[triangle_at(index).material].kind == NU_MATERIAL_CARD; }
-bool two_sided_material(uint material) { return materials[material].kind == NU_MATERIAL_CARD; }
+bool two_sided(uint index) { return material_kind(triangle_at(index).material) == NU_MATERIAL_CARD; }
+bool two_sided_material(uint material) { return material_kind(material) == NU_MATERIAL_CARD; }
 
 // The radiance pixel k (direction d) sees of triangle `index` set up as t, which it shows.
 vec3 shade_set_up(uint index, SphericalTriangle t, uint k, vec3 d) {

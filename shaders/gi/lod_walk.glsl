@@ -93,7 +93,7 @@ WalkItem walk_item(uint k, uint total, uint source, uint entries, bool first_vis
       culled_count += n.triangles;
     }
   } else {
-    GpuChildRange range = children[item.index];
+    GpuChildRange range = child_range(item.index);
     if (range.count > 0u) {
       GpuTriangle tri = triangle_at(item.index);
       item.distance = distance_to_triangle(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c));

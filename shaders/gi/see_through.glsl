@@ -3,7 +3,7 @@
 // pixel holds after PASS_OPTICAL_DEPTH, and what one crossing adds to it. Without the variant a
 // pixel lets everything through. Included by the kernel after its buffers and pixel tables.
 #if NU_TRANSMITTANCE
-bool see_through_material(uint material) { return materials[material].kind >= NU_MATERIAL_TRANSPARENT; }
+bool see_through_material(uint material) { return material_kind(material) >= NU_MATERIAL_TRANSPARENT; }
 bool see_through(uint index) { return see_through_material(triangle_at(index).material); }
 
 // Distance to the opaque surface pixel k shows along d (+inf for the background), from the winner

@@ -75,7 +75,7 @@ void set_entry_bit(inout uvec2 bits, uint n) {
 }
 bool entry_bit(uvec2 bits, uint n) { return ((n < 32u ? bits.x >> n : bits.y >> (n - 32u)) & 1u) != 0u; }
 
-bool is_emitter(uint index) { return any(greaterThan(materials[triangle_at(index).material].emission, vec3(0.0))); }
+bool is_emitter(uint index) { return any(greaterThan(material_at(triangle_at(index).material).emission, vec3(0.0))); }
 
 // Whether triangle `index` faces the view origin or is a card (which shows light from the back): a
 // back face of another kind shows nothing and is shaded as before (left out below a pixel).

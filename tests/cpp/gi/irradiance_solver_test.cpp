@@ -155,10 +155,10 @@ TEST_F(Solver, SameInputGivesBitIdenticalOutputWhateverTheViewsPerWorkgroup) {
   EXPECT_THROW(solve_irradiance(flat, options), std::invalid_argument);
 }
 
-// The kernel reads its point, triangle and radiance tables as buffer textures (KernelConfig::
-// texel_tables) or as storage buffers: the same bits, on the box with a bounce (the second pass
-// fetches the radiance the first one wrote) and on valley probes (see-through sky and clouds,
-// two-sided cards, the sun).
+// The kernel reads its point, triangle, radiance, material and child-range tables as buffer
+// textures (KernelConfig::texel_tables) or as storage buffers: the same bits, on the box with a
+// bounce (the second pass fetches the radiance the first one wrote) and on valley probes
+// (see-through sky and clouds, two-sided cards, the sun).
 TEST_F(Solver, TexelTablesGiveTheBitsOfStorageBuffers) {
   const auto same = [](const Solution& a, const Solution& b) {
     return a.irradiance.size() == b.irradiance.size() &&
