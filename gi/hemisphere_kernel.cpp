@@ -92,6 +92,10 @@ void HemisphereKernel::bind_scratch(std::uint32_t groups) const {
   }
   cut_table_.bind_storage(14);
   winner_table_.bind_storage(16);
+  if (config_.texel_tables) {  // NU_TEXEL_TABLES: the winner table as image unit 0 (its view on texture unit 5)
+    winner_texels_.bind(5, winner_table_, GL_RGBA32F, sizeof(glm::vec4));
+    winner_texels_.bind_image(0, GL_RGBA32F, GL_READ_WRITE);
+  }
 }
 
 std::uint32_t disk_pixels(int resolution) {

@@ -54,7 +54,8 @@ struct KernelConfig {
   // NU_TEXEL_TABLES: the kernel reads the point, triangle, radiance, material and child-range
   // tables through buffer textures (texel fetches) instead of as storage buffers, the same bits
   // either way. On llvmpipe a storage-buffer read at a varying address is a loop over the SIMD
-  // lanes and a texel fetch one gather: about a fifth of a valley view (BENCHMARKS.md). false:
+  // lanes and a texel fetch one gather: about a fifth of a valley view (BENCHMARKS.md). The
+  // winner table (scratch the kernel writes and reads) is then an image buffer too. false:
   // storage buffers, as the Python harness reads them, for tests that compare the two.
   bool texel_tables = true;
 };
@@ -153,6 +154,8 @@ class HemisphereKernel {
   // The texel views of the point, triangle, radiance, material and child-range tables (texture
   // units 0 to 4).
   mutable gl::BufferTexture point_texels_, triangle_texels_, radiance_texels_, material_texels_, child_texels_;
+  // The winner table as an image (image unit 0), read and written with imageLoad and imageStore.
+  mutable gl::BufferTexture winner_texels_;
   mutable std::uint32_t scratch_groups_ = 0;
   GLint view_base_, view_count_, view_count_slot_, cut_slots_uniform_, root_count_, see_through_root_count_,
       background_, origin_offset_, lod_scale_;

@@ -37,4 +37,9 @@ void BufferTexture::bind(GLuint unit, const Buffer& buffer, GLenum format, size_
   glActiveTexture(GL_TEXTURE0);
 }
 
+void BufferTexture::bind_image(GLuint unit, GLenum format, GLenum access) const {
+  if (!id_) throw std::logic_error("BufferTexture::bind_image before bind: there is no view to bind");
+  glBindImageTexture(unit, id_, 0, GL_FALSE, 0, access, format);
+}
+
 }  // namespace nusselt::gl

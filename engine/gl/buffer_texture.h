@@ -1,7 +1,8 @@
-// A buffer texture (GL_TEXTURE_BUFFER) owning its name: a read-only view of a Buffer's bytes as
-// texels of one format, for shaders to read with texelFetch. The hemisphere view kernel reads its
-// largest tables so: llvmpipe turns every storage-buffer read at a varying address into a loop over
-// the SIMD lanes, a texel fetch into one gather (gi/hemisphere_kernel.h).
+// A buffer texture (GL_TEXTURE_BUFFER) owning its name: a view of a Buffer's bytes as texels of one
+// format, for shaders to read with texelFetch, or to read and write with imageLoad and imageStore
+// once bound to an image unit. The hemisphere view kernel reads its largest tables so: llvmpipe
+// turns every storage-buffer access at a varying address into a loop over the SIMD lanes, a texel
+// fetch into one gather (gi/hemisphere_kernel.h).
 #pragma once
 #include "gl/buffer.h"
 #include "gl/gl.h"
@@ -21,6 +22,9 @@ class BufferTexture {
   // texture unit `unit`, leaving GL_TEXTURE0 active. Throws std::length_error when the buffer holds
   // more texels than GL_MAX_TEXTURE_BUFFER_SIZE, or is not a whole number of them.
   void bind(GLuint unit, const Buffer& buffer, GLenum format, size_t texel_bytes);
+  // Binds the view (made by bind) to image unit `unit` as `format` with `access` (GL_READ_WRITE,
+  // ...), for imageLoad and imageStore.
+  void bind_image(GLuint unit, GLenum format, GLenum access) const;
 
   GLuint id() const { return id_; }
 

@@ -91,8 +91,9 @@
 // NU_PROFILE_STAGE (see below), NU_TRANSMITTANCE (0 or 1; default 0), NU_SHARP_EMITTERS (0 or 1;
 // default 0), NU_CAPTURE (0 or 1; default 0: 1 also writes every pixel's radiance, what the view
 // shows, to binding 12 for display; the sums are unchanged), NU_TEXEL_TABLES (0 or 1; default 0:
-// 1 reads the point, triangle, radiance, material and child-range tables as buffer textures, the
-// engine's choice; the Python harness binds storage buffers only).
+// 1 reads the point, triangle, radiance, material and child-range tables as buffer textures and
+// the winner table as an image, the engine's choice; the Python harness binds storage buffers
+// only).
 #include "gpu_layout.h"
 
 #ifndef NU_VIEW_RES
@@ -198,6 +199,16 @@ layout(std430, binding = 14) coherent buffer Cuts { GpuCutEntry cut[]; };
 // Scratch: per workgroup, NU_WINNER_VEC4S per disk pixel, the winner table (fill_winners), then as
 // many per occluder of the sharp emitters (gi/sharp_emitters.glsl).
 layout(std430, binding = 16) coherent buffer Winners { vec4 winner_table[]; };
+// Its reads and writes: with NU_TEXEL_TABLES through image unit 0, a view of the same buffer
+// (imageLoad and imageStore cost llvmpipe less than storage-buffer accesses), else as above.
+#if NU_TEXEL_TABLES
+layout(rgba32f, binding = 0) coherent uniform imageBuffer winner_image;
+vec4 winner_get(uint i) { return imageLoad(winner_image, int(i)); }
+void winner_put(uint i, vec4 v) { imageStore(winner_image, int(i), v); }
+#else
+vec4 winner_get(uint i) { return winner_table[i]; }
+void winner_put(uint i, vec4 v) { winner_table[i] = v; }
+#endif
 #if !NU_CAPTURE
 // With u_view_count_slot >= 0, the number of views is view_count_table[u_view_count_slot] (the
 // update scheduler's counters, written on the GPU) less u_view_base, else u_view_count.
@@ -362,10 +373,10 @@ void fill_winners() {
     SphericalTriangle t;
     spherical_triangle_setup(a, b, c, t);  // it won a pixel, so it set up as in the depth pass
     uint at = winner_slot(k);
-    winner_table[at] = vec4(t.normal, t.plane);
-    winner_table[at + 1u] = vec4(t.edge[0], min(min(length(a), length(b)), length(c)));
-    winner_table[at + 2u] = vec4(t.edge[1], 0.0);
-    winner_table[at + 3u] = vec4(t.edge[2], 0.0);
+    winner_put(at, vec4(t.normal, t.plane));
+    winner_put(at + 1u, vec4(t.edge[0], min(min(length(a), length(b)), length(c))));
+    winner_put(at + 2u, vec4(t.edge[1], 0.0));
+    winner_put(at + 3u, vec4(t.edge[2], 0.0));
   }
   groupMemoryBarrier();
   barrier();
@@ -374,13 +385,13 @@ void fill_winners() {
 // The set-up of what pixel k shows (it must show a triangle).
 PixelWinner pixel_winner(uint k) {
   uint at = winner_slot(k);
-  vec4 plane = winner_table[at], e0 = winner_table[at + 1u];
+  vec4 plane = winner_get(at), e0 = winner_get(at + 1u);
   PixelWinner w;
   w.t.normal = plane.xyz;
   w.t.plane = plane.w;
   w.t.edge[0] = e0.xyz;
-  w.t.edge[1] = winner_table[at + 2u].xyz;
-  w.t.edge[2] = winner_table[at + 3u].xyz;
+  w.t.edge[1] = winner_get(at + 2u).xyz;
+  w.t.edge[2] = winner_get(at + 3u).xyz;
   w.nearest = e0.w;
   return w;
 }
@@ -388,7 +399,7 @@ PixelWinner pixel_winner(uint k) {
 // The distance along d to the plane of what pixel k shows (it must show a triangle): at the
 // pixel's centre, bit for bit the depth the depth pass kept.
 float winner_depth(uint k, vec3 d) {
-  vec4 plane = winner_table[winner_slot(k)];
+  vec4 plane = winner_get(winner_slot(k));
   return plane.w / dot(plane.xyz, d);
 }
 
@@ -534,7 +545,7 @@ bool hides(uint k, GpuTriangle tri, float own, vec3 d, bool plane_rule) {
   uint claim = pixel_triangle[k];
   if (claim == NU_NO_TRIANGLE) return false;
   uint at = winner_slot(k);
-  vec4 plane = winner_table[at];
+  vec4 plane = winner_get(at);
   float in_front = plane.w / dot(plane.xyz, d);  // spherical_triangle_depth
   if (!(in_front > 0.0)) return false;
   bool hidden = false;
@@ -542,7 +553,7 @@ bool hides(uint k, GpuTriangle tri, float own, vec3 d, bool plane_rule) {
     PixelWinner w = pixel_winner(k);
     hidden = spherical_triangle_covers(w.t, d);
   }
-  if (!hidden && plane_rule) hidden = own > 1.5 * max(in_front, winner_table[at + 1u].w);
+  if (!hidden && plane_rule) hidden = own > 1.5 * max(in_front, winner_get(at + 1u).w);
   if (!hidden) return false;
   GpuTriangle other = triangle_at(recorded ? cut[cut_base + claim].triangle : claim);  // shown_triangle(k)
   uvec3 corners = uvec3(other.a, other.b, other.c);

@@ -182,10 +182,10 @@ void gather_occluders() {
     spherical_triangle_setup(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c), t);  // as in the depth pass
     uint setup = occluder_setup(next);
     cut[occluder_entry(next++)] = GpuCutEntry(tri.material, 0.0, e.pixels);
-    winner_table[setup] = vec4(t.normal, t.plane);
-    winner_table[setup + 1u] = vec4(t.edge[0], 0.0);
-    winner_table[setup + 2u] = vec4(t.edge[1], 0.0);
-    winner_table[setup + 3u] = vec4(t.edge[2], 0.0);
+    winner_put(setup, vec4(t.normal, t.plane));
+    winner_put(setup + 1u, vec4(t.edge[0], 0.0));
+    winner_put(setup + 2u, vec4(t.edge[1], 0.0));
+    winner_put(setup + 3u, vec4(t.edge[2], 0.0));
   }
   groupMemoryBarrier();  // the list
   barrier();
@@ -210,12 +210,12 @@ uint occluders_of(vec3 a, vec3 b, vec3 c, uint material) {
   for (uint k = 0u; k < occluder_count; ++k) {
     if (cut[occluder_entry(k)].triangle == material) continue;  // a triangle of the same lamp
     uint setup = occluder_setup(k);
-    vec3 side = vec3(dot(normalize(winner_table[setup + 1u].xyz), axis),
-                     dot(normalize(winner_table[setup + 2u].xyz), axis),
-                     dot(normalize(winner_table[setup + 3u].xyz), axis));
+    vec3 side = vec3(dot(normalize(winner_get(setup + 1u).xyz), axis),
+                     dot(normalize(winner_get(setup + 2u).xyz), axis),
+                     dot(normalize(winner_get(setup + 3u).xyz), axis));
     if (any(lessThan(side, vec3(-margin)))) continue;  // wholly outside one of its edges
     if (all(greaterThan(side, vec3(margin)))) {
-      vec4 plane = winner_table[setup];
+      vec4 plane = winner_get(setup);
       float tolerance = 1e-5 * length(plane.xyz);
       vec3 beyond = sign(plane.w) * (vec3(dot(plane.xyz, a), dot(plane.xyz, b), dot(plane.xyz, c)) - plane.w);
       if (all(greaterThan(beyond, tolerance * vec3(length(a), length(b), length(c))))) return NU_SHARP_HIDDEN;
@@ -233,10 +233,10 @@ bool sample_hidden(uint tests, uint material, vec3 d, float own, uint i, uint j)
     GpuCutEntry o = cut[occluder_entry(c)];
     if (!box_holds(o.pixels, i, j) || o.triangle == material) continue;  // a triangle of the same lamp
     uint setup = occluder_setup(c);
-    if (!(inside_edge(winner_table[setup + 1u].xyz, d) && inside_edge(winner_table[setup + 2u].xyz, d) &&
-          inside_edge(winner_table[setup + 3u].xyz, d)))
+    if (!(inside_edge(winner_get(setup + 1u).xyz, d) && inside_edge(winner_get(setup + 2u).xyz, d) &&
+          inside_edge(winner_get(setup + 3u).xyz, d)))
       continue;
-    vec4 plane = winner_table[setup];
+    vec4 plane = winner_get(setup);
     float in_front = plane.w / dot(plane.xyz, d);
     if (in_front > 0.0 && in_front < own) return true;
   }
