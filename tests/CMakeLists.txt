@@ -5,6 +5,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(nusselt_tests
+  cpp/buffer_texture_test.cpp
   cpp/context_test.cpp
   cpp/self_test_test.cpp
   cpp/shader_program_test.cpp

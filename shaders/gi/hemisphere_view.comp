@@ -336,19 +336,15 @@ bool load_triangle_corners(GpuTriangle tri, bool want_bounds, out SphericalTrian
   return true;
 }
 
-// The same for triangle `index`, without its corners.
-bool load_triangle(uint index, bool want_bounds, out SphericalTriangle t, out vec4 bounds) {
-  vec3 a, b, c;
-  return load_triangle_corners(triangle_at(index), want_bounds, t, bounds, a, b, c);
-}
-
-// The triangle pixel k shows (NU_NO_TRIANGLE: the background). With a recorded cut the id pass
-// claims pixels with record slots (an order as deterministic as triangle indices), else with
-// triangle indices.
-uint shown_triangle(uint k) {
-  uint claim = pixel_triangle[k];
+// The triangle a pixel's claim stands for (NU_NO_TRIANGLE: the background). With a recorded cut
+// the id pass claims pixels with record slots (an order as deterministic as triangle indices),
+// else with triangle indices.
+uint claimed_triangle(uint claim) {
   return recorded && claim != NU_NO_TRIANGLE ? cut[cut_base + claim].triangle : claim;
 }
+
+// The triangle pixel k shows (NU_NO_TRIANGLE: the background).
+uint shown_triangle(uint k) { return claimed_triangle(pixel_triangle[k]); }
 
 // The winner table (binding 16): for each disk pixel, the set-up of the triangle it shows, filled
 // once after the id pass (fill_winners) for every later use of it (opaque depths, shading, the
@@ -403,6 +399,13 @@ float winner_depth(uint k, vec3 d) {
   return plane.w / dot(plane.xyz, d);
 }
 
+// Whether the triangle whose set-up starts at winner-table entry `at` covers d (its edges alone:
+// spherical_triangle_covers without reading the plane).
+bool winner_covers(uint at, vec3 d) {
+  return inside_edge(winner_get(at + 1u).xyz, d) && inside_edge(winner_get(at + 2u).xyz, d) &&
+         inside_edge(winner_get(at + 3u).xyz, d);
+}
+
 // Pixel index range [lo, hi] of the centres inside the bound [xmin, xmax].
 uvec2 pixel_range(float lo, float hi) {
   float scale = 0.5 * float(NU_VIEW_RES);
@@ -413,20 +416,16 @@ uvec2 pixel_range(float lo, float hi) {
 
 // The radiance triangle `tri` (set up as t) sends along d: its corners' interpolated, or with
 // `back` (a two-sided triangle seen from behind) that of its corners' backs, the next points.
-vec3 interpolate_radiance_of(GpuTriangle tri, SphericalTriangle t, vec3 d, bool back) {
+vec3 interpolate_radiance(GpuTriangle tri, SphericalTriangle t, vec3 d, bool back) {
   uint side = back ? 1u : 0u;
   vec3 w = spherical_triangle_barycentrics(t, d);
   return w.x * radiance_at(tri.a + side) + w.y * radiance_at(tri.b + side) +
          w.z * radiance_at(tri.c + side);
 }
-// The same for triangle `index`.
-vec3 interpolate_radiance(uint index, SphericalTriangle t, vec3 d, bool back) {
-  return interpolate_radiance_of(triangle_at(index), t, d, back);
-}
 
 #include "gi/see_through.glsl"
 
-// Visits every disk pixel inside `bounds` that the triangle covers. PASS_DEPTH lowers the depth,
+// Visits every disk pixel inside `bounds` that triangle `tri` (set up as t) covers. PASS_DEPTH lowers the depth,
 // PASS_ID claims the pixel for the smallest triangle index at the final depth, PASS_SHADE counts
 // the covered and the won pixels and sums the radiance seen in the won ones (back faces only
 // when `two_sided`, with their corners' backs' radiance), times what lets it through. With
@@ -435,7 +434,7 @@ vec3 interpolate_radiance(uint index, SphericalTriangle t, vec3 d, bool back) {
 // it covers in front of their opaque surface.
 // PASS_ID claims with `claim` (the triangle index, or its slot in the recorded cut) and counts the
 // covered pixels.
-void rasterize(uint index, GpuTriangle tri, uint claim, SphericalTriangle t, vec4 bounds, int pass, bool two_sided,
+void rasterize(GpuTriangle tri, uint claim, SphericalTriangle t, vec4 bounds, int pass, bool two_sided,
                inout uint covered, inout uint won, inout vec3 seen) {
 #if NU_TRANSMITTANCE
   bool glows = (pass == PASS_SHADE || pass == PASS_GLOW) && see_through_material(tri.material);
@@ -490,7 +489,7 @@ void rasterize(uint index, GpuTriangle tri, uint claim, SphericalTriangle t, vec
         if (pixel_triangle[k] != claim) continue;
         ++won;
         bool from_back = !(dot(t.normal, d) < 0.0);
-        if (!from_back || two_sided) seen += interpolate_radiance_of(tri, t, d, from_back) * pixel_transmittance(k);
+        if (!from_back || two_sided) seen += interpolate_radiance(tri, t, d, from_back) * pixel_transmittance(k);
         continue;
       }
       uint depth = floatBitsToUint(spherical_triangle_depth(t, d));
@@ -514,7 +513,7 @@ vec3 shade_set_up(uint index, SphericalTriangle t, uint k, vec3 d) {
   GpuTriangle tri = triangle_at(index);
   bool from_back = !(dot(t.normal, d) < 0.0);
   if (from_back && !two_sided_material(tri.material)) return vec3(0.0);
-  return interpolate_radiance_of(tri, t, d, from_back) * pixel_transmittance(k);
+  return interpolate_radiance(tri, t, d, from_back) * pixel_transmittance(k);
 }
 
 // Radiance pixel k (direction d) sees of what it shows (the see-through glow in front comes from
@@ -544,18 +543,13 @@ uint disk_pixel_at(int i, int j) {
 bool hides(uint k, GpuTriangle tri, float own, vec3 d, bool plane_rule) {
   uint claim = pixel_triangle[k];
   if (claim == NU_NO_TRIANGLE) return false;
-  uint at = winner_slot(k);
-  vec4 plane = winner_get(at);
-  float in_front = plane.w / dot(plane.xyz, d);  // spherical_triangle_depth
+  float in_front = winner_depth(k, d);
   if (!(in_front > 0.0)) return false;
-  bool hidden = false;
-  if (in_front < own) {
-    PixelWinner w = pixel_winner(k);
-    hidden = spherical_triangle_covers(w.t, d);
-  }
-  if (!hidden && plane_rule) hidden = own > 1.5 * max(in_front, winner_get(at + 1u).w);
+  uint at = winner_slot(k);
+  bool hidden = in_front < own && winner_covers(at, d);
+  if (!hidden && plane_rule) hidden = own > 1.5 * max(in_front, winner_get(at + 1u).w);  // .w: its nearest corner
   if (!hidden) return false;
-  GpuTriangle other = triangle_at(recorded ? cut[cut_base + claim].triangle : claim);  // shown_triangle(k)
+  GpuTriangle other = triangle_at(claimed_triangle(claim));
   uvec3 corners = uvec3(other.a, other.b, other.c);
   return !(any(equal(corners, uvec3(tri.a))) || any(equal(corners, uvec3(tri.b))) ||
            any(equal(corners, uvec3(tri.c))));
@@ -580,8 +574,8 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
   if (!(area > 0.0)) return;
   uint covered = 0u, won = 0u;
   vec3 seen = vec3(0.0);
-  rasterize(index, tri, index, t, spherical_triangle_bounds(a, b, c, t), PASS_SHADE,
-            two_sided_material(tri.material), covered, won, seen);
+  rasterize(tri, index, t, spherical_triangle_bounds(a, b, c, t), PASS_SHADE, two_sided_material(tri.material),
+            covered, won, seen);
   if (covered > 0u) {
     sum += seen * (area / float(covered));
     weight += area * (float(won) / float(covered));
@@ -707,7 +701,7 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
   if (pass == PASS_DEPTH || pass == PASS_OPTICAL_DEPTH) ++drawn_count;
   uint covered = 0u, unused_won = 0u;
   vec3 seen = vec3(0.0);
-  rasterize(index, tri, index, t, bounds, pass, false, covered, unused_won, seen);
+  rasterize(tri, index, t, bounds, pass, false, covered, unused_won, seen);
   sum += seen;  // point-sampled glow (PASS_GLOW); zero otherwise
   if (pass == PASS_DEPTH && u_cut_slots > 0u)
     record(index, recorded_weight(a, b, c, covered), pack_pixel_box(bounds));
@@ -733,7 +727,7 @@ void claim_recorded(uint n) {
   load_triangle_corners(tri, true, t, bounds, a, b, c);  // it succeeded in the depth pass, which recorded it
   uint unused_covered = 0u, unused_won = 0u;
   vec3 unused_seen = vec3(0.0);
-  rasterize(e.triangle, tri, slot, t, bounds, PASS_ID, false, unused_covered, unused_won, unused_seen);
+  rasterize(tri, slot, t, bounds, PASS_ID, false, unused_covered, unused_won, unused_seen);
 }
 
 // Gathers the recorded cut's see-through triangles and the opaque ones that cover no pixel centre

@@ -4,7 +4,6 @@
 // pixel lets everything through. Included by the kernel after its buffers and pixel tables.
 #if NU_TRANSMITTANCE
 bool see_through_material(uint material) { return material_kind(material) >= NU_MATERIAL_TRANSPARENT; }
-bool see_through(uint index) { return see_through_material(triangle_at(index).material); }
 
 // Distance to the opaque surface pixel k shows along d (+inf for the background), from the winner
 // table: at the pixel's centre exactly what the depth pass computed.

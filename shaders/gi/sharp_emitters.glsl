@@ -233,9 +233,7 @@ bool sample_hidden(uint tests, uint material, vec3 d, float own, uint i, uint j)
     GpuCutEntry o = cut[occluder_entry(c)];
     if (!box_holds(o.pixels, i, j) || o.triangle == material) continue;  // a triangle of the same lamp
     uint setup = occluder_setup(c);
-    if (!(inside_edge(winner_get(setup + 1u).xyz, d) && inside_edge(winner_get(setup + 2u).xyz, d) &&
-          inside_edge(winner_get(setup + 3u).xyz, d)))
-      continue;
+    if (!winner_covers(setup, d)) continue;
     vec4 plane = winner_get(setup);
     float in_front = plane.w / dot(plane.xyz, d);
     if (in_front > 0.0 && in_front < own) return true;
