@@ -67,6 +67,10 @@ void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background,
     radiance_texels_.bind(2, *b.radiance_in, GL_RGBA32F, sizeof(glm::vec4));
     material_texels_.bind(3, *b.materials, GL_RGBA32F, sizeof(glm::vec4));
     child_texels_.bind(4, *b.children, GL_RGB32UI, sizeof(gpu::GpuChildRange));
+    node_texels_.bind(6, *b.nodes, GL_RGBA32UI, sizeof(glm::uvec4));
+    root_texels_.bind(7, *b.roots, GL_RG32UI, sizeof(glm::uvec2));
+    static_assert(sizeof(gpu::GpuLodLevel) == 5 * sizeof(float), "the kernel reads a level as five R32F texels");
+    level_texels_.bind(8, *b.levels, GL_R32F, sizeof(float));
   }
   program_.use();
   glUniform1ui(root_count_, b.root_count);

@@ -152,8 +152,9 @@ class HemisphereKernel {
   std::uint32_t views_per_group_;
   mutable gl::Buffer cut_table_, winner_table_;
   // The texel views of the point, triangle, radiance, material and child-range tables (texture
-  // units 0 to 4).
+  // units 0 to 4) and of the node, root and level tables (units 6 to 8).
   mutable gl::BufferTexture point_texels_, triangle_texels_, radiance_texels_, material_texels_, child_texels_;
+  mutable gl::BufferTexture node_texels_, root_texels_, level_texels_;
   // The winner table as an image (image unit 0), read and written with imageLoad and imageStore.
   mutable gl::BufferTexture winner_texels_;
   mutable std::uint32_t scratch_groups_ = 0;

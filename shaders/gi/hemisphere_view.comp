@@ -85,15 +85,20 @@
 // valley). So the kernel reads each table entry once where it can and passes it on (a triangle,
 // its corners, a row of the disk table, a see-through triangle's material and corner radiance),
 // reads a winner's set-up only as far as a test needs it, and counts per invocation instead of
-// with an atomic per triangle. On a GPU these cost little either way.
+// with an atomic per triangle. An array written at a per-invocation index is such a loop too
+// (projected_solid_angle.glsl builds its clipped polygon with selects instead). And llvmpipe never
+// skips code: both sides of every branch run, under a mask, for every SIMD register of
+// invocations, and every loop body at least once; so what the walk's steps know alike in every
+// invocation (the list's fill, whether it refused a range) stays in registers, not in shared
+// memory, and its scans read wide words (gi/lod_walk.glsl). On a GPU these cost little either way.
 //
 // Defines: NU_VIEW_RES (8, 16, 32, 64; default 32), NU_COVERAGE (default NU_COVERAGE_AREA),
 // NU_PROFILE_STAGE (see below), NU_TRANSMITTANCE (0 or 1; default 0), NU_SHARP_EMITTERS (0 or 1;
 // default 0), NU_CAPTURE (0 or 1; default 0: 1 also writes every pixel's radiance, what the view
 // shows, to binding 12 for display; the sums are unchanged), NU_TEXEL_TABLES (0 or 1; default 0:
-// 1 reads the point, triangle, radiance, material and child-range tables as buffer textures and
-// the winner table as an image, the engine's choice; the Python harness binds storage buffers
-// only).
+// 1 reads the point, triangle, radiance, material, child-range, node, root and level tables as
+// buffer textures and the winner table as an image, the engine's choice; the Python harness binds
+// storage buffers only).
 #include "gpu_layout.h"
 
 #ifndef NU_VIEW_RES
@@ -135,6 +140,13 @@
 #define PASS_SHADE 2          // area-weighted shading of every triangle
 #define PASS_OPTICAL_DEPTH 3  // NU_TRANSMITTANCE: see-through triangles add their optical depth
 #define PASS_GLOW 4           // NU_TRANSMITTANCE, point-sampled: the glow of see-through crossings
+
+// What the caller of rasterize, shade_triangle or shade_sub_pixel knows of the triangle's
+// material: a constant at every call, so that the code it rules out is not compiled into that
+// copy (llvmpipe would run it, masked, for every triangle: see "Cost on a CPU rasterizer").
+#define MATERIAL_UNKNOWN 0      // read from the triangle's material
+#define MATERIAL_OPAQUE 1       // opaque (recorded as such)
+#define MATERIAL_SEE_THROUGH 2  // see-through (recorded as such)
 
 // Entries per LOD list (two lists, ping-pong). A 64 x 64 view's pixels leave little shared memory.
 #if NU_VIEW_RES == 64
@@ -252,12 +264,14 @@ uvec2 regions_walked;
 // end of the view: an atomic per triangle is a loop over the SIMD lanes on llvmpipe).
 uint drawn_count;
 uint culled_count;
+uint visited_count;   // triangles the depth pass's walk tested
+uint overflow_count;  // refinements the depth pass's walk left out for a full list
 
-// The point, triangle, radiance, material and child-range tables, read through their accessors:
-// with NU_TEXEL_TABLES as buffer textures over the same buffers (gl::BufferTexture, texture units
-// 0 to 4), else as the storage buffers above. The same bits either way; on llvmpipe a texel fetch
-// is one gather where a storage-buffer read at a varying address is a loop over the SIMD lanes
-// (see the header).
+// The point, triangle, radiance, material, child-range, node, root and level tables, read through
+// their accessors: with NU_TEXEL_TABLES as buffer textures over the same buffers (gl::BufferTexture,
+// texture units 0 to 4 and 6 to 8), else as the storage buffers above. The same bits either way;
+// on llvmpipe a texel fetch is one gather where a storage-buffer read at a varying address is a
+// loop over the SIMD lanes (see the header).
 #if NU_TEXEL_TABLES
 layout(binding = 0) uniform samplerBuffer point_texels;      // GpuPoint: two RGBA32F texels, position first
 layout(binding = 1) uniform usamplerBuffer triangle_texels;  // GpuTriangle: one RGBA32UI texel
@@ -279,6 +293,17 @@ GpuChildRange child_range(uint t) {
   uvec3 c = texelFetch(child_texels, int(t)).xyz;
   return GpuChildRange(c.x, c.y, uintBitsToFloat(c.z));
 }
+layout(binding = 6) uniform usamplerBuffer node_texels;   // GpuClusterNode: three RGBA32UI texels
+layout(binding = 7) uniform usamplerBuffer root_texels;   // roots: one RG32UI texel each
+layout(binding = 8) uniform samplerBuffer level_texels;   // GpuLodLevel: five R32F texels
+GpuClusterNode node_at(uint i) {
+  uvec4 a = texelFetch(node_texels, int(3u * i)), b = texelFetch(node_texels, int(3u * i + 1u)),
+        c = texelFetch(node_texels, int(3u * i + 2u));
+  return GpuClusterNode(uintBitsToFloat(a.xyz), uintBitsToFloat(a.w), uintBitsToFloat(b.xyz), uintBitsToFloat(b.w),
+                        c.x, c.y, c.z, c.w);
+}
+uvec2 root_at(uint e) { return texelFetch(root_texels, int(e)).xy; }
+float level_distance_threshold(uint level) { return texelFetch(level_texels, int(5u * level + 2u)).x; }
 #else
 vec3 point_position(uint v) { return points[v].position; }
 GpuTriangle triangle_at(uint i) { return triangles[i]; }
@@ -286,6 +311,9 @@ vec3 radiance_at(uint p) { return radiance_in[p].rgb; }
 uint material_kind(uint m) { return materials[m].kind; }
 GpuMaterial material_at(uint m) { return materials[m]; }
 GpuChildRange child_range(uint t) { return children[t]; }
+GpuClusterNode node_at(uint i) { return nodes[i]; }
+uvec2 root_at(uint e) { return roots[e]; }
+float level_distance_threshold(uint level) { return levels[level].distance_threshold; }
 #endif
 
 // Corner `v` of a triangle in view space.
@@ -309,17 +337,17 @@ shared uint cut_full;           // nonzero: some invocation's share of the recor
 shared uint cut_entries;        // entries recorded, all invocations together
 shared uint regions_seen[2];    // the invocations' regions_walked together
 shared uvec2 lod_list[2][NU_LOD_LIST_CAPACITY];  // entries as in Roots
-shared uint lod_prefix[NU_LOD_LIST_CAPACITY + 1u];  // triangles before each entry of the list walked now
-shared uint lod_filled[2];
-shared uint lod_refused;  // nonzero: a refinement of the round found the next list full
+shared uint lod_prefix[NU_LOD_LIST_CAPACITY];  // triangles before each entry of the list walked now
 // Per round parity: nonzero when some entry of the round is a node range or of a level with a
 // refinement distance (atomicOr from every invocation).
 shared uint lod_refines[2];
-shared uint emit_scan[NU_VIEW_THREADS];
-// Per step parity, a bit per invocation (NU_VIEW_THREADS = 64: two words, read as one uvec2):
-shared uvec2 emit_ballot[2];  // the invocations that start an entry
-shared uvec2 join_ballot[2];  // the invocations whose range joins the one before
-shared uint step_level[NU_VIEW_THREADS];  // the level of each invocation's range in the step (ballot_step)
+shared uvec4 scan_values[NU_VIEW_THREADS / 4u];   // workgroup_scan: each invocation's value
+shared uvec4 scan_groups[NU_VIEW_THREADS / 32u];  // workgroup_scan: each group of eight's total
+// Per step (ballot_step): each invocation's range end (~0: none to join) and level; per step
+// parity, a bit per invocation (NU_VIEW_THREADS = 64: two words each): xy those that start an
+// entry, zw those whose range joins the one before.
+shared uvec2 step_ends[NU_VIEW_THREADS];
+shared uvec4 step_ballot[2];
 shared uint list_counts;  // the recorded cut's list: sub-pixel entries | see-through entries << 16
 
 // Brings triangle `tri` into view space (its corners a, b, c) and sets it up; false when it cannot
@@ -433,11 +461,11 @@ vec3 interpolate_radiance(GpuTriangle tri, SphericalTriangle t, vec3 d, bool bac
 // pixels, and in PASS_SHADE (and PASS_GLOW, point-sampled) `seen` sums its glow over the pixels
 // it covers in front of their opaque surface.
 // PASS_ID claims with `claim` (the triangle index, or its slot in the recorded cut) and counts the
-// covered pixels.
-void rasterize(GpuTriangle tri, uint claim, SphericalTriangle t, vec4 bounds, int pass, bool two_sided,
+// covered pixels. `known`: what the caller knows of the triangle's material (MATERIAL_*).
+void rasterize(GpuTriangle tri, uint claim, SphericalTriangle t, vec4 bounds, int pass, int known, bool two_sided,
                inout uint covered, inout uint won, inout vec3 seen) {
 #if NU_TRANSMITTANCE
-  bool glows = (pass == PASS_SHADE || pass == PASS_GLOW) && see_through_material(tri.material);
+  bool glows = (pass == PASS_SHADE || pass == PASS_GLOW) && known_see_through(known, tri.material);
   // What every covered pixel reads of a see-through triangle, read once (each table read is a
   // loop over the SIMD lanes on llvmpipe): its corners' radiance for the glow, its material for
   // the optical depth.
@@ -468,10 +496,11 @@ void rasterize(GpuTriangle tri, uint claim, SphericalTriangle t, vec4 bounds, in
       if (glows) {
         ++covered;
         if (!(spherical_triangle_depth(t, d) < opaque_depth(k, d))) continue;
-        float absorbed = 1.0 - pixel_transmittance(k);
+        uint optics = pixel_optics[k];
+        float absorbed = 1.0 - optics_transmittance(optics);
         if (absorbed > 0.0) {
           vec3 w = spherical_triangle_barycentrics(t, d);
-          seen += (w.x * glow_a + w.y * glow_b + w.z * glow_c) * (absorbed / float(pixel_crossings(k)));
+          seen += (w.x * glow_a + w.y * glow_b + w.z * glow_c) * (absorbed / float(optics_crossings(optics)));
         }
         continue;
       }
@@ -560,12 +589,13 @@ float area_in_pixels(vec3 a, vec3 b, vec3 c) {
   return projected_solid_angle(a, b, c) * (float(NU_DISK_PIXELS) / 3.14159265358979);
 }
 
-void shade_sub_pixel(uint index, float area, inout vec3 sum, inout float weight);
+void shade_sub_pixel(uint index, int known, float area, inout vec3 sum, inout float weight);
 
 // Area-weighted shading of triangle `index` (see the header): adds its radiance contribution to
 // `sum` and the disk share it takes, in pixels, to `weight`. With a recorded cut only see-through
-// triangles come here (the opaque ones are shaded per pixel, shade_recorded).
-void shade_triangle(uint index, inout vec3 sum, inout float weight) {
+// triangles come here (the opaque ones are shaded per pixel, shade_recorded). `known`: what the
+// caller knows of its material (MATERIAL_*).
+void shade_triangle(uint index, int known, inout vec3 sum, inout float weight) {
   GpuTriangle tri = triangle_at(index);
   vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
   SphericalTriangle t;
@@ -574,34 +604,35 @@ void shade_triangle(uint index, inout vec3 sum, inout float weight) {
   if (!(area > 0.0)) return;
   uint covered = 0u, won = 0u;
   vec3 seen = vec3(0.0);
-  rasterize(tri, index, t, spherical_triangle_bounds(a, b, c, t), PASS_SHADE, two_sided_material(tri.material),
-            covered, won, seen);
+  rasterize(tri, index, t, spherical_triangle_bounds(a, b, c, t), PASS_SHADE, known,
+            known != MATERIAL_SEE_THROUGH && two_sided_material(tri.material), covered, won, seen);
   if (covered > 0u) {
     sum += seen * (area / float(covered));
     weight += area * (float(won) / float(covered));
     return;
   }
-  shade_sub_pixel(index, area, sum, weight);
+  shade_sub_pixel(index, known, area, sum, weight);
 }
 
 // Shading of triangle `index` that covers no pixel centre, of projected solid angle `area` in
 // pixels (> 0).
-void shade_sub_pixel(uint index, float area, inout vec3 sum, inout float weight) {
+void shade_sub_pixel(uint index, int known, float area, inout vec3 sum, inout float weight) {
   GpuTriangle tri = triangle_at(index);
   vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
   SphericalTriangle t;
   if (!spherical_triangle_setup(a, b, c, t)) return;
 #if NU_TRANSMITTANCE
-  if (see_through_material(tri.material)) {
+  if (known_see_through(known, tri.material)) {
     // A sub-pixel sheet or volume facet glows like the crossings of the pixel its centroid falls
     // in, if it is in front of that pixel's opaque surface (its optical depth is the pixel's).
     vec3 d = normalize(normalize(a) + normalize(b) + normalize(c));
     d.z = max(d.z, 1e-6);
     vec2 at = (d.xy + 1.0) * (0.5 * float(NU_VIEW_RES));
     uint k = disk_pixel_at(int(floor(at.x)), int(floor(at.y)));
-    uint crossings = pixel_crossings(k);
+    uint optics = pixel_optics[k];
+    uint crossings = optics_crossings(optics);
     if (crossings > 0u && spherical_triangle_depth(t, d) < opaque_depth(k, d))
-      sum += (area * (1.0 - pixel_transmittance(k)) / float(crossings)) *
+      sum += (area * (1.0 - optics_transmittance(optics)) / float(crossings)) *
              (radiance_at(tri.a) + radiance_at(tri.b) + radiance_at(tri.c)) / 3.0;
     return;
   }
@@ -691,7 +722,7 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
   if (pass != PASS_SHADE && clear != (pass >= PASS_OPTICAL_DEPTH)) return;
 #endif
   if (pass == PASS_SHADE) {
-    shade_triangle(index, sum, weight);
+    shade_triangle(index, MATERIAL_UNKNOWN, sum, weight);
     return;
   }
   SphericalTriangle t;
@@ -701,7 +732,7 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
   if (pass == PASS_DEPTH || pass == PASS_OPTICAL_DEPTH) ++drawn_count;
   uint covered = 0u, unused_won = 0u;
   vec3 seen = vec3(0.0);
-  rasterize(tri, index, t, bounds, pass, false, covered, unused_won, seen);
+  rasterize(tri, index, t, bounds, pass, MATERIAL_UNKNOWN, false, covered, unused_won, seen);
   sum += seen;  // point-sampled glow (PASS_GLOW); zero otherwise
   if (pass == PASS_DEPTH && u_cut_slots > 0u)
     record(index, recorded_weight(a, b, c, covered), pack_pixel_box(bounds));
@@ -727,7 +758,7 @@ void claim_recorded(uint n) {
   load_triangle_corners(tri, true, t, bounds, a, b, c);  // it succeeded in the depth pass, which recorded it
   uint unused_covered = 0u, unused_won = 0u;
   vec3 unused_seen = vec3(0.0);
-  rasterize(tri, slot, t, bounds, PASS_ID, false, unused_covered, unused_won, unused_seen);
+  rasterize(tri, slot, t, bounds, PASS_ID, MATERIAL_OPAQUE, false, unused_covered, unused_won, unused_seen);
 }
 
 // Gathers the recorded cut's see-through triangles and the opaque ones that cover no pixel centre
@@ -746,8 +777,8 @@ void build_triangle_list() {
     else if (e.weight < 0.0) ++sub_pixel;
   }
   uint mine = sub_pixel | (clear << 16);  // at most NU_VIEW_THREADS * u_cut_slots each
-  uint before = workgroup_inclusive_scan(mine) - mine;
-  uint all = emit_scan[NU_VIEW_THREADS - 1u];
+  uvec2 scan = workgroup_scan(mine);
+  uint before = scan.x, all = scan.y;
   uint list = cut_base + NU_VIEW_THREADS * u_cut_slots;  // the second half of the view's scratch
   uint next_sub_pixel = before & 0xffffu, next_clear = (all & 0xffffu) + (before >> 16);
   for (uint n = 0u; n < cut_count; ++n) {
@@ -774,11 +805,11 @@ void shade_recorded(inout vec3 sum, inout float weight) {
 #endif
   for (uint i = thread; i < sub_pixel_total; i += NU_VIEW_THREADS) {
     GpuCutEntry e = cut[list + i];
-    shade_sub_pixel(e.triangle, -e.weight, sum, weight);
+    shade_sub_pixel(e.triangle, MATERIAL_OPAQUE, -e.weight, sum, weight);
   }
   for (uint i = thread; i < clear_total; i += NU_VIEW_THREADS) {
     uint entry = cut[list + sub_pixel_total + i].triangle;
-    shade_triangle(entry & ~NU_CUT_SEE_THROUGH, sum, weight);
+    shade_triangle(entry & ~NU_CUT_SEE_THROUGH, MATERIAL_SEE_THROUGH, sum, weight);
   }
   for (uint p = gl_LocalInvocationID.x; p < uint(NU_VIEW_RES * NU_VIEW_RES); p += NU_VIEW_THREADS) {
     uint i = p % uint(NU_VIEW_RES), j = p / uint(NU_VIEW_RES);
@@ -845,6 +876,8 @@ void render_view(uint view) {
   regions_walked = uvec2(0u);
   drawn_count = 0u;
   culled_count = 0u;
+  visited_count = 0u;
+  overflow_count = 0u;
   walk(PASS_DEPTH, sum, weight);  // and records the cut
   if (cut_count > 0u) atomicAdd(cut_entries, cut_count);
   if (regions_walked.x != 0u) atomicOr(regions_seen[0], regions_walked.x);
@@ -902,6 +935,8 @@ void render_view(uint view) {
 #endif
   if (drawn_count > 0u) atomicAdd(rasterized, drawn_count);
   if (culled_count > 0u) atomicAdd(culled, culled_count);
+  if (visited_count > 0u) atomicAdd(visited, visited_count);
+  if (overflow_count > 0u) atomicAdd(overflows, overflow_count);
   partial_sum[thread] = sum;
   partial_weight[thread] = weight;
   barrier();

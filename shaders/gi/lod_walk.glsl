@@ -22,24 +22,32 @@ bool node_visible(GpuClusterNode node) {
   return true;
 }
 
-// The inclusive prefix sum of `value` over the workgroup's invocations (Hillis-Steele, in
-// emit_scan); every invocation must call it. emit_scan[NU_VIEW_THREADS - 1] is then the total.
-uint workgroup_inclusive_scan(uint value) {
+// The exclusive prefix sum of `value` over the workgroup's invocations (x) and their total (y);
+// every invocation must call it. Two levels over shared uvec4 words, eight invocations a group:
+// each reads its group's eight values in two loads and the groups' totals in two more (on llvmpipe
+// every shared-memory access is a loop over the SIMD lanes, whatever its width, so a few wide
+// reads and two barriers cost far less than a Hillis-Steele scan's twelve rounds of them).
+// Integer sums: the same whatever the grouping. Two calls in a row need no barrier between them.
+uvec2 workgroup_scan(uint value) {
   uint thread = gl_LocalInvocationID.x;
-  emit_scan[thread] = value;
+  scan_values[thread / 4u][thread % 4u] = value;
   barrier();
-  for (uint offset = 1u; offset < NU_VIEW_THREADS; offset <<= 1u) {
-    uint add = thread >= offset ? emit_scan[thread - offset] : 0u;
-    barrier();
-    emit_scan[thread] += add;
-    barrier();
-  }
-  return emit_scan[thread];
+  uint group = thread / 8u, lane = thread % 8u;
+  uvec4 lo = scan_values[2u * group], hi = scan_values[2u * group + 1u];
+  uint within = (lane > 0u ? lo.x : 0u) + (lane > 1u ? lo.y : 0u) + (lane > 2u ? lo.z : 0u) +
+                (lane > 3u ? lo.w : 0u) + (lane > 4u ? hi.x : 0u) + (lane > 5u ? hi.y : 0u) + (lane > 6u ? hi.z : 0u);
+  if (lane == 7u) scan_groups[group / 4u][group % 4u] = within + value;
+  barrier();
+  uvec4 g0 = scan_groups[0], g1 = scan_groups[1];  // NU_VIEW_THREADS = 64: eight groups
+  uint before = (group > 0u ? g0.x : 0u) + (group > 1u ? g0.y : 0u) + (group > 2u ? g0.z : 0u) +
+                (group > 3u ? g0.w : 0u) + (group > 4u ? g1.x : 0u) + (group > 5u ? g1.y : 0u) +
+                (group > 6u ? g1.z : 0u);
+  return uvec2(before + within, g0.x + g0.y + g0.z + g0.w + g1.x + g1.y + g1.z + g1.w);
 }
 
 // Entry e of list `list` (2: the roots). An if, not ?:, so that only the table asked for is read.
 uvec2 lod_entry(uint list, uint e) {
-  if (list == 2u) return roots[e];
+  if (list == 2u) return root_at(e);
   return lod_list[list][e];
 }
 
@@ -83,7 +91,7 @@ WalkItem walk_item(uint k, uint total, uint source, uint entries, bool first_vis
   uint level = entry.y & 0xffffu;
   item.node = level == NU_NODE_LEVEL;
   if (item.node) {
-    GpuClusterNode n = nodes[item.index];
+    GpuClusterNode n = node_at(item.index);
     if (node_visible(n)) {
       item.reach = uintBitsToFloat(0x7f800000u);  // +inf: always
       item.child = uvec2(n.first, n.count_level);
@@ -108,71 +116,70 @@ WalkItem walk_item(uint k, uint total, uint source, uint entries, bool first_vis
 // entry of a step's NU_VIEW_THREADS items stays within the entry's 16-bit count).
 #define NU_LOD_MERGE_MAX_COUNT 1023u
 
-// One step's slots in the next list. The invocations that hand on a range (`emit`) learn where it
-// goes, in item order and the same on every run: a range that starts where the range of the item
-// before it in the step ends, of the same level, joins that item's entry instead of taking one
-// of its own (the children of neighbouring triangles are neighbours: a round's entries shrink by
-// up to the step's length, and the items they enumerate stay the same, in the same order). Each
-// invocation that starts an entry sets its bit in a ballot; x: the slot of this item's entry
-// counted from the list's fill (for a start the starts below it, for a joining item its start's),
-// y: the entries the step adds, z: 1 where this item starts an entry. Every invocation must call it,
-// then end_step.
-uvec3 ballot_step(bool emit, uvec2 child, uint step) {
+// One step's slots in the next list (ballot_step): `slot`, where this item's entry goes counted
+// from the list's fill (for a start the starts below it, for a joining item its start's);
+// `entries`, the entries the step adds (the same in every invocation); `starts`, whether this
+// item starts an entry; `joined`, the step's join ballot (merged_entry).
+struct StepSlots {
+  uint slot, entries;
+  bool starts;
+  uvec2 joined;
+};
+
+// The invocations that hand on a range (`emit`) learn where it goes, in item order and the same on
+// every run: a range that starts where the range of the item before it in the step ends, of the
+// same level, joins that item's entry instead of taking one of its own (the children of
+// neighbouring triangles are neighbours: a round's entries shrink by up to the step's length, and
+// the items they enumerate stay the same, in the same order). Each invocation that starts an
+// entry sets its bit in the step's start ballot, each that joins one its bit in the join ballot.
+// The ballots alternate with the step's parity: the ballot of step s + 1 is cleared while step s
+// is between its barriers, when nobody reads it. Every invocation must call it.
+StepSlots ballot_step(bool emit, uvec2 child, uint step) {
   uint thread = gl_LocalInvocationID.x;
-  uint ballot = step & 1u;
-  uint count = child.y >> 16;
-  // This item's range end for the next invocation to join (none: ~0).
-  emit_scan[thread] = emit && count <= NU_LOD_MERGE_MAX_COUNT ? child.x + count : 0xffffffffu;
-  step_level[thread] = child.y & 0xffffu;
+  uint parity = step & 1u;
+  uint count = child.y >> 16, level = child.y & 0xffffu;
+  bool mergeable = emit && count <= NU_LOD_MERGE_MAX_COUNT;
+  // This item's range end for the next invocation to join (none: ~0), and its level, once the
+  // last step's merged_entry calls are done with the table.
   barrier();
-  bool joins = emit && count <= NU_LOD_MERGE_MAX_COUNT && thread > 0u && emit_scan[thread - 1u] == child.x &&
-               step_level[thread - 1u] == (child.y & 0xffffu);
+  step_ends[thread] = uvec2(mergeable ? child.x + count : 0xffffffffu, level);
+  barrier();
+  uvec2 before = step_ends[max(thread, 1u) - 1u];
+  bool joins = mergeable && thread > 0u && before.x == child.x && before.y == level;
   bool starts = emit && !joins;
   if (starts) {
-    if (thread < 32u) atomicOr(emit_ballot[ballot].x, 1u << thread);
-    else atomicOr(emit_ballot[ballot].y, 1u << (thread - 32u));
+    if (thread < 32u) atomicOr(step_ballot[parity].x, 1u << thread);
+    else atomicOr(step_ballot[parity].y, 1u << (thread - 32u));
   }
   if (joins) {
-    if (thread < 32u) atomicOr(join_ballot[ballot].x, 1u << thread);
-    else atomicOr(join_ballot[ballot].y, 1u << (thread - 32u));
+    if (thread < 32u) atomicOr(step_ballot[parity].z, 1u << thread);
+    else atomicOr(step_ballot[parity].w, 1u << (thread - 32u));
   }
+  if (thread == 0u) step_ballot[parity ^ 1u] = uvec4(0u);  // the next step's
   barrier();
-  uvec2 words = emit_ballot[ballot];  // NU_VIEW_THREADS = 64
+  uvec4 words = step_ballot[parity];  // NU_VIEW_THREADS = 64: starts in xy, joins in zw
   uint entries = bitCount(words.x) + bitCount(words.y);  // starts in all
   // starts at or below this invocation (bits 0 .. thread % 32 of its word, and the word below)
   uint upto = thread < 32u ? bitCount(words.x & ((2u << thread) - 1u))
                            : bitCount(words.x) + bitCount(words.y & ((2u << (thread - 32u)) - 1u));
-  return uvec3(emit ? upto - 1u : 0u, entries, starts ? 1u : 0u);
+  return StepSlots(emit ? upto - 1u : 0u, entries, starts, words.zw);
 }
 
 // The entry a start writes: its range extended over the items that join it, those right after
-// it in the step that set their bit in the join ballot (read after ballot_step's barrier; bit
-// operations, not a loop: llvmpipe allows each invocation 65,535 loop iterations in all).
-uvec2 merged_entry(uvec2 child, uint step) {
+// it in the step that set their bit in the join ballot (bit operations, not a loop: llvmpipe
+// allows each invocation 65,535 loop iterations in all).
+uvec2 merged_entry(uvec2 child, StepSlots slots) {
   uint thread = gl_LocalInvocationID.x;
-  uint ballot = step & 1u;
   // The first item after this one that does not join: the end of the run.
   uint after = thread + 1u, stop = NU_VIEW_THREADS;
-  uvec2 joined = join_ballot[ballot];  // NU_VIEW_THREADS = 64: two words
-  uint w0 = joined.x, w1 = joined.y;
+  uint w0 = slots.joined.x, w1 = slots.joined.y;  // NU_VIEW_THREADS = 64: two words
   uint gaps0 = after < 32u ? ~w0 & ~((1u << after) - 1u) : 0u;  // non-joining items >= after, word 0
   uint gaps1 = after >= NU_VIEW_THREADS ? 0u : ~w1 & (after <= 32u ? 0xffffffffu : ~((1u << (after - 32u)) - 1u));
   if (gaps0 != 0u) stop = uint(findLSB(gaps0));
   else if (gaps1 != 0u) stop = 32u + uint(findLSB(gaps1));
   uint last = stop - 1u;
-  return last == thread ? child : uvec2(child.x, ((emit_scan[last] - child.x) << 16) | (child.y & 0xffffu));
-}
-
-// Closes a step: the list `target` grows by `emitted` (up to its capacity) and the next step's
-// ballot is cleared. Every invocation must call it.
-void end_step(inout uint step, uint target, uint emitted) {
-  barrier();
-  if (gl_LocalInvocationID.x == 0u) {
-    lod_filled[target] = min(lod_filled[target] + emitted, NU_LOD_LIST_CAPACITY);
-    emit_ballot[(step & 1u) ^ 1u] = join_ballot[(step & 1u) ^ 1u] = uvec2(0u);
-  }
-  barrier();
-  ++step;
+  return last == thread ? child
+                        : uvec2(child.x, ((step_ends[last].x - child.x) << 16) | (child.y & 0xffffu));
 }
 
 // 2^-n, exactly, from its bits (n < 127).
@@ -201,8 +208,7 @@ void walk(int pass, inout vec3 sum, inout float weight) {
   uint step = 0u;  // the walk's steps of NU_VIEW_THREADS items, over all rounds (ballot parity)
   if (thread == 0u) {
     lod_refines[0] = 0u;
-    lod_refused = 0u;
-    emit_ballot[0] = join_ballot[0] = uvec2(0u);
+    step_ballot[0] = uvec4(0u);
   }
   barrier();
   for (uint round = 0u; round <= NU_MAX_LOD_LEVELS + NU_MAX_CLUSTER_TREE_DEPTH && entries > 0u; ++round) {
@@ -212,32 +218,27 @@ void walk(int pass, inout vec3 sum, inout float weight) {
     // whatever the grouping).
     uint per = (entries + NU_VIEW_THREADS - 1u) / NU_VIEW_THREADS;
     uint lo = min(thread * per, entries), hi = min(lo + per, entries);
-    uint chunk_items = 0u, chunk_visited = 0u;
+    uint chunk_items = 0u;
     bool chunk_refines = false;
     for (uint e = lo; e < hi; ++e) {
       uvec2 entry = lod_entry(source, e);
       uint level = entry.y & 0xffffu;
       bool node = level == NU_NODE_LEVEL;
       chunk_items += entry.y >> 16;
-      if (!node) chunk_visited += entry.y >> 16;
+      if (pass == PASS_DEPTH && !node) visited_count += entry.y >> 16;
       // A root of triangles, not of nodes: the view stands in no regions, so it may see them all.
       if (pass == PASS_DEPTH && source == 2u && !node) regions_walked = uvec2(~0u);
-      chunk_refines = chunk_refines || node || levels[level].distance_threshold > 0.0;
+      chunk_refines = chunk_refines || node || level_distance_threshold(level) > 0.0;
     }
-    if (thread == 0u) {
-      lod_filled[target] = 0u;
-      lod_refines[(round + 1u) & 1u] = 0u;  // for the next round; nobody reads it in this one
-    }
-    uint before = workgroup_inclusive_scan(chunk_items) - chunk_items;
+    if (thread == 0u) lod_refines[(round + 1u) & 1u] = 0u;  // for the next round; nobody reads it in this one
+    uvec2 scan = workgroup_scan(chunk_items);
+    uint before = scan.x, total = scan.y;
     for (uint e = lo; e < hi; ++e) {
       lod_prefix[e] = before;
       before += lod_entry(source, e).y >> 16;
     }
-    if (thread == NU_VIEW_THREADS - 1u) lod_prefix[entries] = before;
     if (chunk_refines) atomicOr(lod_refines[round & 1u], 1u);
-    if (pass == PASS_DEPTH && chunk_visited > 0u) atomicAdd(visited, chunk_visited);
     barrier();
-    uint total = lod_prefix[entries];
     if (lod_refines[round & 1u] == 0u) {
       // Finest levels only (or LOD off): draw every triangle, no list to fill.
       for (uint k = thread; k < total; k += NU_VIEW_THREADS) {
@@ -255,30 +256,35 @@ void walk(int pass, inout vec3 sum, inout float weight) {
     // none known), every count below `fewest_open` is known not to.
     uint fewest_open = 1u, fewest_fit = NU_LOD_TIGHTENINGS + 1u;
     float tighten = 1.0;
+    // The entries of the list `target` so far, and whether a start found it full: the same in
+    // every invocation (from the steps' ballots), so kept in registers, not shared memory.
+    uint filled = 0u;
     while (phase != WALK_DONE) {
+      bool refused = false;
       for (uint base = 0u; base < total; base += NU_VIEW_THREADS) {
         uint k = base + thread;
         WalkItem item = walk_item(k, total, source, entries, pass == PASS_DEPTH && phase == WALK_FIRST);
         bool emit = hands_on(item, tighten);
-        uvec3 slots = ballot_step(emit, item.child, step);
-        uint slot = lod_filled[target] + slots.x;
+        StepSlots slots = ballot_step(emit, item.child, step);
+        uint slot = filled + slots.slot;
         bool queued = emit && slot < NU_LOD_LIST_CAPACITY;
-        bool starts = slots.z != 0u;
-        if (queued && starts && phase != WALK_COUNT) lod_list[target][slot] = merged_entry(item.child, step);
+        if (queued && slots.starts && phase != WALK_COUNT) lod_list[target][slot] = merged_entry(item.child, slots);
         // FIRST draws what refines at no distance; FINAL what would refine but was left out (one
         // call of draw(): each is a copy of the rasterizer in the compiled kernel).
         bool wanted = hands_on(item, 1.0), left_out = wanted && !queued;
-        if (phase == WALK_FIRST && emit && !queued) lod_refused = 1u;
-        if (phase == WALK_FINAL && pass == PASS_DEPTH && left_out) atomicAdd(overflows, 1u);
+        if (phase == WALK_FINAL && pass == PASS_DEPTH && left_out) ++overflow_count;
         bool drawn = phase == WALK_FIRST ? k < total && !emit : phase == WALK_FINAL && left_out;
         if (drawn && !item.node) draw(item.index, pass, sum, weight);
-        end_step(step, target, slots.y);
+        // Some start's slot is past the list (the first emitting item of a step always starts).
+        refused = refused || filled + slots.entries > NU_LOD_LIST_CAPACITY;
+        filled = min(filled + slots.entries, NU_LOD_LIST_CAPACITY);
+        ++step;
       }
-      // The next phase (uniform: from shared memory after end_step's barrier).
+      // The next phase (the same in every invocation).
       if (phase == WALK_FIRST) {
-        phase = lod_refused != 0u ? WALK_COUNT : WALK_DONE;
+        phase = refused ? WALK_COUNT : WALK_DONE;
       } else if (phase == WALK_COUNT) {
-        bool fits = lod_filled[target] < NU_LOD_LIST_CAPACITY;  // a list filled exactly counts as full
+        bool fits = filled < NU_LOD_LIST_CAPACITY;  // a list filled exactly counts as full
         uint tried = (fewest_open + fewest_fit) / 2u;
         if (fits) fewest_fit = tried; else fewest_open = tried + 1u;
         if (fewest_open >= fewest_fit) phase = WALK_FINAL;
@@ -288,15 +294,10 @@ void walk(int pass, inout vec3 sum, inout float weight) {
       if (phase == WALK_COUNT) tighten = power_of_half((fewest_open + fewest_fit) / 2u);
       if (phase == WALK_FINAL)  // if none fits: item order, as far as the list goes
         tighten = fewest_fit <= NU_LOD_TIGHTENINGS ? power_of_half(fewest_fit) : 1.0;
-      barrier();
-      if (thread == 0u && phase != WALK_DONE) {
-        lod_filled[target] = 0u;
-        lod_refused = 0u;
-      }
-      barrier();
+      if (phase != WALK_DONE) filled = 0u;
     }
-    entries = lod_filled[target];
+    entries = filled;
     source = target;
-    barrier();
+    barrier();  // the list, before the next round reads it
   }
 }

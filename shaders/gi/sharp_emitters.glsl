@@ -21,7 +21,7 @@
 // Emitters beyond NU_SHARP_CAPACITY per view (in record order) are shaded per pixel as before;
 // occluders beyond NU_SHARP_OCCLUDERS are left out (the view then sees an emitter through them).
 // Only views with a recorded cut take this path (a view that walks again shades as before).
-// Included by the kernel after build_triangle_list's helpers (workgroup_inclusive_scan).
+// Included by the kernel after build_triangle_list's helpers (workgroup_scan).
 
 #if NU_SHARP_ON
 shared uint sharp_slot[NU_SHARP_CAPACITY];     // record slot of each sharp emitter
@@ -105,10 +105,9 @@ void gather_sharp_emitters() {
     set_entry_bit(chosen, n);
     ++mine;
   }
-  uint next = workgroup_inclusive_scan(mine) - mine;
-  uint emitters = emit_scan[NU_VIEW_THREADS - 1u];
-  if (gl_LocalInvocationID.x == 0u) sharp_count = min(emitters, NU_SHARP_CAPACITY);
-  barrier();  // emit_scan is read above before the next scan writes it
+  uvec2 scan = workgroup_scan(mine);
+  uint next = scan.x;
+  if (gl_LocalInvocationID.x == 0u) sharp_count = min(scan.y, NU_SHARP_CAPACITY);
   for (uint n = 0u; n < cut_count && next < NU_SHARP_CAPACITY; ++n) {
     if (!entry_bit(chosen, n)) continue;
     uint slot = cut_slot(n);
@@ -172,8 +171,9 @@ void gather_occluders() {
     set_entry_bit(chosen, n);
     ++mine;
   }
-  uint next = workgroup_inclusive_scan(mine) - mine;
-  if (gl_LocalInvocationID.x == 0u) occluder_count = min(emit_scan[NU_VIEW_THREADS - 1u], NU_SHARP_OCCLUDERS);
+  uvec2 scan = workgroup_scan(mine);
+  uint next = scan.x;
+  if (gl_LocalInvocationID.x == 0u) occluder_count = min(scan.y, NU_SHARP_OCCLUDERS);
   for (uint n = 0u; n < cut_count && next < NU_SHARP_OCCLUDERS; ++n) {
     if (!entry_bit(chosen, n)) continue;
     GpuCutEntry e = cut[cut_base + cut_slot(n)];
@@ -329,8 +329,8 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
     sharp_side[e] = n;
     samples += n * n;
   }
-  uint first = workgroup_inclusive_scan(samples) - samples;
-  uint total = emit_scan[NU_VIEW_THREADS - 1u];
+  uvec2 scan = workgroup_scan(samples);
+  uint first = scan.x, total = scan.y;
   for (uint e = lo; e < hi; ++e) {
     sharp_first[e] = first;
     first += sharp_side[e] * sharp_side[e];
