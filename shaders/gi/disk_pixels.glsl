@@ -16,8 +16,10 @@
 #error NU_VIEW_RES must be 8, 16, 32 or 64
 #endif
 
-shared uint disk_row_first[NU_VIEW_RES];  // first column inside the disk, per row
-shared uint disk_row_start[NU_VIEW_RES];  // index of that pixel in the disk-pixel arrays
+// Per row: x, the first column inside the disk; y, the index of that pixel in the disk-pixel
+// arrays. One word pair, read at once (a shared-memory read is a loop over the SIMD lanes on
+// llvmpipe, whatever its width).
+shared uvec2 disk_rows[NU_VIEW_RES];
 
 // Twice the pixel centre's offset from the view centre, in pixels: 2i+1-R (exact integers).
 int disk_twice_offset(uint i) { return 2 * int(i) + 1 - NU_VIEW_RES; }
@@ -27,22 +29,22 @@ bool disk_contains(uint i, uint j) {
   return x * x + y * y < NU_VIEW_RES * NU_VIEW_RES;
 }
 
-// Columns [first, R-1-first] of row j are inside the disk (the disk is symmetric).
-uint disk_row_width(uint j) { return uint(NU_VIEW_RES) - 2u * disk_row_first[j]; }
+// Columns [first, R-1-first] of a row are inside the disk (the disk is symmetric).
+uint disk_row_width(uint first) { return uint(NU_VIEW_RES) - 2u * first; }
 
 // Fills the row table; every invocation of the workgroup must call it (it has barriers).
 void disk_build_rows(uint thread, uint threads) {
   for (uint j = thread; j < uint(NU_VIEW_RES); j += threads) {
     uint first = 0u;
     while (first < uint(NU_VIEW_RES) / 2u && !disk_contains(first, j)) ++first;
-    disk_row_first[j] = first;
+    disk_rows[j].x = first;
   }
   barrier();
   if (thread == 0u) {
     uint start = 0u;
     for (uint j = 0u; j < uint(NU_VIEW_RES); ++j) {
-      disk_row_start[j] = start;
-      start += disk_row_width(j);
+      disk_rows[j].y = start;
+      start += disk_row_width(disk_rows[j].x);
     }
   }
   barrier();
@@ -56,4 +58,7 @@ vec3 disk_direction(uint i, uint j) {
 }
 
 // Index of disk pixel (i, j) in the disk-pixel arrays (the pixel must be inside the disk).
-uint disk_index(uint i, uint j) { return disk_row_start[j] + (i - disk_row_first[j]); }
+uint disk_index(uint i, uint j) {
+  uvec2 row = disk_rows[j];
+  return row.y + (i - row.x);
+}

@@ -208,6 +208,10 @@ layout(std430, binding = 13) readonly buffer Nodes { GpuClusterNode nodes[]; };
 // n * NU_VIEW_THREADS + i), the shade pass's list of copies of its entries (shade_recorded), and the sharp
 // emitters' occluder list (gi/sharp_emitters.glsl).
 layout(std430, binding = 14) coherent buffer Cuts { GpuCutEntry cut[]; };
+// Its reads and writes (an image view of it was tried: fewer instructions on llvmpipe, but its
+// sums then differed from the storage-buffer kernel's, BENCHMARKS.md).
+GpuCutEntry cut_get(uint i) { return cut[i]; }
+void cut_put(uint i, GpuCutEntry e) { cut[i] = e; }
 // Scratch: per workgroup, NU_WINNER_VEC4S per disk pixel, the winner table (fill_winners), then as
 // many per occluder of the sharp emitters (gi/sharp_emitters.glsl).
 layout(std430, binding = 16) coherent buffer Winners { vec4 winner_table[]; };
@@ -368,7 +372,7 @@ bool load_triangle_corners(GpuTriangle tri, bool want_bounds, out SphericalTrian
 // the id pass claims pixels with record slots (an order as deterministic as triangle indices),
 // else with triangle indices.
 uint claimed_triangle(uint claim) {
-  return recorded && claim != NU_NO_TRIANGLE ? cut[cut_base + claim].triangle : claim;
+  return recorded && claim != NU_NO_TRIANGLE ? cut_get(cut_base + claim).triangle : claim;
 }
 
 // The triangle pixel k shows (NU_NO_TRIANGLE: the background).
@@ -484,8 +488,9 @@ void rasterize(GpuTriangle tri, uint claim, SphericalTriangle t, vec4 bounds, in
   for (uint j = rows.x; j <= rows.y; ++j) {
     // The row's table entries, read once per row (each shared-memory read is a loop over the
     // SIMD lanes on llvmpipe): disk pixel k of column i is row_base + i.
-    uint row_first = disk_row_first[j];
-    uint row_base = disk_row_start[j] - row_first;
+    uvec2 row = disk_rows[j];
+    uint row_first = row.x;
+    uint row_base = row.y - row_first;
     uint first = max(cols.x, row_first);
     uint last = min(cols.y, uint(NU_VIEW_RES) - 1u - row_first);
     for (uint i = first; i <= last; ++i) {
@@ -557,8 +562,8 @@ vec3 shade(uint k, vec3 d) {
 // The disk pixel in column i, row j of the R x R square, the column clamped into the row's disk.
 uint disk_pixel_at(int i, int j) {
   uint row = uint(clamp(j, 0, NU_VIEW_RES - 1));
-  uint first = disk_row_first[row];
-  return disk_index(clamp(uint(clamp(i, 0, NU_VIEW_RES - 1)), first, uint(NU_VIEW_RES) - 1u - first), row);
+  uvec2 at = disk_rows[row];
+  return at.y + (clamp(uint(clamp(i, 0, NU_VIEW_RES - 1)), at.x, uint(NU_VIEW_RES) - 1u - at.x) - at.x);
 }
 
 // Whether what disk pixel k shows hides sub-pixel triangle `tri` at distance `own` along its
@@ -682,7 +687,7 @@ uint pack_pixel_box(vec4 bounds) {
 // to this invocation's share of the recorded cut, or marks the record as overflowed.
 void record(uint entry, float weight, uint pixels) {
   if (cut_count < u_cut_slots) {
-    cut[cut_base + cut_count * NU_VIEW_THREADS + gl_LocalInvocationID.x] = GpuCutEntry(entry, weight, pixels);
+    cut_put(cut_base + cut_count * NU_VIEW_THREADS + gl_LocalInvocationID.x, GpuCutEntry(entry, weight, pixels));
     ++cut_count;
   } else {
     atomicOr(cut_full, 1u);
@@ -749,7 +754,7 @@ uint cut_slot(uint n) { return n * NU_VIEW_THREADS + gl_LocalInvocationID.x; }
 // pixels it wins at their final depth with its slot.
 void claim_recorded(uint n) {
   uint slot = cut_slot(n);
-  GpuCutEntry e = cut[cut_base + slot];
+  GpuCutEntry e = cut_get(cut_base + slot);
   if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u || covers_no_pixel(e.weight)) return;
   SphericalTriangle t;
   vec4 bounds;
@@ -772,7 +777,7 @@ void build_triangle_list() {
 #endif
   uint sub_pixel = 0u, clear = 0u;
   for (uint n = 0u; n < cut_count; ++n) {
-    GpuCutEntry e = cut[cut_base + cut_slot(n)];
+    GpuCutEntry e = cut_get(cut_base + cut_slot(n));
     if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u) ++clear;
     else if (e.weight < 0.0) ++sub_pixel;
   }
@@ -782,9 +787,10 @@ void build_triangle_list() {
   uint list = cut_base + NU_VIEW_THREADS * u_cut_slots;  // the second half of the view's scratch
   uint next_sub_pixel = before & 0xffffu, next_clear = (all & 0xffffu) + (before >> 16);
   for (uint n = 0u; n < cut_count; ++n) {
-    GpuCutEntry e = cut[cut_base + cut_slot(n)];
-    if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u) cut[list + next_clear++] = e;
-    else if (e.weight < 0.0) cut[list + next_sub_pixel++] = e;
+    GpuCutEntry e = cut_get(cut_base + cut_slot(n));
+    bool clear = (e.triangle & NU_CUT_SEE_THROUGH) != 0u;
+    // One store for either list (each store is a loop over the SIMD lanes on llvmpipe).
+    if (clear || e.weight < 0.0) cut_put(list + (clear ? next_clear++ : next_sub_pixel++), e);
   }
   if (gl_LocalInvocationID.x == 0u) list_counts = all;
   groupMemoryBarrier();  // the list
@@ -804,11 +810,11 @@ void shade_recorded(inout vec3 sum, inout float weight) {
   shade_sharp_emitters(sum, weight);
 #endif
   for (uint i = thread; i < sub_pixel_total; i += NU_VIEW_THREADS) {
-    GpuCutEntry e = cut[list + i];
+    GpuCutEntry e = cut_get(list + i);
     shade_sub_pixel(e.triangle, MATERIAL_OPAQUE, -e.weight, sum, weight);
   }
   for (uint i = thread; i < clear_total; i += NU_VIEW_THREADS) {
-    uint entry = cut[list + sub_pixel_total + i].triangle;
+    uint entry = cut_get(list + sub_pixel_total + i).triangle;
     shade_triangle(entry & ~NU_CUT_SEE_THROUGH, MATERIAL_SEE_THROUGH, sum, weight);
   }
   for (uint p = gl_LocalInvocationID.x; p < uint(NU_VIEW_RES * NU_VIEW_RES); p += NU_VIEW_THREADS) {
@@ -817,7 +823,7 @@ void shade_recorded(inout vec3 sum, inout float weight) {
     uint k = disk_index(i, j);
     uint claim = pixel_triangle[k];
     if (claim == NU_NO_TRIANGLE) continue;
-    GpuCutEntry e = cut[cut_base + claim];
+    GpuCutEntry e = cut_get(cut_base + claim);
     if (!(e.weight > 0.0)) continue;
     weight += e.weight;
     sum += shade_set_up(e.triangle, pixel_winner(k).t, k, disk_direction(i, j)) * e.weight;
@@ -838,7 +844,7 @@ void draw_cut(int pass, inout vec3 sum, inout float weight) {
   } else {
     uint list = cut_base + NU_VIEW_THREADS * u_cut_slots + (list_counts & 0xffffu);
     for (uint i = gl_LocalInvocationID.x; i < (list_counts >> 16); i += NU_VIEW_THREADS) {
-      uint entry = cut[list + i].triangle;
+      uint entry = cut_get(list + i).triangle;
       draw(entry & ~NU_CUT_SEE_THROUGH, pass, sum, weight);
     }
   }
