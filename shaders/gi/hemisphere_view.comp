@@ -788,9 +788,9 @@ void build_triangle_list() {
   uint next_sub_pixel = before & 0xffffu, next_clear = (all & 0xffffu) + (before >> 16);
   for (uint n = 0u; n < cut_count; ++n) {
     GpuCutEntry e = cut_get(cut_base + cut_slot(n));
-    bool clear = (e.triangle & NU_CUT_SEE_THROUGH) != 0u;
+    bool see_through = (e.triangle & NU_CUT_SEE_THROUGH) != 0u;
     // One store for either list (each store is a loop over the SIMD lanes on llvmpipe).
-    if (clear || e.weight < 0.0) cut_put(list + (clear ? next_clear++ : next_sub_pixel++), e);
+    if (see_through || e.weight < 0.0) cut_put(list + (see_through ? next_clear++ : next_sub_pixel++), e);
   }
   if (gl_LocalInvocationID.x == 0u) list_counts = all;
   groupMemoryBarrier();  // the list
