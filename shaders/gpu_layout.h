@@ -64,7 +64,8 @@ using glm::vec4;
 // One walk per view: the depth pass records the triangles it draws, per invocation, in a scratch
 // table (binding 14, GpuCutEntry), and the later passes read that record instead of walking again.
 // Each invocation has this many entries; a view whose cut has more (some invocation's share
-// overflows) walks again in every pass, as it would without a record.
+// overflows) walks again in every pass after the depth pass, as it would without a record (the
+// depth pass itself may run on into the second half of the view's scratch: hemisphere_view.comp).
 #define NU_CUT_SLOTS_PER_THREAD 64u
 // Workgroups one kernel dispatch runs at most: each renders views g, g + groups, ... so that the
 // scratch table holds NU_KERNEL_GROUPS views' records whatever the number of views.

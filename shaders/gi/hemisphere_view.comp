@@ -39,16 +39,20 @@
 // refinement distances halved until they do (the nearest triangles keep theirs); the parents left
 // are drawn and counted as overflows. Roots at the finest levels turn LOD off.
 //
-// One walk per view: the depth pass records every triangle it draws in its invocation's share of a
-// scratch table (binding 14: entry n of invocation i at slot n * NU_VIEW_THREADS + i). The id pass
+// One walk per view: the walk records every triangle it would draw in its invocation's share of a
+// scratch table (binding 14: entry n of invocation i at slot n * NU_VIEW_THREADS + i), and the depth
+// pass then draws each invocation's share (not inside the walk's steps: see "Cost on a CPU
+// rasterizer"), storing each entry's weight and pixel box. The id pass
 // then claims pixels with record slots (atomicMin: the smallest slot at the final depth, as
 // deterministic as the smallest index) and stores each opaque triangle's weight a_T / c_T, or
 // -a_T when it covers no pixel centre. The shade pass sums per pixel, the winner's radiance times
 // its weight, which is the per-triangle sum below gathered in another order; the see-through and
 // sub-pixel triangles are shaded per triangle from one list. When some invocation's share of the
 // record is full, every later pass of that view walks the cut again (the path of a kernel without
-// a record, u_cut_slots = 0), bit for bit what it would give. Workgroup g renders views g,
-// g + groups, ... of the dispatch, reusing its share of the scratch tables.
+// a record, u_cut_slots = 0), bit for bit what it would give; the depth pass still draws from the
+// record if the share ran on into the list's half of the scratch, and walks too only where even
+// that was full (record()). Workgroup g renders views g, g + groups, ... of the dispatch, reusing
+// its share of the scratch tables.
 //
 // Each pixel's winner is set up once: after the id pass the set-up of the triangle each pixel
 // shows goes to a scratch table (binding 16), which the optical-depth, glow and shade passes and
@@ -140,6 +144,7 @@
 #define PASS_SHADE 2          // area-weighted shading of every triangle
 #define PASS_OPTICAL_DEPTH 3  // NU_TRANSMITTANCE: see-through triangles add their optical depth
 #define PASS_GLOW 4           // NU_TRANSMITTANCE, point-sampled: the glow of see-through crossings
+#define PASS_RECORD 5         // the depth pass's walk: records the cut, which the depth pass then draws
 
 // What the caller of rasterize, shade_triangle or shade_sub_pixel knows of the triangle's
 // material: a constant at every call, so that the code it rules out is not compiled into that
@@ -208,10 +213,6 @@ layout(std430, binding = 13) readonly buffer Nodes { GpuClusterNode nodes[]; };
 // n * NU_VIEW_THREADS + i), the shade pass's list of copies of its entries (shade_recorded), and the sharp
 // emitters' occluder list (gi/sharp_emitters.glsl).
 layout(std430, binding = 14) coherent buffer Cuts { GpuCutEntry cut[]; };
-// Its reads and writes (an image view of it was tried: fewer instructions on llvmpipe, but its
-// sums then differed from the storage-buffer kernel's, BENCHMARKS.md).
-GpuCutEntry cut_get(uint i) { return cut[i]; }
-void cut_put(uint i, GpuCutEntry e) { cut[i] = e; }
 // Scratch: per workgroup, NU_WINNER_VEC4S per disk pixel, the winner table (fill_winners), then as
 // many per occluder of the sharp emitters (gi/sharp_emitters.glsl).
 layout(std430, binding = 16) coherent buffer Winners { vec4 winner_table[]; };
@@ -260,6 +261,7 @@ vec3 view_offset;
 // entries this invocation wrote; `recorded`: the whole cut is in the record (no share overflowed).
 uint cut_base;
 uint cut_count;
+bool cut_full;  // this invocation had more to record than its share holds
 bool recorded;
 // The regions of change detection (GpuClusterNode.region) of the nodes this invocation's part of
 // the depth pass's walk entered, a bit each; all when the walk started from triangle ranges.
@@ -337,7 +339,11 @@ shared uint visited;
 shared uint overflows;
 shared uint culled;
 shared uint background_pixels;  // area mode: pixel centres that see no triangle
-shared uint cut_full;           // nonzero: some invocation's share of the record overflowed
+// Bit CUT_LONG: some invocation recorded more than its share, into the view's list half (see
+// record()); bit CUT_FULL: some invocation's entries did not fit even there.
+shared uint cut_overflow;
+#define CUT_LONG 1u
+#define CUT_FULL 2u
 shared uint cut_entries;        // entries recorded, all invocations together
 shared uint regions_seen[2];    // the invocations' regions_walked together
 shared uvec2 lod_list[2][NU_LOD_LIST_CAPACITY];  // entries as in Roots
@@ -372,7 +378,7 @@ bool load_triangle_corners(GpuTriangle tri, bool want_bounds, out SphericalTrian
 // the id pass claims pixels with record slots (an order as deterministic as triangle indices),
 // else with triangle indices.
 uint claimed_triangle(uint claim) {
-  return recorded && claim != NU_NO_TRIANGLE ? cut_get(cut_base + claim).triangle : claim;
+  return recorded && claim != NU_NO_TRIANGLE ? cut[cut_base + claim].triangle : claim;
 }
 
 // The triangle pixel k shows (NU_NO_TRIANGLE: the background).
@@ -683,14 +689,18 @@ uint pack_pixel_box(vec4 bounds) {
   return x0 | (y0 << 8) | (x1 << 16) | (y1 << 24);
 }
 
-// Appends `entry` (a triangle index, | NU_CUT_SEE_THROUGH) of weight `weight`, touching `pixels`,
-// to this invocation's share of the recorded cut, or marks the record as overflowed.
-void record(uint entry, float weight, uint pixels) {
-  if (cut_count < u_cut_slots) {
-    cut_put(cut_base + cut_count * NU_VIEW_THREADS + gl_LocalInvocationID.x, GpuCutEntry(entry, weight, pixels));
+// Appends `entry` (a triangle index, | NU_CUT_SEE_THROUGH) to this invocation's share of the
+// recorded cut (the depth pass fills in the rest of its entry), or marks the record as full. A
+// share may run on into the second half of the view's scratch, where the list of shade_recorded
+// goes: such a record still serves the depth pass, which then needs no walk of its own, but not
+// the passes after it, which walk the cut again (on llvmpipe every walk's loop iterations count
+// towards a limit: see NU_MAX_VIEWS_PER_GROUP in gpu_layout.h).
+void record(uint entry) {
+  if (cut_count < 2u * u_cut_slots) {
+    cut[cut_base + cut_count * NU_VIEW_THREADS + gl_LocalInvocationID.x].triangle = entry;
     ++cut_count;
   } else {
-    atomicOr(cut_full, 1u);
+    cut_full = true;
   }
 }
 
@@ -710,21 +720,32 @@ float recorded_weight(vec3 a, vec3 b, vec3 c, uint covered) {
 
 bool covers_no_pixel(float weight) { return (floatBitsToUint(weight) & 0x80000000u) != 0u; }
 
-// What a pass does with a drawn triangle (see the PASS_ names). The depth pass also records it.
+// What a pass does with a drawn triangle (see the PASS_ names). PASS_RECORD appends it to the
+// record where a later pass can see it: an opaque triangle that sets up, a see-through one with a
+// corner above the horizon (else no pixel can see it, as for most of an atmosphere shell's lower
+// half). The depth pass draws the record after the walk (draw_recorded_depth), not inside the
+// walk's steps: llvmpipe runs draw() for every SIMD register in every step, whether or not a lane
+// of it draws, and a step draws only some of its items.
 void draw(uint index, int pass, inout vec3 sum, inout float weight) {
 #if NU_PROFILE_STAGE == 0
   return;
 #endif
   GpuTriangle tri = triangle_at(index);
+  if (pass == PASS_RECORD) {
+    vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
 #if NU_TRANSMITTANCE
-  bool clear = see_through_material(tri.material);
-  if (pass == PASS_DEPTH && clear) {
-    // Recorded when some corner is above the horizon; else no pixel can see it (its set-up would
-    // fail in every later pass), as for most of an atmosphere shell's lower half.
-    if (view_corner(tri.a).z > 0.0 || view_corner(tri.b).z > 0.0 || view_corner(tri.c).z > 0.0)
-      record(index | NU_CUT_SEE_THROUGH, 0.0, 0u);
+    if (see_through_material(tri.material)) {
+      if (a.z > 0.0 || b.z > 0.0 || c.z > 0.0) record(index | NU_CUT_SEE_THROUGH);
+      return;
+    }
+#endif
+    SphericalTriangle t;
+    if (spherical_triangle_setup(a, b, c, t)) record(index);
+    return;
   }
-  if (pass != PASS_SHADE && clear != (pass >= PASS_OPTICAL_DEPTH)) return;
+#if NU_TRANSMITTANCE
+  bool see_through_pass = pass == PASS_OPTICAL_DEPTH || pass == PASS_GLOW;
+  if (pass != PASS_SHADE && see_through_material(tri.material) != see_through_pass) return;
 #endif
   if (pass == PASS_SHADE) {
     shade_triangle(index, MATERIAL_UNKNOWN, sum, weight);
@@ -739,8 +760,6 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
   vec3 seen = vec3(0.0);
   rasterize(tri, index, t, bounds, pass, MATERIAL_UNKNOWN, false, covered, unused_won, seen);
   sum += seen;  // point-sampled glow (PASS_GLOW); zero otherwise
-  if (pass == PASS_DEPTH && u_cut_slots > 0u)
-    record(index, recorded_weight(a, b, c, covered), pack_pixel_box(bounds));
 }
 
 #include "gi/lod_walk.glsl"
@@ -750,11 +769,35 @@ uint cut_slot(uint n) { return n * NU_VIEW_THREADS + gl_LocalInvocationID.x; }
 
 #include "gi/sharp_emitters.glsl"
 
+// The depth pass over recorded entry n: an opaque triangle lowers the depth of the pixels it
+// covers, and its entry gets its weight and pixel box (a see-through one's are zero).
+void draw_recorded_depth(uint n) {
+  uint slot = cut_base + cut_slot(n);
+  uint entry = cut[slot].triangle;
+  float weight = 0.0;
+  uint box = 0u;
+  if ((entry & NU_CUT_SEE_THROUGH) == 0u) {
+    SphericalTriangle t;
+    vec4 bounds;
+    vec3 a, b, c;
+    GpuTriangle tri = triangle_at(entry);
+    load_triangle_corners(tri, true, t, bounds, a, b, c);  // it set up when the walk recorded it
+    ++drawn_count;
+    uint covered = 0u, unused_won = 0u;
+    vec3 unused_seen = vec3(0.0);
+    rasterize(tri, entry, t, bounds, PASS_DEPTH, MATERIAL_OPAQUE, false, covered, unused_won, unused_seen);
+    weight = recorded_weight(a, b, c, covered);
+    box = pack_pixel_box(bounds);
+  }
+  cut[slot].weight = weight;
+  cut[slot].pixels = box;
+}
+
 // The id pass over recorded entry n: an opaque triangle that covers a pixel centre claims the
 // pixels it wins at their final depth with its slot.
 void claim_recorded(uint n) {
   uint slot = cut_slot(n);
-  GpuCutEntry e = cut_get(cut_base + slot);
+  GpuCutEntry e = cut[cut_base + slot];
   if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u || covers_no_pixel(e.weight)) return;
   SphericalTriangle t;
   vec4 bounds;
@@ -777,7 +820,7 @@ void build_triangle_list() {
 #endif
   uint sub_pixel = 0u, clear = 0u;
   for (uint n = 0u; n < cut_count; ++n) {
-    GpuCutEntry e = cut_get(cut_base + cut_slot(n));
+    GpuCutEntry e = cut[cut_base + cut_slot(n)];
     if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u) ++clear;
     else if (e.weight < 0.0) ++sub_pixel;
   }
@@ -787,10 +830,10 @@ void build_triangle_list() {
   uint list = cut_base + NU_VIEW_THREADS * u_cut_slots;  // the second half of the view's scratch
   uint next_sub_pixel = before & 0xffffu, next_clear = (all & 0xffffu) + (before >> 16);
   for (uint n = 0u; n < cut_count; ++n) {
-    GpuCutEntry e = cut_get(cut_base + cut_slot(n));
+    GpuCutEntry e = cut[cut_base + cut_slot(n)];
     bool see_through = (e.triangle & NU_CUT_SEE_THROUGH) != 0u;
     // One store for either list (each store is a loop over the SIMD lanes on llvmpipe).
-    if (see_through || e.weight < 0.0) cut_put(list + (see_through ? next_clear++ : next_sub_pixel++), e);
+    if (see_through || e.weight < 0.0) cut[list + (see_through ? next_clear++ : next_sub_pixel++)] = e;
   }
   if (gl_LocalInvocationID.x == 0u) list_counts = all;
   groupMemoryBarrier();  // the list
@@ -810,11 +853,11 @@ void shade_recorded(inout vec3 sum, inout float weight) {
   shade_sharp_emitters(sum, weight);
 #endif
   for (uint i = thread; i < sub_pixel_total; i += NU_VIEW_THREADS) {
-    GpuCutEntry e = cut_get(list + i);
+    GpuCutEntry e = cut[list + i];
     shade_sub_pixel(e.triangle, MATERIAL_OPAQUE, -e.weight, sum, weight);
   }
   for (uint i = thread; i < clear_total; i += NU_VIEW_THREADS) {
-    uint entry = cut_get(list + sub_pixel_total + i).triangle;
+    uint entry = cut[list + sub_pixel_total + i].triangle;
     shade_triangle(entry & ~NU_CUT_SEE_THROUGH, MATERIAL_SEE_THROUGH, sum, weight);
   }
   for (uint p = gl_LocalInvocationID.x; p < uint(NU_VIEW_RES * NU_VIEW_RES); p += NU_VIEW_THREADS) {
@@ -823,7 +866,7 @@ void shade_recorded(inout vec3 sum, inout float weight) {
     uint k = disk_index(i, j);
     uint claim = pixel_triangle[k];
     if (claim == NU_NO_TRIANGLE) continue;
-    GpuCutEntry e = cut_get(cut_base + claim);
+    GpuCutEntry e = cut[cut_base + claim];
     if (!(e.weight > 0.0)) continue;
     weight += e.weight;
     sum += shade_set_up(e.triangle, pixel_winner(k).t, k, disk_direction(i, j)) * e.weight;
@@ -844,7 +887,7 @@ void draw_cut(int pass, inout vec3 sum, inout float weight) {
   } else {
     uint list = cut_base + NU_VIEW_THREADS * u_cut_slots + (list_counts & 0xffffu);
     for (uint i = gl_LocalInvocationID.x; i < (list_counts >> 16); i += NU_VIEW_THREADS) {
-      uint entry = cut_get(list + i).triangle;
+      uint entry = cut[list + i].triangle;
       draw(entry & ~NU_CUT_SEE_THROUGH, pass, sum, weight);
     }
   }
@@ -859,6 +902,7 @@ void render_view(uint view) {
   view_point = point.position;
   view_offset = view_rotation * point_nudge[point_index].xyz + vec3(0.0, 0.0, u_origin_offset);
   cut_count = 0u;
+  cut_full = false;
 
   barrier();  // the previous view is done with the shared tables
   for (uint k = thread; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS) {
@@ -871,7 +915,7 @@ void render_view(uint view) {
     overflows = 0u;
     culled = 0u;
     background_pixels = 0u;
-    cut_full = 0u;
+    cut_overflow = 0u;
     cut_entries = 0u;
     regions_seen[0] = regions_seen[1] = 0u;
   }
@@ -884,13 +928,24 @@ void render_view(uint view) {
   culled_count = 0u;
   visited_count = 0u;
   overflow_count = 0u;
-  walk(PASS_DEPTH, sum, weight);  // and records the cut
+  walk(PASS_RECORD, sum, weight);
+  if (cut_count > u_cut_slots || cut_full) atomicOr(cut_overflow, cut_full ? CUT_FULL : CUT_LONG);
   if (cut_count > 0u) atomicAdd(cut_entries, cut_count);
   if (regions_walked.x != 0u) atomicOr(regions_seen[0], regions_walked.x);
   if (regions_walked.y != 0u) atomicOr(regions_seen[1], regions_walked.y);
+  barrier();  // cut_overflow
+  recorded = u_cut_slots > 0u && cut_overflow == 0u;
+#if NU_PROFILE_STAGE >= 1
+  // The depth pass: over this invocation's share of the record, or walking the cut again where
+  // the record does not hold it.
+  if ((cut_overflow & CUT_FULL) == 0u) {
+    for (uint n = 0u; n < cut_count; ++n) draw_recorded_depth(n);
+  } else {
+    walk(PASS_DEPTH, sum, weight);
+  }
+#endif
   groupMemoryBarrier();  // the record (read across invocations: pixels claimed by slot)
   barrier();
-  recorded = u_cut_slots > 0u && cut_full == 0u;
 #if NU_PROFILE_STAGE >= 2
   draw_cut(PASS_ID, sum, weight);
   barrier();  // the claims

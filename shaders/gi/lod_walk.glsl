@@ -204,7 +204,7 @@ float power_of_half(uint n) { return uintBitsToFloat((127u - n) << 23); }
 void walk(int pass, inout vec3 sum, inout float weight) {
   uint thread = gl_LocalInvocationID.x;
   uint source = 2u;  // 2: the roots
-  uint entries = pass >= PASS_OPTICAL_DEPTH ? u_see_through_root_count : u_root_count;
+  uint entries = pass == PASS_OPTICAL_DEPTH || pass == PASS_GLOW ? u_see_through_root_count : u_root_count;
   uint step = 0u;  // the walk's steps of NU_VIEW_THREADS items, over all rounds (ballot parity)
   if (thread == 0u) {
     lod_refines[0] = 0u;
@@ -225,9 +225,9 @@ void walk(int pass, inout vec3 sum, inout float weight) {
       uint level = entry.y & 0xffffu;
       bool node = level == NU_NODE_LEVEL;
       chunk_items += entry.y >> 16;
-      if (pass == PASS_DEPTH && !node) visited_count += entry.y >> 16;
+      if (pass == PASS_RECORD && !node) visited_count += entry.y >> 16;
       // A root of triangles, not of nodes: the view stands in no regions, so it may see them all.
-      if (pass == PASS_DEPTH && source == 2u && !node) regions_walked = uvec2(~0u);
+      if (pass == PASS_RECORD && source == 2u && !node) regions_walked = uvec2(~0u);
       chunk_refines = chunk_refines || node || level_distance_threshold(level) > 0.0;
     }
     if (thread == 0u) lod_refines[(round + 1u) & 1u] = 0u;  // for the next round; nobody reads it in this one
@@ -263,7 +263,7 @@ void walk(int pass, inout vec3 sum, inout float weight) {
       bool refused = false;
       for (uint base = 0u; base < total; base += NU_VIEW_THREADS) {
         uint k = base + thread;
-        WalkItem item = walk_item(k, total, source, entries, pass == PASS_DEPTH && phase == WALK_FIRST);
+        WalkItem item = walk_item(k, total, source, entries, pass == PASS_RECORD && phase == WALK_FIRST);
         bool emit = hands_on(item, tighten);
         StepSlots slots = ballot_step(emit, item.child, step);
         uint slot = filled + slots.slot;
@@ -272,7 +272,7 @@ void walk(int pass, inout vec3 sum, inout float weight) {
         // FIRST draws what refines at no distance; FINAL what would refine but was left out (one
         // call of draw(): each is a copy of the rasterizer in the compiled kernel).
         bool wanted = hands_on(item, 1.0), left_out = wanted && !queued;
-        if (phase == WALK_FINAL && pass == PASS_DEPTH && left_out) ++overflow_count;
+        if (phase == WALK_FINAL && pass == PASS_RECORD && left_out) ++overflow_count;
         bool drawn = phase == WALK_FIRST ? k < total && !emit : phase == WALK_FINAL && left_out;
         if (drawn && !item.node) draw(item.index, pass, sum, weight);
         // Some start's slot is past the list (the first emitting item of a step always starts).

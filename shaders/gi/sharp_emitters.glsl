@@ -98,7 +98,7 @@ void gather_sharp_emitters() {
   uvec2 chosen = uvec2(0u);  // bit n: this invocation's record entry n is one
   uint mine = 0u;
   for (uint n = 0u; n < cut_count; ++n) {
-    GpuCutEntry e = cut_get(cut_base + cut_slot(n));
+    GpuCutEntry e = cut[cut_base + cut_slot(n)];
     if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u || e.weight == 0.0 || !is_emitter(e.triangle) ||
         !shows_light(e.triangle))
       continue;
@@ -112,9 +112,7 @@ void gather_sharp_emitters() {
     if (!entry_bit(chosen, n)) continue;
     uint slot = cut_slot(n);
     sharp_slot[next++] = slot;
-    GpuCutEntry chosen_entry = cut_get(cut_base + slot);
-    chosen_entry.weight = 0.0;
-    cut_put(cut_base + slot, chosen_entry);
+    cut[cut_base + slot].weight = 0.0;
   }
 }
 
@@ -166,7 +164,7 @@ void gather_occluders() {
   uvec2 chosen = uvec2(0u);  // bit n: this invocation's record entry n is one
   uint mine = 0u;
   for (uint n = 0u; n < cut_count; ++n) {
-    GpuCutEntry e = cut_get(cut_base + cut_slot(n));
+    GpuCutEntry e = cut[cut_base + cut_slot(n)];
     if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u || !boxes_meet(e.pixels, region) ||
         !may_hide(e.triangle, one_material, flat_lamp))
       continue;
@@ -178,12 +176,12 @@ void gather_occluders() {
   if (gl_LocalInvocationID.x == 0u) occluder_count = min(scan.y, NU_SHARP_OCCLUDERS);
   for (uint n = 0u; n < cut_count && next < NU_SHARP_OCCLUDERS; ++n) {
     if (!entry_bit(chosen, n)) continue;
-    GpuCutEntry e = cut_get(cut_base + cut_slot(n));
+    GpuCutEntry e = cut[cut_base + cut_slot(n)];
     GpuTriangle tri = triangle_at(e.triangle);
     SphericalTriangle t;
     spherical_triangle_setup(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c), t);  // as in the depth pass
     uint setup = occluder_setup(next);
-    cut_put(occluder_entry(next++), GpuCutEntry(tri.material, 0.0, e.pixels));
+    cut[occluder_entry(next++)] = GpuCutEntry(tri.material, 0.0, e.pixels);
     winner_put(setup, vec4(t.normal, t.plane));
     winner_put(setup + 1u, vec4(t.edge[0], 0.0));
     winner_put(setup + 2u, vec4(t.edge[1], 0.0));
@@ -210,7 +208,7 @@ uint occluders_of(vec3 a, vec3 b, vec3 c, uint material) {
   float margin = sqrt(1.0 - cos_r * cos_r) + 1e-5;
   uint first = occluder_count, end = 0u;
   for (uint k = 0u; k < occluder_count; ++k) {
-    if (cut_get(occluder_entry(k)).triangle == material) continue;  // a triangle of the same lamp
+    if (cut[occluder_entry(k)].triangle == material) continue;  // a triangle of the same lamp
     uint setup = occluder_setup(k);
     vec3 side = vec3(dot(normalize(winner_get(setup + 1u).xyz), axis),
                      dot(normalize(winner_get(setup + 2u).xyz), axis),
@@ -232,7 +230,7 @@ uint occluders_of(vec3 a, vec3 b, vec3 c, uint material) {
 // d (in pixel i, j), where the emitter is at distance `own`.
 bool sample_hidden(uint tests, uint material, vec3 d, float own, uint i, uint j) {
   for (uint c = tests & 0xffffu; c < (tests >> 16); ++c) {
-    GpuCutEntry o = cut_get(occluder_entry(c));
+    GpuCutEntry o = cut[occluder_entry(c)];
     if (!box_holds(o.pixels, i, j) || o.triangle == material) continue;  // a triangle of the same lamp
     uint setup = occluder_setup(c);
     if (!winner_covers(setup, d)) continue;
@@ -271,7 +269,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
   // Each emitter's exact size, pixels, material and plane, NU_SHARP_PER_THREAD per invocation.
   uint lo = min(thread * NU_SHARP_PER_THREAD, count), hi = min(lo + NU_SHARP_PER_THREAD, count);
   for (uint e = lo; e < hi; ++e) {
-    GpuTriangle tri = triangle_at(cut_get(cut_base + sharp_slot[e]).triangle);
+    GpuTriangle tri = triangle_at(cut[cut_base + sharp_slot[e]].triangle);
     vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
     float area = area_in_pixels(a, b, c);
     sharp_area[e] = area > 0.0 ? area : 0.0;
@@ -282,7 +280,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
       lamp_plane = vec4(normal, dot(normal, a));
       lamp_bent = 0u;
     }
-    uint box = cut_get(cut_base + sharp_slot[e]).pixels;
+    uint box = cut[cut_base + sharp_slot[e]].pixels;
     atomicMin(sharp_box[0], box & 0xffu);
     atomicMin(sharp_box[1], (box >> 8) & 0xffu);
     atomicMax(sharp_box[2], (box >> 16) & 0xffu);
@@ -296,7 +294,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
   if (thread == 0u) widest_tests = 0u;
   barrier();  // the plane
   for (uint e = lo; e < hi; ++e) {
-    GpuTriangle tri = triangle_at(cut_get(cut_base + sharp_slot[e]).triangle);
+    GpuTriangle tri = triangle_at(cut[cut_base + sharp_slot[e]].triangle);
     vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
     float tolerance = 1e-4 * max(max(length(a), length(b)), length(c));
     vec3 off = abs(vec3(dot(lamp_plane.xyz, a), dot(lamp_plane.xyz, b), dot(lamp_plane.xyz, c)) - lamp_plane.w);
@@ -305,7 +303,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
   barrier();
   gather_occluders();
   for (uint e = lo; e < hi; ++e) {
-    GpuTriangle tri = triangle_at(cut_get(cut_base + sharp_slot[e]).triangle);
+    GpuTriangle tri = triangle_at(cut[cut_base + sharp_slot[e]].triangle);
     uint tests = occluders_of(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c), tri.material);
     sharp_tests[e] = tests;
     if (tests != NU_SHARP_HIDDEN) atomicMax(widest_tests, (tests >> 16) - (tests & 0xffffu));
@@ -355,7 +353,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
       if (current != NU_NO_TRIANGLE) add_sharp_sums(current, all, seen, lit, lit_u, lit_v);
       all = seen = lit = lit_u = lit_v = 0u;
       current = e;
-      emitter_index = cut_get(cut_base + sharp_slot[e]).triangle;
+      emitter_index = cut[cut_base + sharp_slot[e]].triangle;
       GpuTriangle tri = triangle_at(emitter_index);
       material = tri.material;
       a = view_corner(tri.a);
@@ -393,7 +391,7 @@ void shade_sharp_emitters(inout vec3 sum, inout float weight) {
   for (uint e = lo; e < hi; ++e) {
     float area = sharp_area[e];
     if (!(area > 0.0)) continue;
-    uint emitter = cut_get(cut_base + sharp_slot[e]).triangle;
+    uint emitter = cut[cut_base + sharp_slot[e]].triangle;
     GpuTriangle tri = triangle_at(emitter);
     vec3 ea = view_corner(tri.a), eb = view_corner(tri.b), ec = view_corner(tri.c);
     // A triangle is planar: the side it shows is the same in every direction that sees it.
