@@ -34,9 +34,9 @@ struct KernelConfig {
   // error would span more than this many pixels of this view's resolution (levels store the
   // distance at which it spans one pixel of an R = 32 view). Larger: coarser cuts.
   float lod_pixels = kDefaultLodPixels;
-  // One walk per view: the depth pass records the cut (NU_CUT_SLOTS_PER_THREAD triangles per
-  // invocation) and the later passes read the record. false: every pass walks the cut again (the
-  // kernel's path for a cut too large to record), for tests that compare the two.
+  // One walk per view: the walk records the cut (NU_CUT_SLOTS_PER_THREAD triangles per
+  // invocation) and the passes draw the record. false: every pass walks the cut (the kernel's
+  // path for a cut too large to record, taken by every view), for tests that compare the two.
   bool record_cut = true;
   // NU_SHARP_EMITTERS: opaque emitters are shaded from samples below the pixel lattice, their
   // partial occlusion exact to a fraction of a percent at every R up to 32

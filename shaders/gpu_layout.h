@@ -61,11 +61,11 @@ using glm::vec4;
 // ---- Hemisphere views -------------------------------------------------------------------------
 // Invocations per view workgroup (one workgroup renders one view at a time).
 #define NU_VIEW_THREADS 64u
-// One walk per view: the depth pass records the triangles it draws, per invocation, in a scratch
-// table (binding 14, GpuCutEntry), and the later passes read that record instead of walking again.
-// Each invocation has this many entries; a view whose cut has more (some invocation's share
-// overflows) walks again in every pass after the depth pass, as it would without a record (the
-// depth pass itself may run on into the second half of the view's scratch: hemisphere_view.comp).
+// One walk per view: the walk records the triangles it hands each invocation in a scratch table
+// (binding 14, GpuCutEntry), and the depth, id and shade passes draw that record instead of
+// walking again. Each invocation has this many entries; a view whose cut has more (some
+// invocation's share overflows) is rendered again after its workgroup's other views, every pass
+// walking, as it would be without a record (hemisphere_view.comp).
 #define NU_CUT_SLOTS_PER_THREAD 64u
 // Workgroups one kernel dispatch runs at most: each renders views g, g + groups, ... so that the
 // scratch table holds NU_KERNEL_GROUPS views' records whatever the number of views.
@@ -307,6 +307,7 @@ static_assert(sizeof(GpuTriangle) == 16, "GpuTriangle must match its std430 layo
 static_assert(sizeof(GpuLodLevel) == 20, "GpuLodLevel must match its std430 layout");
 static_assert(sizeof(GpuChildRange) == 12, "GpuChildRange must match its std430 layout");
 static_assert(sizeof(GpuViewStats) == 32, "GpuViewStats must match its std430 layout");
+static_assert(NU_MAX_VIEWS_PER_GROUP <= 32, "the kernel's main() keeps a bit per view of a workgroup's dispatch");
 static_assert(sizeof(GpuClusterNode) == 48, "GpuClusterNode must match its std430 layout");
 static_assert(sizeof(GpuCutEntry) == 12, "GpuCutEntry must match its std430 layout");
 static_assert(sizeof(GpuPointSource) == 32, "GpuPointSource must match its std430 layout");

@@ -47,12 +47,14 @@
 // deterministic as the smallest index) and stores each opaque triangle's weight a_T / c_T, or
 // -a_T when it covers no pixel centre. The shade pass sums per pixel, the winner's radiance times
 // its weight, which is the per-triangle sum below gathered in another order; the see-through and
-// sub-pixel triangles are shaded per triangle from one list. When some invocation's share of the
-// record is full, every later pass of that view walks the cut again (the path of a kernel without
-// a record, u_cut_slots = 0), bit for bit what it would give; the depth pass still draws from the
-// record if the share ran on into the list's half of the scratch, and walks too only where even
-// that was full (record()). Workgroup g renders views g, g + groups, ... of the dispatch, reusing
-// its share of the scratch tables.
+// sub-pixel triangles are shaded per triangle from one list. A view whose cut some invocation's
+// share of the record cannot hold writes nothing: once the workgroup has rendered its views,
+// it renders each such view again with every pass walking the cut (the path of a kernel without
+// a record, u_cut_slots = 0), bit for bit what that kernel gives. Not inside render_view: llvmpipe
+// runs every branch's code, so a fallback walk in each pass cost every view a masked lap of the
+// walk per pass (6 % of the kernel's instructions on the valley), where one masked lap of the
+// walking render per workgroup is all that is left. Workgroup g renders views g, g + groups, ...
+// of the dispatch, reusing its share of the scratch tables.
 //
 // Each pixel's winner is set up once: after the id pass the set-up of the triangle each pixel
 // shows goes to a scratch table (binding 16), which the optical-depth, glow and shade passes and
@@ -258,7 +260,7 @@ mat3 view_rotation;
 vec3 view_point;
 vec3 view_offset;
 // This invocation's share of the recorded cut: where the workgroup's record starts, and how many
-// entries this invocation wrote; `recorded`: the whole cut is in the record (no share overflowed).
+// entries this invocation wrote; `recorded`: the passes draw the record (render_view's choice).
 uint cut_base;
 uint cut_count;
 bool cut_full;  // this invocation had more to record than its share holds
@@ -339,11 +341,7 @@ shared uint visited;
 shared uint overflows;
 shared uint culled;
 shared uint background_pixels;  // area mode: pixel centres that see no triangle
-// Bit CUT_LONG: some invocation recorded more than its share, into the view's list half (see
-// record()); bit CUT_FULL: some invocation's entries did not fit even there.
-shared uint cut_overflow;
-#define CUT_LONG 1u
-#define CUT_FULL 2u
+shared uint cut_overflow;  // nonzero: some invocation's share of the record is full (record())
 shared uint cut_entries;        // entries recorded, all invocations together
 shared uint regions_seen[2];    // the invocations' regions_walked together
 shared uvec2 lod_list[2][NU_LOD_LIST_CAPACITY];  // entries as in Roots
@@ -690,13 +688,9 @@ uint pack_pixel_box(vec4 bounds) {
 }
 
 // Appends `entry` (a triangle index, | NU_CUT_SEE_THROUGH) to this invocation's share of the
-// recorded cut (the depth pass fills in the rest of its entry), or marks the record as full. A
-// share may run on into the second half of the view's scratch, where the list of shade_recorded
-// goes: such a record still serves the depth pass, which then needs no walk of its own, but not
-// the passes after it, which walk the cut again (on llvmpipe every walk's loop iterations count
-// towards a limit: see NU_MAX_VIEWS_PER_GROUP in gpu_layout.h).
+// recorded cut (the depth pass fills in the rest of its entry), or marks the share as full.
 void record(uint entry) {
-  if (cut_count < 2u * u_cut_slots) {
+  if (cut_count < u_cut_slots) {
     cut[cut_base + cut_count * NU_VIEW_THREADS + gl_LocalInvocationID.x].triangle = entry;
     ++cut_count;
   } else {
@@ -873,14 +867,12 @@ void shade_recorded(inout vec3 sum, inout float weight) {
   }
 }
 
-// Draws the cut with `pass` after the depth pass: from the record when it holds the whole cut,
-// else by walking it again. Every invocation must call it.
-void draw_cut(int pass, inout vec3 sum, inout float weight) {
-  if (!recorded) {
+// Draws the cut with `pass` after the depth pass: by walking it (walk_every_pass, a constant at
+// each call), else from the record. Every invocation must call it.
+void draw_cut(int pass, bool walk_every_pass, inout vec3 sum, inout float weight) {
+  if (walk_every_pass) {
     walk(pass, sum, weight);
-    return;
-  }
-  if (pass == PASS_ID) {
+  } else if (pass == PASS_ID) {
     for (uint n = 0u; n < cut_count; ++n) claim_recorded(n);
   } else if (pass == PASS_SHADE) {
     shade_recorded(sum, weight);
@@ -893,8 +885,11 @@ void draw_cut(int pass, inout vec3 sum, inout float weight) {
   }
 }
 
-// Renders view `view` of view_points. Every invocation must call it.
-void render_view(uint view) {
+// Renders view `view` of view_points. Every invocation must call it. With walk_every_pass (a
+// constant at each call: the kernel holds both renders) every pass walks the cut; else the walk
+// records it and the passes draw the record, and a view whose record cannot hold its cut stops
+// after the walk, writes nothing and returns false: main() renders it again walking.
+bool render_view(uint view, bool walk_every_pass) {
   uint thread = gl_LocalInvocationID.x;
   uint point_index = view_points[view];
   GpuPoint point = points[point_index];
@@ -928,35 +923,33 @@ void render_view(uint view) {
   culled_count = 0u;
   visited_count = 0u;
   overflow_count = 0u;
-  walk(PASS_RECORD, sum, weight);
-  if (cut_count > u_cut_slots || cut_full) atomicOr(cut_overflow, cut_full ? CUT_FULL : CUT_LONG);
+  // The first walk counts what the view visits and draws: the depth pass's when every pass
+  // walks, else the recording walk, after which the depth pass draws the record.
+  walk(walk_every_pass ? PASS_DEPTH : PASS_RECORD, sum, weight);
+  if (cut_full) atomicOr(cut_overflow, 1u);
   if (cut_count > 0u) atomicAdd(cut_entries, cut_count);
   if (regions_walked.x != 0u) atomicOr(regions_seen[0], regions_walked.x);
   if (regions_walked.y != 0u) atomicOr(regions_seen[1], regions_walked.y);
   barrier();  // cut_overflow
-  recorded = u_cut_slots > 0u && cut_overflow == 0u;
+  if (!walk_every_pass && cut_overflow != 0u) return false;
+  recorded = !walk_every_pass;
 #if NU_PROFILE_STAGE >= 1
-  // The depth pass: over this invocation's share of the record, or walking the cut again where
-  // the record does not hold it.
-  if ((cut_overflow & CUT_FULL) == 0u) {
+  if (!walk_every_pass)
     for (uint n = 0u; n < cut_count; ++n) draw_recorded_depth(n);
-  } else {
-    walk(PASS_DEPTH, sum, weight);
-  }
 #endif
   groupMemoryBarrier();  // the record (read across invocations: pixels claimed by slot)
   barrier();
 #if NU_PROFILE_STAGE >= 2
-  draw_cut(PASS_ID, sum, weight);
+  draw_cut(PASS_ID, walk_every_pass, sum, weight);
   barrier();  // the claims
   fill_winners();
-  if (recorded) build_triangle_list();
+  if (!walk_every_pass) build_triangle_list();
 #endif
 #if NU_TRANSMITTANCE && NU_PROFILE_STAGE >= 3
   // The depth buffer becomes the optical-depth buffer (depths are recomputed from the winners).
   for (uint k = thread; k < NU_DISK_PIXELS; k += NU_VIEW_THREADS) pixel_optics[k] = 0u;
   barrier();
-  draw_cut(PASS_OPTICAL_DEPTH, sum, weight);
+  draw_cut(PASS_OPTICAL_DEPTH, walk_every_pass, sum, weight);
   barrier();
 #endif
 
@@ -972,7 +965,7 @@ void render_view(uint view) {
   // square; area-weighted, it owns the triangles the walk hands it (always the same ones).
 #if NU_COVERAGE == NU_COVERAGE_AREA
 #if NU_PROFILE_STAGE >= 4
-  draw_cut(PASS_SHADE, sum, weight);
+  draw_cut(PASS_SHADE, walk_every_pass, sum, weight);
 #endif
   uint open_sky = 0u;
   float sky_through = 0.0;  // transmittance summed over the background pixels
@@ -991,7 +984,7 @@ void render_view(uint view) {
     if (disk_contains(i, j)) sum += shade(disk_index(i, j), disk_direction(i, j));
   }
 #if NU_TRANSMITTANCE
-  draw_cut(PASS_GLOW, sum, weight);  // the glow of see-through crossings, per pixel
+  draw_cut(PASS_GLOW, walk_every_pass, sum, weight);  // the glow of see-through crossings, per pixel
 #endif
 #endif
   if (drawn_count > 0u) atomicAdd(rasterized, drawn_count);
@@ -1034,9 +1027,10 @@ void render_view(uint view) {
     vec3 e = 3.14159265358979 * mean;
     irradiance_out[point_index] = vec4(e, 0.0);
     radiance_out[point_index] = vec4(material.emission + material.albedo * e * 0.318309886183791, 0.0);
-    stats[view] = GpuViewStats(visited, rasterized, overflows, culled, recorded ? cut_entries : 0u, 0u,
+    stats[view] = GpuViewStats(visited, rasterized, overflows, culled, walk_every_pass ? 0u : cut_entries, 0u,
                                uvec2(regions_seen[0], regions_seen[1]));
   }
+  return true;
 }
 
 void main() {
@@ -1052,5 +1046,13 @@ void main() {
   // The record, then a list (shade_recorded), then the occluder list (gi/sharp_emitters.glsl).
   cut_base = gl_WorkGroupID.x * (2u * NU_VIEW_THREADS * u_cut_slots + NU_SHARP_OCCLUDER_ROWS);
   disk_build_rows(gl_LocalInvocationID.x, NU_VIEW_THREADS);
-  for (uint v = gl_WorkGroupID.x; v < view_count; v += gl_NumWorkGroups.x) render_view(u_view_base + v);
+  // The views whose record could not hold the cut, a bit for each turn of this workgroup (at most
+  // NU_MAX_VIEWS_PER_GROUP turns a dispatch, checked in gpu_layout.h), are rendered again walking
+  // every pass after the others: on llvmpipe a loop over none still runs its body once, masked,
+  // which costs once a workgroup, not once a view. The same in every invocation.
+  uint walk_again = 0u, turn = 0u;
+  for (uint v = gl_WorkGroupID.x; v < view_count && turn < 32u; v += gl_NumWorkGroups.x, ++turn)
+    if (!render_view(u_view_base + v, false)) walk_again |= 1u << turn;
+  for (; walk_again != 0u; walk_again &= walk_again - 1u)
+    render_view(u_view_base + gl_WorkGroupID.x + uint(findLSB(walk_again)) * gl_NumWorkGroups.x, true);
 }

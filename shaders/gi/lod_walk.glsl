@@ -112,6 +112,10 @@ WalkItem walk_item(uint k, uint total, uint source, uint entries, bool first_vis
   return item;
 }
 
+// Whether the walk of `pass` counts what the view visits, culls and leaves out: a view's first walk
+// (render_view), the recording walk or, where every pass walks, the depth pass's.
+bool counts_the_cut(int pass) { return pass == PASS_RECORD || pass == PASS_DEPTH; }
+
 // Ranges of at most this many items may be merged with the range before them (so that a merged
 // entry of a step's NU_VIEW_THREADS items stays within the entry's 16-bit count).
 #define NU_LOD_MERGE_MAX_COUNT 1023u
@@ -225,9 +229,9 @@ void walk(int pass, inout vec3 sum, inout float weight) {
       uint level = entry.y & 0xffffu;
       bool node = level == NU_NODE_LEVEL;
       chunk_items += entry.y >> 16;
-      if (pass == PASS_RECORD && !node) visited_count += entry.y >> 16;
+      if (counts_the_cut(pass) && !node) visited_count += entry.y >> 16;
       // A root of triangles, not of nodes: the view stands in no regions, so it may see them all.
-      if (pass == PASS_RECORD && source == 2u && !node) regions_walked = uvec2(~0u);
+      if (counts_the_cut(pass) && source == 2u && !node) regions_walked = uvec2(~0u);
       chunk_refines = chunk_refines || node || level_distance_threshold(level) > 0.0;
     }
     if (thread == 0u) lod_refines[(round + 1u) & 1u] = 0u;  // for the next round; nobody reads it in this one
@@ -263,7 +267,7 @@ void walk(int pass, inout vec3 sum, inout float weight) {
       bool refused = false;
       for (uint base = 0u; base < total; base += NU_VIEW_THREADS) {
         uint k = base + thread;
-        WalkItem item = walk_item(k, total, source, entries, pass == PASS_RECORD && phase == WALK_FIRST);
+        WalkItem item = walk_item(k, total, source, entries, counts_the_cut(pass) && phase == WALK_FIRST);
         bool emit = hands_on(item, tighten);
         StepSlots slots = ballot_step(emit, item.child, step);
         uint slot = filled + slots.slot;
@@ -272,7 +276,7 @@ void walk(int pass, inout vec3 sum, inout float weight) {
         // FIRST draws what refines at no distance; FINAL what would refine but was left out (one
         // call of draw(): each is a copy of the rasterizer in the compiled kernel).
         bool wanted = hands_on(item, 1.0), left_out = wanted && !queued;
-        if (phase == WALK_FINAL && pass == PASS_RECORD && left_out) ++overflow_count;
+        if (phase == WALK_FINAL && counts_the_cut(pass) && left_out) ++overflow_count;
         bool drawn = phase == WALK_FIRST ? k < total && !emit : phase == WALK_FINAL && left_out;
         if (drawn && !item.node) draw(item.index, pass, sum, weight);
         // Some start's slot is past the list (the first emitting item of a step always starts).

@@ -1,9 +1,9 @@
-"""One walk per view (shaders/gi/hemisphere_view.comp): the depth pass records the cut it draws and
-the later passes read the record. Against the kernel that walks again in every pass (its path for
-a cut too large to record) it draws the same triangles and gives the same irradiance (the area
-sums gathered per pixel instead of per triangle: equal to float rounding); a view whose cut
-overflows the record takes that path, bit for bit; and the views a workgroup loops over give the
-same bits whatever the dispatch's size."""
+"""One walk per view (shaders/gi/hemisphere_view.comp): the walk records the cut and the depth, id
+and shade passes draw the record. Against the kernel that walks in every pass (its path for a cut
+too large to record) it draws the same triangles and gives the same irradiance (the area sums
+gathered per pixel instead of per triangle: equal to float rounding); a view whose cut overflows
+the record is rendered again on that path, bit for bit, also among a workgroup's other views; and
+the views a workgroup loops over give the same bits whatever the dispatch's size."""
 import numpy as np
 import pytest
 
@@ -51,12 +51,20 @@ def test_the_recorded_cut_gives_what_walking_every_pass_gives(gl_session, valley
     assert (recorded.stats["triangles_recorded"] <= RECORD_CAPACITY).all()
 
 
-def test_a_cut_too_large_to_record_walks_every_pass_bit_for_bit(gl_session):
-    """A receiver under a disk lamp, over a floor of more triangles than the record holds."""
+def lamp_under_a_large_ceiling():
+    """Points 0-8: a small floor whose views see more triangles than the record holds; 9-137: a disk
+    lamp facing it; 138-2538: the ceiling above both (4,608 triangles), whose views see the floor and
+    the lamp's back (136 triangles)."""
     s = Scene()
     s.add_mesh(*sc.grid((0, 0, 0), UP, 0.1, 2), s.material(albedo=0.5))
     s.add_mesh(*sc.disk((0, 1, 0), DOWN, 1.0, 128), s.material(emission=1.0))
-    s.add_mesh(*sc.grid((0, 2, 0), DOWN, 6.0, 48), s.material(albedo=0.5, emission=0.25))  # 4,608 triangles
+    s.add_mesh(*sc.grid((0, 2, 0), DOWN, 6.0, 48), s.material(albedo=0.5, emission=0.25))
+    return s
+
+
+def test_a_cut_too_large_to_record_walks_every_pass_bit_for_bit(gl_session):
+    """A receiver under a disk lamp, over a floor of more triangles than the record holds."""
+    s = lamp_under_a_large_ceiling()
     views = [4]
     recorded = HemisphereKernel(gl_session, 16, "area").run(s, s.emission(), views=views)
     walked = HemisphereKernel(gl_session, 16, "area", record_cut=False).run(s, s.emission(), views=views)
@@ -64,6 +72,24 @@ def test_a_cut_too_large_to_record_walks_every_pass_bit_for_bit(gl_session):
     assert recorded.stats["triangles_recorded"][0] == 0
     assert recorded.irradiance[4].tobytes() == walked.irradiance[4].tobytes()
     assert recorded.irradiance[4, 0] > 0
+
+
+def test_views_rendered_again_among_a_workgroups_views_keep_their_bits(gl_session):
+    """Two workgroups, four views each (g renders views g, g + 2, ...): the floor's views (turns 1
+    and 3 of the first, 0 and 2 of the second) are rendered again walking after the others of their
+    workgroup, and every view gives the bits it gives in a workgroup of its own. Every point sends out radiance (1 + its
+    emission), so that every view sees some."""
+    s = lamp_under_a_large_ceiling()
+    views = np.array([9, 4, 0, 200, 10, 8, 2, 300], dtype=np.uint32)
+    floor = views < 9
+    radiance = (1.0 + s.emission()).astype(np.float32)
+    two = HemisphereKernel(gl_session, 16, "area", max_groups=2).run(s, radiance, views=views)
+    wide = HemisphereKernel(gl_session, 16, "area").run(s, radiance, views=views)
+    assert (two.stats["triangles_recorded"][floor] == 0).all()
+    assert (two.stats["triangles_recorded"][~floor] > 0).all()
+    assert (two.irradiance[views] > 0).all()
+    assert two.irradiance.tobytes() == wide.irradiance.tobytes()
+    assert (two.stats == wide.stats).all()
 
 
 def test_views_per_workgroup_do_not_change_a_bit(gl_session, valley):
