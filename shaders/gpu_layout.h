@@ -225,14 +225,14 @@ struct GpuViewStats {
   uvec2 regions_seen;
 };
 
-// One triangle of a view's recorded cut (binding 14): written by the depth pass, its weight by the
-// id pass. weight: area-weighted, the triangle's projected solid angle in pixels per pixel centre
-// it covers (> 0), minus that solid angle when it covers none (< 0: shaded at its centroid), 0
-// when it adds nothing.
+// One triangle of a view's recorded cut (binding 14): its index written by the walk, the rest by
+// the depth pass. weight: area-weighted, the triangle's projected solid angle in pixels per pixel
+// centre it covers (> 0), minus that solid angle when it covers none (< 0: shaded at its
+// centroid), 0 when it adds nothing.
 struct GpuCutEntry {
   uint triangle;  // index, | NU_CUT_SEE_THROUGH for see-through materials
   // Opaque triangles, area-weighted: projected solid angle over the pixel centres covered, or its
-  // negative when none is covered (the sign bit says so, also for 0: the id pass skips those).
+  // negative when none is covered (the sign bit says so, also for 0: shaded per triangle).
   float weight;
   // Opaque triangles: the pixels its bound touches, a pixel wider on every side than the centres
   // it can cover (columns lo, rows lo, columns hi, rows hi; 8 bits each), for the sharp emitters'

@@ -42,10 +42,11 @@
 // One walk per view: the walk records every triangle it would draw in its invocation's share of a
 // scratch table (binding 14: entry n of invocation i at slot n * NU_VIEW_THREADS + i), and the depth
 // pass then draws each invocation's share (not inside the walk's steps: see "Cost on a CPU
-// rasterizer"), storing each entry's weight and pixel box. The id pass
-// then claims pixels with record slots (atomicMin: the smallest slot at the final depth, as
-// deterministic as the smallest index) and stores each opaque triangle's weight a_T / c_T, or
-// -a_T when it covers no pixel centre. The shade pass sums per pixel, the winner's radiance times
+// rasterizer"), storing each entry's weight a_T / c_T, or -a_T when it covers no pixel centre,
+// and its pixel box. The id pass then claims pixels with record slots (atomicMin: the smallest
+// slot at the final depth, as deterministic as the smallest index), but only for the triangles
+// that were in front at some pixel when the depth pass drew them, dealt out evenly (the others
+// cannot win a pixel; draw_recorded_depth). The shade pass sums per pixel, the winner's radiance times
 // its weight, which is the per-triangle sum below gathered in another order; the see-through and
 // sub-pixel triangles are shaded per triangle from one list. A view whose cut some invocation's
 // share of the record cannot hold writes nothing: once the workgroup has rendered its views,
@@ -343,6 +344,7 @@ shared uint culled;
 shared uint background_pixels;  // area mode: pixel centres that see no triangle
 shared uint cut_overflow;  // nonzero: some invocation's share of the record is full (record())
 shared uint cut_entries;        // entries recorded, all invocations together
+shared uint claimants;          // record slots listed for the id pass (draw_recorded_depth)
 shared uint regions_seen[2];    // the invocations' regions_walked together
 shared uvec2 lod_list[2][NU_LOD_LIST_CAPACITY];  // entries as in Roots
 shared uint lod_prefix[NU_LOD_LIST_CAPACITY];  // triangles before each entry of the list walked now
@@ -533,7 +535,9 @@ void rasterize(GpuTriangle tri, uint claim, SphericalTriangle t, vec4 bounds, in
       uint depth = floatBitsToUint(spherical_triangle_depth(t, d));
       ++covered;
       if (pass == PASS_DEPTH) {
-        atomicMin(pixel_depth[k], depth);
+        // `won`: pixels where the triangle was in front (or level) when it drew; depths only
+        // fall, so a triangle with none cannot claim any pixel in the id pass.
+        if (atomicMin(pixel_depth[k], depth) >= depth) ++won;
         continue;
       }
       if (depth == pixel_depth[k]) atomicMin(pixel_triangle[k], claim);
@@ -700,8 +704,8 @@ void record(uint entry) {
 
 // The weight an opaque triangle's record entry holds, from the `covered` pixel centres the depth
 // pass counted: area-weighted, a_T / c_T, or -a_T when it covers none (0 or -0 when its area is
-// not positive); point-sampled, 1 or -0. Its sign bit says that it covers no pixel centre: the id
-// pass skips it and the shade pass shades it per triangle.
+// not positive); point-sampled, 1 or -0. Its sign bit says that it covers no pixel centre (then
+// it claims none): the shade pass shades it per triangle.
 float recorded_weight(vec3 a, vec3 b, vec3 c, uint covered) {
 #if NU_COVERAGE == NU_COVERAGE_AREA
   float area = area_in_pixels(a, b, c);
@@ -711,8 +715,6 @@ float recorded_weight(vec3 a, vec3 b, vec3 c, uint covered) {
   return covered > 0u ? 1.0 : uintBitsToFloat(0x80000000u);  // -0
 #endif
 }
-
-bool covers_no_pixel(float weight) { return (floatBitsToUint(weight) & 0x80000000u) != 0u; }
 
 // What a pass does with a drawn triangle (see the PASS_ names). PASS_RECORD appends it to the
 // record where a later pass can see it: an opaque triangle that sets up, a see-through one with a
@@ -764,7 +766,12 @@ uint cut_slot(uint n) { return n * NU_VIEW_THREADS + gl_LocalInvocationID.x; }
 #include "gi/sharp_emitters.glsl"
 
 // The depth pass over recorded entry n: an opaque triangle lowers the depth of the pixels it
-// covers, and its entry gets its weight and pixel box (a see-through one's are zero).
+// covers, and its entry gets its weight and pixel box (a see-through one's are zero). One that was
+// in front at some pixel when it drew goes on the id pass's list of claimants, in the second half
+// of the view's scratch (build_triangle_list's list comes later), in whatever order the
+// invocations take their places: the claims are atomicMin, so their order changes nothing. A
+// triangle already behind at every pixel it covers can win none (depths only fall), and the id
+// pass deals the rest out evenly: a tenth of the record on the valley at R = 32 (71 of 687).
 void draw_recorded_depth(uint n) {
   uint slot = cut_base + cut_slot(n);
   uint entry = cut[slot].triangle;
@@ -777,26 +784,25 @@ void draw_recorded_depth(uint n) {
     GpuTriangle tri = triangle_at(entry);
     load_triangle_corners(tri, true, t, bounds, a, b, c);  // it set up when the walk recorded it
     ++drawn_count;
-    uint covered = 0u, unused_won = 0u;
+    uint covered = 0u, in_front = 0u;
     vec3 unused_seen = vec3(0.0);
-    rasterize(tri, entry, t, bounds, PASS_DEPTH, MATERIAL_OPAQUE, false, covered, unused_won, unused_seen);
+    rasterize(tri, entry, t, bounds, PASS_DEPTH, MATERIAL_OPAQUE, false, covered, in_front, unused_seen);
     weight = recorded_weight(a, b, c, covered);
     box = pack_pixel_box(bounds);
+    if (in_front > 0u) cut[cut_base + NU_VIEW_THREADS * u_cut_slots + atomicAdd(claimants, 1u)].triangle = cut_slot(n);
   }
   cut[slot].weight = weight;
   cut[slot].pixels = box;
 }
 
-// The id pass over recorded entry n: an opaque triangle that covers a pixel centre claims the
-// pixels it wins at their final depth with its slot.
-void claim_recorded(uint n) {
-  uint slot = cut_slot(n);
-  GpuCutEntry e = cut[cut_base + slot];
-  if ((e.triangle & NU_CUT_SEE_THROUGH) != 0u || covers_no_pixel(e.weight)) return;
+// The id pass over the record entry at `slot` (one of the depth pass's claimants: an opaque
+// triangle that covers a pixel centre): it claims the pixels it wins at their final depth with its
+// slot.
+void claim_recorded(uint slot) {
   SphericalTriangle t;
   vec4 bounds;
   vec3 a, b, c;
-  GpuTriangle tri = triangle_at(e.triangle);
+  GpuTriangle tri = triangle_at(cut[cut_base + slot].triangle);
   load_triangle_corners(tri, true, t, bounds, a, b, c);  // it succeeded in the depth pass, which recorded it
   uint unused_covered = 0u, unused_won = 0u;
   vec3 unused_seen = vec3(0.0);
@@ -873,7 +879,8 @@ void draw_cut(int pass, bool walk_every_pass, inout vec3 sum, inout float weight
   if (walk_every_pass) {
     walk(pass, sum, weight);
   } else if (pass == PASS_ID) {
-    for (uint n = 0u; n < cut_count; ++n) claim_recorded(n);
+    uint list = cut_base + NU_VIEW_THREADS * u_cut_slots;
+    for (uint i = gl_LocalInvocationID.x; i < claimants; i += NU_VIEW_THREADS) claim_recorded(cut[list + i].triangle);
   } else if (pass == PASS_SHADE) {
     shade_recorded(sum, weight);
   } else {
@@ -912,6 +919,7 @@ bool render_view(uint view, bool walk_every_pass) {
     background_pixels = 0u;
     cut_overflow = 0u;
     cut_entries = 0u;
+    claimants = 0u;
     regions_seen[0] = regions_seen[1] = 0u;
   }
   barrier();
