@@ -763,6 +763,10 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
 // The record slot of this invocation's entry n.
 uint cut_slot(uint n) { return n * NU_VIEW_THREADS + gl_LocalInvocationID.x; }
 
+// Where the second half of the view's scratch starts: the depth pass's list of claimants for the
+// id pass, then build_triangle_list's list for the passes after it.
+uint list_base() { return cut_base + NU_VIEW_THREADS * u_cut_slots; }
+
 #include "gi/sharp_emitters.glsl"
 
 // The depth pass over recorded entry n: an opaque triangle lowers the depth of the pixels it
@@ -789,7 +793,7 @@ void draw_recorded_depth(uint n) {
     rasterize(tri, entry, t, bounds, PASS_DEPTH, MATERIAL_OPAQUE, false, covered, in_front, unused_seen);
     weight = recorded_weight(a, b, c, covered);
     box = pack_pixel_box(bounds);
-    if (in_front > 0u) cut[cut_base + NU_VIEW_THREADS * u_cut_slots + atomicAdd(claimants, 1u)].triangle = cut_slot(n);
+    if (in_front > 0u) cut[list_base() + atomicAdd(claimants, 1u)].triangle = cut_slot(n);
   }
   cut[slot].weight = weight;
   cut[slot].pixels = box;
@@ -827,7 +831,7 @@ void build_triangle_list() {
   uint mine = sub_pixel | (clear << 16);  // at most NU_VIEW_THREADS * u_cut_slots each
   uvec2 scan = workgroup_scan(mine);
   uint before = scan.x, all = scan.y;
-  uint list = cut_base + NU_VIEW_THREADS * u_cut_slots;  // the second half of the view's scratch
+  uint list = list_base();
   uint next_sub_pixel = before & 0xffffu, next_clear = (all & 0xffffu) + (before >> 16);
   for (uint n = 0u; n < cut_count; ++n) {
     GpuCutEntry e = cut[cut_base + cut_slot(n)];
@@ -848,7 +852,7 @@ void shade_recorded(inout vec3 sum, inout float weight) {
   uint thread = gl_LocalInvocationID.x;
   uint sub_pixel_total = list_counts & 0xffffu;
   uint clear_total = list_counts >> 16;
-  uint list = cut_base + NU_VIEW_THREADS * u_cut_slots;
+  uint list = list_base();
 #if NU_SHARP_ON
   shade_sharp_emitters(sum, weight);
 #endif
@@ -879,12 +883,12 @@ void draw_cut(int pass, bool walk_every_pass, inout vec3 sum, inout float weight
   if (walk_every_pass) {
     walk(pass, sum, weight);
   } else if (pass == PASS_ID) {
-    uint list = cut_base + NU_VIEW_THREADS * u_cut_slots;
+    uint list = list_base();
     for (uint i = gl_LocalInvocationID.x; i < claimants; i += NU_VIEW_THREADS) claim_recorded(cut[list + i].triangle);
   } else if (pass == PASS_SHADE) {
     shade_recorded(sum, weight);
   } else {
-    uint list = cut_base + NU_VIEW_THREADS * u_cut_slots + (list_counts & 0xffffu);
+    uint list = list_base() + (list_counts & 0xffffu);
     for (uint i = gl_LocalInvocationID.x; i < (list_counts >> 16); i += NU_VIEW_THREADS) {
       uint entry = cut[list + i].triangle;
       draw(entry & ~NU_CUT_SEE_THROUGH, pass, sum, weight);

@@ -77,8 +77,8 @@ def test_a_cut_too_large_to_record_walks_every_pass_bit_for_bit(gl_session):
 def test_views_rendered_again_among_a_workgroups_views_keep_their_bits(gl_session):
     """Two workgroups, four views each (g renders views g, g + 2, ...): the floor's views (turns 1
     and 3 of the first, 0 and 2 of the second) are rendered again walking after the others of their
-    workgroup, and every view gives the bits it gives in a workgroup of its own. Every point sends out radiance (1 + its
-    emission), so that every view sees some."""
+    workgroup, and every view gives the bits it gives in a workgroup of its own. Every point sends
+    out radiance (1 + its emission), so that every view sees some."""
     s = lamp_under_a_large_ceiling()
     views = np.array([9, 4, 0, 200, 10, 8, 2, 300], dtype=np.uint32)
     floor = views < 9
