@@ -185,10 +185,14 @@ def test_nothing_is_relit_when_nothing_moves(nusselt_bin, tmp_path):
 
 
 def test_the_game_window_under_xvfb_is_lit(nusselt_bin, tmp_path):
+    # The window's frames are as long as the wall clock says, and the lighting's blend and the
+    # automatic exposure's adaptation follow them: with the sun held and the lighting shown at
+    # once, the picture does not depend on how fast this machine draws eight frames (a fast one
+    # otherwise caught the lighting blending in faster than the exposure followed: white ground).
     shot = tmp_path / "shot.png"
     done = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1280x720x24", str(nusselt_bin), "game", str(HILLSIDE),
-                           "--frames", "8", "--res", "8", "--time", "15", "--width", "640", "--height", "360",
-                           "--screenshot", str(shot)],
+                           "--frames", "8", "--res", "8", "--time", "15", "--time-speed", "0", "--blend", "0",
+                           "--width", "640", "--height", "360", "--screenshot", str(shot)],
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
     frame = image(shot)
