@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import moderngl
 import numpy as np
 
+from . import buffer_texture as bt
 from .buffers import read_array, storage_buffer
 from .gl import compile_compute
 from .layout import (CONSTANTS, GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_CUT_ENTRY, GPU_LOD_LEVEL, GPU_VIEW_STATS,
@@ -64,18 +65,31 @@ def uses_transmittance(materials: np.ndarray) -> bool:
     return bool(len(materials)) and bool((materials["kind"] >= CONSTANTS["NU_MATERIAL_TRANSPARENT"]).any())
 
 
+# NU_TEXEL_TABLES: (texture unit, storage-buffer binding, texel format) of each table the kernel
+# fetches as texels, as gi::HemisphereKernel::bind binds them: points (two texels each, the
+# position first), triangles, radiance, materials (two texels), child ranges, nodes (three),
+# roots and levels (five R32F each); and the unit of the winner table's view, which is image unit 0.
+TEXEL_TABLES = ((0, 0, bt.GL_RGBA32F), (1, 1, bt.GL_RGBA32UI), (2, 3, bt.GL_RGBA32F), (3, 2, bt.GL_RGBA32F),
+                (4, 9, bt.GL_RGB32UI), (6, 13, bt.GL_RGBA32UI), (7, 11, bt.GL_RG32UI), (8, 10, bt.GL_R32F))
+WINNER_UNIT = 5
+
+
 class HemisphereKernel:
     """The kernel at one resolution and coverage mode; each run compiles (once) and uses the
     variant its materials need, as the engine does: NU_TRANSMITTANCE only for see-through kinds."""
 
     def __init__(self, ctx: moderngl.Context, res: int = 32, coverage: str = "area",
                  lod_pixels: float = DEFAULT_LOD_PIXELS, record_cut: bool = True,
-                 max_groups: int = CONSTANTS["NU_KERNEL_GROUPS"], sharp_emitters: bool = False):
+                 max_groups: int = CONSTANTS["NU_KERNEL_GROUPS"], sharp_emitters: bool = False,
+                 texel_tables: bool = True):
         """`record_cut`: one walk per view, the later passes reading the record (gi::KernelConfig);
         False: every pass walks again, the kernel's path for a cut too large to record.
         `sharp_emitters`: emitters shaded from samples below the pixel lattice (NU_SHARP_EMITTERS,
         gi::KernelConfig::sharp_emitters; shaders/gi/sharp_emitters.glsl).
-        `max_groups`: workgroups per dispatch at most (the engine's NU_KERNEL_GROUPS)."""
+        `max_groups`: workgroups per dispatch at most (the engine's NU_KERNEL_GROUPS).
+        `texel_tables`: the tables read as buffer textures and the winner table as an image
+        (NU_TEXEL_TABLES, gi::KernelConfig::texel_tables: the engine's choice, cheaper on llvmpipe);
+        False: every table a storage buffer, the same bits."""
         self.ctx = ctx
         self.res = res
         self.coverage = coverage
@@ -83,6 +97,10 @@ class HemisphereKernel:
         self.cut_slots = CONSTANTS["NU_CUT_SLOTS_PER_THREAD"] if record_cut else 0
         self.max_groups = max_groups
         self.sharp_emitters = sharp_emitters
+        self.texel_tables = texel_tables
+        # Texture units of the kernel's samplers (NU_TEXEL_TABLES), and the winner table's view.
+        units = [unit for unit, _, _ in TEXEL_TABLES] + [WINNER_UNIT]
+        self._texels = {unit: bt.BufferTexture() for unit in units} if texel_tables else {}
         self.occluder_rows = CONSTANTS["NU_SHARP_OCCLUDERS"] if sharp_emitters else 0  # NU_SHARP_OCCLUDER_ROWS
         self._variants: dict[bool, moderngl.ComputeShader] = {}
         self._cut_table: moderngl.Buffer | None = None
@@ -95,7 +113,8 @@ class HemisphereKernel:
             self._variants[transmittance] = compile_compute(
                 self.ctx, "gi/hemisphere_view.comp",
                 {"NU_VIEW_RES": str(self.res), "NU_COVERAGE": COVERAGE_MODES[self.coverage],
-                 "NU_TRANSMITTANCE": str(int(transmittance)), "NU_SHARP_EMITTERS": str(int(self.sharp_emitters))})
+                 "NU_TRANSMITTANCE": str(int(transmittance)), "NU_SHARP_EMITTERS": str(int(self.sharp_emitters)),
+                 "NU_TEXEL_TABLES": str(int(self.texel_tables))})
         return self._variants[transmittance]
 
     def cut_table(self, groups: int) -> moderngl.Buffer:
@@ -131,6 +150,8 @@ class HemisphereKernel:
         for table in (self._cut_table, self._winner_table):
             if table is not None:
                 table.release()
+        for view in self._texels.values():
+            view.release()
 
     def run(self, scene: Scene, radiance_in: np.ndarray, views: np.ndarray | None = None,
             background=(0.0, 0.0, 0.0), origin_offset: float = DEFAULT_ORIGIN_OFFSET,
@@ -180,7 +201,7 @@ class HemisphereKernel:
         def table(a):  # a zero-sized SSBO cannot be bound
             return a if len(a) else np.zeros(1, a.dtype)
 
-        buffers = [
+        buffers = [  # in binding order, binding 12 (the capture variant's) left out
             storage_buffer(self.ctx, points, binding=0),
             storage_buffer(self.ctx, table(triangles), binding=1),
             storage_buffer(self.ctx, table(materials), binding=2),
@@ -203,7 +224,15 @@ class HemisphereKernel:
         cut_table = self.cut_table(groups)
         cut_table.bind_to_storage_buffer(14)
         cut_table.bind_to_storage_buffer(15)  # unread: the view count is a uniform here
-        self.winner_table(groups).bind_to_storage_buffer(16)
+        winners = self.winner_table(groups)
+        winners.bind_to_storage_buffer(16)
+        if self.texel_tables:  # the same units and formats as gi::HemisphereKernel::bind and bind_scratch
+            bt.texture_fetch_barrier()
+            by_binding = dict(zip([*range(12), 13], buffers))
+            for unit, binding, texel_format in TEXEL_TABLES:
+                self._texels[unit].bind(unit, by_binding[binding], texel_format)
+            self._texels[WINNER_UNIT].bind(WINNER_UNIT, winners, bt.GL_RGBA32F)
+            self._texels[WINNER_UNIT].bind_image(0, bt.GL_RGBA32F)
         shader = self.variant(uses_transmittance(materials))
         shader["u_root_count"] = len(roots) if len(triangles) else 0
         if "u_see_through_root_count" in shader:  # the plain variant has no see-through passes

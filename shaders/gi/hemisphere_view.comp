@@ -104,8 +104,8 @@
 // default 0), NU_CAPTURE (0 or 1; default 0: 1 also writes every pixel's radiance, what the view
 // shows, to binding 12 for display; the sums are unchanged), NU_TEXEL_TABLES (0 or 1; default 0:
 // 1 reads the point, triangle, radiance, material, child-range, node, root and level tables as
-// buffer textures and the winner table as an image, the engine's choice; the Python harness binds
-// storage buffers only).
+// buffer textures and the winner table as an image, the engine's choice and the Python harness's
+// default).
 #include "gpu_layout.h"
 
 #ifndef NU_VIEW_RES
