@@ -1,6 +1,7 @@
 """Views per second on the engine's own scenes at every view resolution: the source write-up's
 first version (the same views one at a time through the GL pipeline, raster_baseline.py) next
-to the compute kernel point-sampled and area-weighted (with LOD), in one run, as Markdown.
+to the compute kernel point-sampled and area-weighted (with LOD, and its tables read as the engine
+reads them: buffer textures, NU_TEXEL_TABLES), in one run, as Markdown.
 
     .venv/bin/python -m nusselt_harness.bench_scenes [--scenes cornell valley] [--views 256]
 
@@ -45,6 +46,8 @@ def main():
                              "patches refine by lit walls")
     parser.add_argument("--static-patches", action="store_true",
                         help="flat patches refine by their cells' size alone (nusselt irradiance --static-patches)")
+    parser.add_argument("--storage-tables", action="store_true",
+                        help="the kernel reads its tables as storage buffers (NU_TEXEL_TABLES = 0), not as the engine does")
     parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
     args = parser.parse_args()
     ctx = create_context()
@@ -62,12 +65,15 @@ def main():
             light.release()
         print(f"\n`{name}`: {len(flat.points):,} points, {len(flat.finest_triangles()):,} finest-level triangles, "
               f"{len(views)} views rendered, reading the radiance after {args.bounces} bounces (R = 32), flat patches "
-              f"refined by {'their cells' if args.static_patches else 'radiance'}.\n")
+              f"refined by {'their cells' if args.static_patches else 'radiance'}, the kernel's tables read as "
+              f"{'storage buffers' if args.storage_tables else 'buffer textures'}.\n")
         print("| R | raster views/s | point views/s | area views/s | raster vs area | point vs area |")
         print("|---|---|---|---|---|---|")
         for res in (8, 16, 32, 64):
             raster = RasterBaseline(ctx, res)
-            point, area = HemisphereKernel(ctx, res, "point"), HemisphereKernel(ctx, res, "area")
+            texels = not args.storage_tables
+            point = HemisphereKernel(ctx, res, "point", texel_tables=texels)
+            area = HemisphereKernel(ctx, res, "area", texel_tables=texels)
             raster.run_flat(flat, radiance, views[:4])  # warm up (compile)
             t_raster, e_raster = timed(lambda: raster.run_flat(flat, radiance, views), args.repeats)
             t_point, r_point = timed(lambda: point.run_flat(flat, radiance, views, radiance_refinement=by_radiance),
