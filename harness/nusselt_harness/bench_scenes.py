@@ -74,7 +74,14 @@ def main():
             texels = not args.storage_tables
             point = HemisphereKernel(ctx, res, "point", texel_tables=texels)
             area = HemisphereKernel(ctx, res, "area", texel_tables=texels)
-            raster.run_flat(flat, radiance, views[:4])  # warm up (compile)
+            # Warm every method up (compile) before any is timed, the kernels first: llvmpipe builds a
+            # compute shader's code at its first dispatch, and a kernel first dispatched after the GL
+            # pipeline had drawn ran at about half its rate for the rest of the process (cornell at
+            # R = 8 and 32, storage buffers or textures; BENCHMARKS.md, "The harness on the engine's
+            # table reads").
+            for kernel in (point, area):
+                kernel.run_flat(flat, radiance, views[:4], radiance_refinement=by_radiance)
+            raster.run_flat(flat, radiance, views[:4])
             t_raster, e_raster = timed(lambda: raster.run_flat(flat, radiance, views), args.repeats)
             t_point, r_point = timed(lambda: point.run_flat(flat, radiance, views, radiance_refinement=by_radiance),
                                      args.repeats)
