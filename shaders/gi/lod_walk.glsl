@@ -151,14 +151,10 @@ StepSlots ballot_step(bool emit, uvec2 child, uint step) {
   uvec2 before = step_ends[max(thread, 1u) - 1u];
   bool joins = mergeable && thread > 0u && before.x == child.x && before.y == level;
   bool starts = emit && !joins;
-  if (starts) {
-    if (thread < 32u) atomicOr(step_ballot[parity].x, 1u << thread);
-    else atomicOr(step_ballot[parity].y, 1u << (thread - 32u));
-  }
-  if (joins) {
-    if (thread < 32u) atomicOr(step_ballot[parity].z, 1u << thread);
-    else atomicOr(step_ballot[parity].w, 1u << (thread - 32u));
-  }
+  // One atomic for either ballot, its word picked per invocation (starts and joins exclude each
+  // other): on llvmpipe each atomic is a loop over the SIMD lanes whether or not a lane takes part,
+  // and a word chosen per lane costs that loop no more than a constant one.
+  if (starts || joins) atomicOr(step_ballot[parity][(joins ? 2u : 0u) + thread / 32u], 1u << (thread % 32u));
   if (thread == 0u) step_ballot[parity ^ 1u] = uvec4(0u);  // the next step's
   barrier();
   uvec4 words = step_ballot[parity];  // NU_VIEW_THREADS = 64: starts in xy, joins in zw
