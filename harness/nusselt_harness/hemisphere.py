@@ -201,21 +201,15 @@ class HemisphereKernel:
         def table(a):  # a zero-sized SSBO cannot be bound
             return a if len(a) else np.zeros(1, a.dtype)
 
-        buffers = [  # in binding order, binding 12 (the capture variant's) left out
-            storage_buffer(self.ctx, points, binding=0),
-            storage_buffer(self.ctx, table(triangles), binding=1),
-            storage_buffer(self.ctx, table(materials), binding=2),
-            storage_buffer(self.ctx, radiance4, binding=3),
-            storage_buffer(self.ctx, views, binding=4),
-            storage_buffer(self.ctx, nbytes=16 * count, binding=5),
-            storage_buffer(self.ctx, nbytes=16 * count, binding=6),
-            storage_buffer(self.ctx, nbytes=GPU_VIEW_STATS.itemsize * max(1, len(views)), binding=7),
-            storage_buffer(self.ctx, nudge4, binding=8),
-            storage_buffer(self.ctx, table(children), binding=9),
-            storage_buffer(self.ctx, table(levels), binding=10),
-            storage_buffer(self.ctx, table(np.ascontiguousarray(roots, dtype=np.uint32)), binding=11),
-            storage_buffer(self.ctx, table(np.zeros(0, GPU_CLUSTER_NODE) if nodes is None else nodes), binding=13),
-        ]
+        # Storage-buffer binding -> buffer (12, the capture variant's, unused here): the tables, then
+        # the outputs (irradiance, radiance, stats), zeroed.
+        tables = {0: points, 1: table(triangles), 2: table(materials), 3: radiance4, 4: views, 8: nudge4,
+                  9: table(children), 10: table(levels), 11: table(np.ascontiguousarray(roots, dtype=np.uint32)),
+                  13: table(np.zeros(0, GPU_CLUSTER_NODE) if nodes is None else nodes)}
+        outputs = {5: 16 * count, 6: 16 * count, 7: GPU_VIEW_STATS.itemsize * max(1, len(views))}
+        buffers = {binding: storage_buffer(self.ctx, a, binding=binding) for binding, a in tables.items()}
+        buffers.update({binding: storage_buffer(self.ctx, nbytes=size, binding=binding)
+                        for binding, size in outputs.items()})
         # The recorded cuts: one per workgroup, each looping over its share of a dispatch's views,
         # at most NU_MAX_VIEWS_PER_GROUP of them, one at R = 64 (gi::max_views_per_group: an R = 64
         # view whose lists overflow may take most of llvmpipe's loop budget alone).
@@ -228,9 +222,8 @@ class HemisphereKernel:
         winners.bind_to_storage_buffer(16)
         if self.texel_tables:  # the same units and formats as gi::HemisphereKernel::bind and bind_scratch
             bt.texture_fetch_barrier()
-            by_binding = dict(zip([*range(12), 13], buffers))
             for unit, binding, texel_format in TEXEL_TABLES:
-                self._texels[unit].bind(unit, by_binding[binding], texel_format)
+                self._texels[unit].bind(unit, buffers[binding], texel_format)
             self._texels[WINNER_UNIT].bind(WINNER_UNIT, winners, bt.GL_RGBA32F)
             self._texels[WINNER_UNIT].bind_image(0, bt.GL_RGBA32F)
         shader = self.variant(uses_transmittance(materials))
@@ -259,7 +252,7 @@ class HemisphereKernel:
         irradiance = read_array(buffers[5], np.float32, (count, 4))[:, :3]
         radiance = read_array(buffers[6], np.float32, (count, 4))[:, :3]
         stats = read_array(buffers[7], GPU_VIEW_STATS)[:asked]
-        for b in buffers:
+        for b in buffers.values():
             b.release()
         return ViewResult(irradiance, radiance, stats)
 
