@@ -11,7 +11,6 @@ add_library(nusselt_content_import STATIC
   import/mesh_import.cpp
   import/obj_reader.cpp
   import/openmesh_reader.cpp)
-target_include_directories(nusselt_content_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nusselt_content_import PUBLIC nusselt_scene
                       PRIVATE OpenMeshCore TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
 # GCC 12 warns about OpenMesh's own property containers when they are instantiated here.
@@ -37,6 +36,6 @@ add_library(nusselt_content STATIC
   lod/simplify.cpp
   lod/vdb_remesh.cpp
   scene_loader.cpp)
-target_include_directories(nusselt_content PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${OPENVDB_INCLUDE_DIR})
+target_include_directories(nusselt_content PRIVATE ${OPENVDB_INCLUDE_DIR})
 target_link_libraries(nusselt_content PUBLIC nusselt_content_import nusselt_scene
                       PRIVATE ${OPENVDB_LIBRARY} meshoptimizer::meshoptimizer nanoflann::nanoflann TBB::tbb spdlog::spdlog)

@@ -1,16 +1,16 @@
 // Loading a SCENE argument, with the importer wired into scene files.
-#include "scene_loader.h"
+#include "content/scene_loader.h"
 
 #include <filesystem>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "import/mesh_import.h"
-#include "scene/builtin_scenes.h"
-#include "scene/mesh_format.h"
-#include "scene/scene_error.h"
-#include "scene/scene_json.h"
+#include "content/import/mesh_import.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/mesh_format.h"
+#include "engine/scene/scene_error.h"
+#include "engine/scene/scene_json.h"
 
 namespace nusselt::content {
 namespace {

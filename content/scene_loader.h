@@ -5,7 +5,7 @@
 #pragma once
 #include <string>
 
-#include "scene/scene.h"
+#include "engine/scene/scene.h"
 
 namespace nusselt::content {
 

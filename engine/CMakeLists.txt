@@ -1,12 +1,22 @@
-# engine/: GL contexts and plumbing (gl/), the scene graph and its file formats (scene/, io/),
-# and the nusselt command line (cli/).
+# engine/: the foundation every other layer stands on. From the bottom: file I/O (io/), the scene
+# model and its formats (scene/), GL contexts and plumbing (gl/), the display (render/) and the
+# ray-cast scene on Embree (raycast/). Nothing here includes gi/, content/, reference/ or apps/
+# (tests/python/test_layers.py checks it). Every target's include root is the repository root:
+# a path in an #include names the file from there.
 
-# The scene layer has no GL dependency: the fuzz build (tests/fuzz) compiles it alone.
-add_library(nusselt_scene STATIC
+# File I/O: atomic writes, bounds-checked bytes, CRC-32, .npy tables and images (stb).
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+add_library(nusselt_io STATIC
   io/atomic_file.cpp
   io/byte_cursor.cpp
   io/crc32.cpp
-  io/npy_writer.cpp
+  io/image.cpp
+  io/npy_writer.cpp)
+target_include_directories(nusselt_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nusselt_io PUBLIC glm::glm fmt::fmt PRIVATE ZLIB::ZLIB PkgConfig::STB)
+
+# The scene layer has no GL dependency: the fuzz build (tests/fuzz) compiles it alone.
+add_library(nusselt_scene STATIC
   scene/builtin_scenes.cpp
   scene/cluster_tree.cpp
   scene/flat_scene_files.cpp
@@ -22,9 +32,8 @@ add_library(nusselt_scene STATIC
   scene/sun.cpp
   scene/texture.cpp
   scene/transform.cpp)
-target_include_directories(nusselt_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
 find_package(meshoptimizer REQUIRED)
-target_link_libraries(nusselt_scene PUBLIC glm::glm fmt::fmt
+target_link_libraries(nusselt_scene PUBLIC nusselt_io glm::glm fmt::fmt
                                     PRIVATE meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 if(NUSSELT_FUZZ)
@@ -51,8 +60,7 @@ add_library(nusselt_gl STATIC
   gl/self_test.cpp
   gl/shader_program.cpp
   gl/shader_source.cpp)
-target_include_directories(nusselt_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders
-                                      PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_include_directories(nusselt_gl PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_compile_definitions(nusselt_gl PUBLIC NUSSELT_SHADER_DIR="${NUSSELT_SHADER_DIR}")
 # libOSMesa is dlopen()ed, never linked: see gl/osmesa_context.cpp.
 target_link_libraries(nusselt_gl PUBLIC nusselt_glad glm::glm fmt::fmt spdlog::spdlog
@@ -60,32 +68,10 @@ target_link_libraries(nusselt_gl PUBLIC nusselt_glad glm::glm fmt::fmt spdlog::s
 
 # The display: the vertex-lit HDR pass, see-through compositing, exposure and tone map.
 add_library(nusselt_render STATIC render/display_lod.cpp render/display_pass.cpp render/read_pixels.cpp)
-target_include_directories(nusselt_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nusselt_render PUBLIC nusselt_gl nusselt_scene)
 
-# The game prototype: a session (scene, suns, player, scheduler, display) driven headless or in a
-# GLFW window with a Dear ImGui overlay (Debian's libimgui, with its GLFW and OpenGL 3 backends).
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-add_library(nusselt_game STATIC
-  game/game_session.cpp
-  game/headless_game.cpp
-  game/player.cpp
-  game/window_game.cpp)
-target_include_directories(nusselt_game PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(nusselt_game PUBLIC nusselt_gi nusselt_render nusselt_reference
-                                   PRIVATE PkgConfig::IMGUI glfw spdlog::spdlog ${CMAKE_DL_LIBS})
-
-add_executable(nusselt
-  cli/main.cpp
-  cli/option_checks.cpp
-  cli/game_command.cpp
-  cli/import_command.cpp
-  cli/info_command.cpp
-  cli/irradiance_command.cpp
-  cli/reference_command.cpp
-  cli/scene_command.cpp
-  cli/selftest_command.cpp
-  cli/shader_command.cpp
-  cli/trace_command.cpp)
-target_link_libraries(nusselt PRIVATE nusselt_gl nusselt_scene nusselt_content nusselt_gi nusselt_reference nusselt_game
-                              CLI11::CLI11)
+# The ray-cast scene: Embree's BVH over a flattened scene, for the CPU reference and the game's
+# ground following. Embree's headers stay in raycast/ray_scene.cpp.
+find_package(embree 3 REQUIRED)
+add_library(nusselt_raycast STATIC raycast/ray_scene.cpp)
+target_link_libraries(nusselt_raycast PUBLIC nusselt_scene PRIVATE embree)

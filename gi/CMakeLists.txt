@@ -10,5 +10,4 @@ add_library(nusselt_gi STATIC
   radiance_refinement.cpp
   two_sided_pass.cpp
   update_scheduler.cpp)
-target_include_directories(nusselt_gi PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nusselt_gi PUBLIC nusselt_gl nusselt_scene)

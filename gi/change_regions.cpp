@@ -2,7 +2,7 @@
 // level, then to the points the triangles show and the points those take their lighting from.
 #include "gi/change_regions.h"
 
-#include "scene/two_sided_points.h"
+#include "engine/scene/two_sided_points.h"
 
 namespace nusselt::gi {
 namespace {

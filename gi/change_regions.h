@@ -14,7 +14,7 @@
 #include <glm/vec2.hpp>
 
 #include "gi/lighting_lod.h"
-#include "scene/flatten.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::gi {
 

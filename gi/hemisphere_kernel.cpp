@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "gl/renderer_kind.h"
+#include "engine/gl/renderer_kind.h"
 
 namespace nusselt::gi {
 

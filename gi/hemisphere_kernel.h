@@ -9,11 +9,11 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "gl/buffer.h"
-#include "gl/buffer_texture.h"
-#include "gl/shader_program.h"
-#include "gpu_layout.h"
-#include "scene/flatten.h"
+#include "engine/gl/buffer.h"
+#include "engine/gl/buffer_texture.h"
+#include "engine/gl/shader_program.h"
+#include "shaders/gpu_layout.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::gi {
 

@@ -11,8 +11,8 @@
 
 #include "gi/radiance_refinement.h"
 #include "gi/two_sided_pass.h"
-#include "gl/gpu_timer.h"
-#include "scene/two_sided_points.h"
+#include "engine/gl/gpu_timer.h"
+#include "engine/scene/two_sided_points.h"
 
 namespace nusselt::gi {
 namespace {

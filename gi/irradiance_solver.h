@@ -15,7 +15,7 @@
 #include <glm/vec3.hpp>
 
 #include "gi/hemisphere_kernel.h"
-#include "scene/flatten.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::gi {
 

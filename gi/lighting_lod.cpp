@@ -5,8 +5,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "scene/mesh.h"
-#include "scene/two_sided_points.h"
+#include "engine/scene/mesh.h"
+#include "engine/scene/two_sided_points.h"
 
 namespace nusselt::gi {
 

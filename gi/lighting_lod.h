@@ -10,8 +10,8 @@
 #pragma once
 #include <vector>
 
-#include "gpu_layout.h"
-#include "scene/flatten.h"
+#include "shaders/gpu_layout.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::gi {
 

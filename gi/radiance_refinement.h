@@ -12,8 +12,8 @@
 
 #include <glm/vec4.hpp>
 
-#include "gpu_layout.h"
-#include "scene/flatten.h"
+#include "shaders/gpu_layout.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::gi {
 

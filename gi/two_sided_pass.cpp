@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "gpu_layout.h"
+#include "shaders/gpu_layout.h"
 
 namespace nusselt::gi {
 

@@ -3,9 +3,9 @@
 #pragma once
 #include <cstdint>
 
-#include "gl/buffer.h"
-#include "gl/shader_program.h"
-#include "scene/flatten.h"
+#include "engine/gl/buffer.h"
+#include "engine/gl/shader_program.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::gi {
 

@@ -13,7 +13,7 @@
 
 #include "gi/change_regions.h"
 #include "gi/lighting_lod.h"
-#include "gl/gpu_timer.h"
+#include "engine/gl/gpu_timer.h"
 
 namespace nusselt::gi {
 namespace {

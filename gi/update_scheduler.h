@@ -38,9 +38,9 @@
 #include <glm/vec4.hpp>
 
 #include "gi/hemisphere_kernel.h"
-#include "gl/buffer.h"
-#include "gl/shader_program.h"
-#include "scene/flatten.h"
+#include "engine/gl/buffer.h"
+#include "engine/gl/shader_program.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::gi {
 

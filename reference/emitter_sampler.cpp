@@ -23,17 +23,17 @@ float fresnel_dielectric(float cos_i, float eta_i, float eta_t) {
   return 0.5f * (rs * rs + rp * rp);
 }
 
-EmitterSampler::EmitterSampler(const RayScene& scene) : scene_(scene) {
+EmitterSampler::EmitterSampler(const raycast::RayScene& scene) : scene_(scene) {
   const auto& flat = scene.flat();
   double total = 0;
   triangle_emitter_.assign(scene.triangles().size(), -1);
   quad_emitter_.assign(scene.quads().size(), -1);
-  auto add = [&](Primitive primitive, std::uint32_t index, float area, std::uint32_t material) {
+  auto add = [&](raycast::Primitive primitive, std::uint32_t index, float area, std::uint32_t material) {
     const gpu::GpuMaterial& m = flat.materials[material];
     if (m.kind >= NU_MATERIAL_TRANSPARENT) return;  // see-through emitters are found by the rays that cross them
     const float power = area * luminance(m.emission);
     if (!(power > 0)) return;
-    (primitive == Primitive::Triangle ? triangle_emitter_ : quad_emitter_)[index] = std::int32_t(emitters_.size());
+    (primitive == raycast::Primitive::Triangle ? triangle_emitter_ : quad_emitter_)[index] = std::int32_t(emitters_.size());
     emitters_.push_back({primitive, index, area});
     total += power;
     cdf_.push_back(float(total));
@@ -41,11 +41,11 @@ EmitterSampler::EmitterSampler(const RayScene& scene) : scene_(scene) {
   for (std::uint32_t i = 0; i < scene.triangles().size(); ++i) {
     const gpu::GpuTriangle& t = scene.triangles()[i];
     const glm::vec3 a = flat.points[t.a].position, b = flat.points[t.b].position, c = flat.points[t.c].position;
-    add(Primitive::Triangle, i, 0.5f * glm::length(glm::cross(b - a, c - a)), t.material);
+    add(raycast::Primitive::Triangle, i, 0.5f * glm::length(glm::cross(b - a, c - a)), t.material);
   }
   for (std::uint32_t i = 0; i < scene.quads().size(); ++i) {
     const glm::vec3* q = scene.quads()[i].corners;
-    add(Primitive::Quad, i, 0.5f * glm::length(glm::cross(q[2] - q[0], q[3] - q[1])), scene.quads()[i].material);
+    add(raycast::Primitive::Quad, i, 0.5f * glm::length(glm::cross(q[2] - q[0], q[3] - q[1])), scene.quads()[i].material);
   }
   for (float& c : cdf_) c = float(c / total);
   if (!cdf_.empty()) cdf_.back() = 1.0f;
@@ -56,17 +56,17 @@ float EmitterSampler::light_pdf(std::size_t e, float d2, float cos_q) const {
   return cos_q > 0 ? pick / emitters_[e].area * d2 / cos_q : 0.0f;
 }
 
-float EmitterSampler::mis_weight_of_ray(const Hit& hit, const glm::vec3& n, const glm::vec3& direction) const {
+float EmitterSampler::mis_weight_of_ray(const raycast::Hit& hit, const glm::vec3& n, const glm::vec3& direction) const {
   if (!samples(hit, direction)) return 1.0f;
-  const std::int32_t e = hit.primitive == Primitive::Triangle ? triangle_emitter_[hit.index] : quad_emitter_[hit.index];
+  const std::int32_t e = hit.primitive == raycast::Primitive::Triangle ? triangle_emitter_[hit.index] : quad_emitter_[hit.index];
   if (e < 0) return 1.0f;
   const float p_ray = std::max(0.0f, glm::dot(n, direction)) / 3.14159265358979f;
   const float p_light = light_pdf(std::size_t(e), hit.t * hit.t, -glm::dot(hit.normal, direction));
   return p_ray + p_light > 0 ? p_ray / (p_ray + p_light) : 1.0f;
 }
 
-bool EmitterSampler::samples(const Hit& hit, const glm::vec3& direction) const {
-  if (!hit || !hit.front_facing(direction) || hit.primitive == Primitive::Sphere) return false;
+bool EmitterSampler::samples(const raycast::Hit& hit, const glm::vec3& direction) const {
+  if (!hit || !hit.front_facing(direction) || hit.primitive == raycast::Primitive::Sphere) return false;
   const gpu::GpuMaterial& m = scene_.flat().materials[scene_.material(hit)];
   return m.kind < NU_MATERIAL_TRANSPARENT && luminance(m.emission) > 0;
 }
@@ -82,9 +82,9 @@ float EmitterSampler::transmittance(const glm::vec3& from, const glm::vec3& to) 
   float through = 1.0f, t_near = 0.0f;
   std::map<std::uint32_t, float> entered;  // volume material -> where the segment entered it
   for (int k = 0; k < 256; ++k) {
-    const Hit hit = scene_.intersect(from, dir, t_near, t_far);
+    const raycast::Hit hit = scene_.intersect(from, dir, t_near, t_far);
     if (!hit) break;
-    t_near = next_t_near(hit.t);
+    t_near = raycast::next_t_near(hit.t);
     const std::uint32_t material = scene_.material(hit);
     const gpu::GpuMaterial& m = materials[material];
     if (m.kind < NU_MATERIAL_TRANSPARENT) return 0.0f;
@@ -122,7 +122,7 @@ glm::vec3 EmitterSampler::direct_irradiance(const glm::vec3& p, const glm::vec3&
     float r1 = pick > 0 ? std::clamp((u.x - lo) / pick, 0.0f, 1.0f) : rng.uniform(), r2 = u.y;
     glm::vec3 q, nq;
     std::uint32_t material;
-    if (em.primitive == Primitive::Triangle) {
+    if (em.primitive == raycast::Primitive::Triangle) {
       const gpu::GpuTriangle& t = scene_.triangles()[em.index];
       const glm::vec3 a = flat.points[t.a].position, b = flat.points[t.b].position, c = flat.points[t.c].position;
       // Uniform on the triangle (the square folded along its diagonal).

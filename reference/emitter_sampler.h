@@ -10,14 +10,14 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "reference/ray_scene.h"
+#include "engine/raycast/ray_scene.h"
 #include "reference/sampling.h"
 
 namespace nusselt::reference {
 
 class EmitterSampler {
  public:
-  explicit EmitterSampler(const RayScene& scene);
+  explicit EmitterSampler(const raycast::RayScene& scene);
 
   bool empty() const { return emitters_.empty(); }
 
@@ -33,7 +33,7 @@ class EmitterSampler {
 
   // The balance-heuristic weight of a cosine-weighted ray from a point of normal n that hit the
   // sampled emitter `hit` at distance hit.t along unit `direction` (1 if it is no sampled emitter).
-  float mis_weight_of_ray(const Hit& hit, const glm::vec3& n, const glm::vec3& direction) const;
+  float mis_weight_of_ray(const raycast::Hit& hit, const glm::vec3& n, const glm::vec3& direction) const;
 
   // How much of the light from `from` reaches `to`: 0 behind an opaque surface, else the product
   // of (1 - opacity) of the sheets crossed (and 1 - Fresnel reflectance of refracting ones) and
@@ -41,15 +41,15 @@ class EmitterSampler {
   float transmittance(const glm::vec3& from, const glm::vec3& to) const;
 
   // Whether a hit's emission is one the sampler accounts for (an opaque emitter's front).
-  bool samples(const Hit& hit, const glm::vec3& direction) const;
+  bool samples(const raycast::Hit& hit, const glm::vec3& direction) const;
 
  private:
   struct Emitter {
-    Primitive primitive;
+    raycast::Primitive primitive;
     std::uint32_t index;
     float area;
   };
-  const RayScene& scene_;
+  const raycast::RayScene& scene_;
   std::vector<Emitter> emitters_;
   std::vector<float> cdf_;  // by area times luminance of the emission
   std::vector<std::int32_t> triangle_emitter_;  // triangle -> emitter index, -1 for none

@@ -15,21 +15,21 @@ constexpr float kOneOverPi = 0.318309886183790671538f;
 
 // One see-through crossing (or the opaque end) along the ray.
 struct IncomingRadiance::Event {
-  Hit hit;
+  raycast::Hit hit;
   std::uint32_t material = 0;
   bool entering = false;  // volume crossings: front-facing (normals point out of the volume)
   glm::vec3 radiance{0.0f};
 };
 
-IncomingRadiance::IncomingRadiance(const RayScene& scene, Model model) : scene_(scene), model_(model) {
+IncomingRadiance::IncomingRadiance(const raycast::RayScene& scene, Model model) : scene_(scene), model_(model) {
   for (const gpu::GpuMaterial& m : scene.flat().materials) has_volumes_ = has_volumes_ || is_volume(m.kind);
 }
 
-glm::vec3 IncomingRadiance::surface_radiance(const Hit& hit, const glm::vec3& point, bool back, int depth,
+glm::vec3 IncomingRadiance::surface_radiance(const raycast::Hit& hit, const glm::vec3& point, bool back, int depth,
                                              Pcg32& rng, std::uint64_t& rays, float emission_weight) const {
   const gpu::GpuMaterial& m = scene_.flat().materials[scene_.material(hit)];
   if (model_ == Model::Consistent) {
-    if (hit.primitive != Primitive::Triangle) return emission_weight * m.emission;  // no vertices: the emission
+    if (hit.primitive != raycast::Primitive::Triangle) return emission_weight * m.emission;  // no vertices: the emission
     if (!vertex_radiance_) throw std::logic_error("the consistent model needs the vertices' radiance");
     const gpu::GpuTriangle& t = scene_.triangles()[hit.index];
     const std::vector<glm::vec3>& l = *vertex_radiance_;
@@ -76,10 +76,10 @@ glm::vec3 IncomingRadiance::operator()(const glm::vec3& origin, const glm::vec3&
   // normal): nothing near it may be skipped, or a crease's other wall would be missed.
   float t_near = 0.0f;
   for (int k = 0; k < kMaxCrossings; ++k) {
-    const Hit hit = scene_.intersect(origin, direction, t_near);
+    const raycast::Hit hit = scene_.intersect(origin, direction, t_near);
     ++rays;
     if (!hit) break;
-    t_near = next_t_near(hit.t);
+    t_near = raycast::next_t_near(hit.t);
     Event e{hit, scene_.material(hit), hit.front_facing(direction), glm::vec3(0.0f)};
     if (materials[e.material].kind < NU_MATERIAL_TRANSPARENT) {
       opaque = e;
@@ -95,10 +95,10 @@ glm::vec3 IncomingRadiance::operator()(const glm::vec3& origin, const glm::vec3&
     for (const Event& e : events)
       if (is_volume(materials[e.material].kind)) inside.emplace(e.material, !e.entering);
     for (int k = 0; hit_opaque && k < kMaxCrossings; ++k) {
-      const Hit hit = scene_.intersect(origin, direction, t_near);
+      const raycast::Hit hit = scene_.intersect(origin, direction, t_near);
       ++rays;
       if (!hit) break;
-      t_near = next_t_near(hit.t);
+      t_near = raycast::next_t_near(hit.t);
       const std::uint32_t material = scene_.material(hit);
       if (is_volume(materials[material].kind)) inside.emplace(material, !hit.front_facing(direction));
     }
@@ -148,7 +148,7 @@ glm::vec3 IncomingRadiance::operator()(const glm::vec3& origin, const glm::vec3&
   const gpu::GpuMaterial& m = materials[opaque.material];
   // A one-sided surface shows nothing from behind; a card shows its back.
   if (opaque.entering || m.kind == NU_MATERIAL_CARD) {
-    const Hit& hit = opaque.hit;
+    const raycast::Hit& hit = opaque.hit;
     const glm::vec3 point = origin + hit.t * direction;
     const float weight = lights_ && view_normal ? lights_->mis_weight_of_ray(hit, *view_normal, direction) : 1.0f;
     sum += through * surface_radiance(hit, point, !opaque.entering, depth, rng, rays, weight);

@@ -22,7 +22,7 @@
 #include <glm/vec3.hpp>
 
 #include "reference/emitter_sampler.h"
-#include "reference/ray_scene.h"
+#include "engine/raycast/ray_scene.h"
 #include "reference/sampling.h"
 
 namespace nusselt::reference {
@@ -33,7 +33,7 @@ class IncomingRadiance {
  public:
   // `vertex_radiance` (consistent model: per point of the flat scene) must outlive this object
   // and may be swapped between passes with set_vertex_radiance.
-  IncomingRadiance(const RayScene& scene, Model model);
+  IncomingRadiance(const raycast::RayScene& scene, Model model);
 
   void set_vertex_radiance(const std::vector<glm::vec3>* radiance) { vertex_radiance_ = radiance; }
   // With a light sampler, a ray from a view origin or a path vertex (a call with `view_normal`)
@@ -53,10 +53,10 @@ class IncomingRadiance {
   struct Event;
   // Radiance a surface hit sends out from its front side (`back`: a card's back side), its
   // emission weighted by `emission_weight` (the balance heuristic's share for a view ray, else 1).
-  glm::vec3 surface_radiance(const Hit& hit, const glm::vec3& point, bool back, int depth, Pcg32& rng,
+  glm::vec3 surface_radiance(const raycast::Hit& hit, const glm::vec3& point, bool back, int depth, Pcg32& rng,
                              std::uint64_t& rays, float emission_weight) const;
 
-  const RayScene& scene_;
+  const raycast::RayScene& scene_;
   Model model_;
   bool has_volumes_ = false;
   const std::vector<glm::vec3>* vertex_radiance_ = nullptr;

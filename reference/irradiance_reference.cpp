@@ -13,7 +13,7 @@
 
 #include "reference/emitter_sampler.h"
 #include "reference/sampling.h"
-#include "scene/two_sided_points.h"
+#include "engine/scene/two_sided_points.h"
 
 namespace nusselt::reference {
 namespace {
@@ -90,7 +90,7 @@ ReferenceSolution reference_irradiance(const scene::FlatScene& scene, const Refe
   out.standard_error = out.irradiance;
   if (point_count == 0) return out;
 
-  const RayScene rays(scene);
+  const raycast::RayScene rays(scene);
   const EmitterSampler lights(rays);
   const EmitterSampler* light_sampler = options.light_sampling && !lights.empty() ? &lights : nullptr;
   IncomingRadiance incoming(rays, options.model);

@@ -14,7 +14,7 @@
 #include <glm/vec3.hpp>
 
 #include "reference/incoming_radiance.h"
-#include "scene/flatten.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::reference {
 

@@ -7,10 +7,10 @@
 
 namespace nusselt::reference {
 
-const Image& TextureSampler::image(const std::string& file) const {
+const io::Image& TextureSampler::image(const std::string& file) const {
   std::lock_guard<std::mutex> lock(mutex_);
   auto& slot = images_[file];
-  if (!slot) slot = std::make_unique<Image>(read_image(file));
+  if (!slot) slot = std::make_unique<io::Image>(io::read_image(file));
   return *slot;
 }
 
@@ -24,7 +24,7 @@ glm::vec3 TextureSampler::operator()(const scene::Texture& t, const glm::vec3& p
       return (*this)((parity & 1) ? *t.odd : *t.even, p);
     }
     case scene::Texture::Kind::Image: {
-      const Image& img = image(t.file);
+      const io::Image& img = image(t.file);
       const int u_axis = (t.axis + 1) % 3, v_axis = (t.axis + 2) % 3;
       const float u = p[u_axis] / t.scale.x, v = p[v_axis] / t.scale.y;
       const float x = (u - std::floor(u)) * img.width - 0.5f, y = (1.0f - (v - std::floor(v))) * img.height - 0.5f;

@@ -7,8 +7,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "reference/image.h"
-#include "scene/texture.h"
+#include "engine/io/image.h"
+#include "engine/scene/texture.h"
 
 namespace nusselt::reference {
 
@@ -19,9 +19,9 @@ class TextureSampler {
   glm::vec3 operator()(const scene::Texture& texture, const glm::vec3& p) const;
 
  private:
-  const Image& image(const std::string& file) const;
+  const io::Image& image(const std::string& file) const;
   mutable std::mutex mutex_;
-  mutable std::map<std::string, std::unique_ptr<Image>> images_;
+  mutable std::map<std::string, std::unique_ptr<io::Image>> images_;
 };
 
 }  // namespace nusselt::reference

@@ -32,13 +32,13 @@ glm::vec3 PinholeCamera::direction(float x, float y, int width, int height) cons
   return glm::normalize(forward + sx * right + sy * up);
 }
 
-WhittedTracer::WhittedTracer(const RayScene& scene, const scene::Camera& camera, const TraceOptions& options)
+WhittedTracer::WhittedTracer(const raycast::RayScene& scene, const scene::Camera& camera, const TraceOptions& options)
     : scene_(scene), options_(options), camera_(camera, options.width, options.height), lights_(scene) {}
 
 void WhittedTracer::set_camera(const scene::Camera& camera) { camera_ = PinholeCamera(camera, options_.width, options_.height); }
 
-glm::vec3 WhittedTracer::shading_normal(const Hit& hit) const {
-  if (hit.primitive != Primitive::Triangle) return hit.normal;
+glm::vec3 WhittedTracer::shading_normal(const raycast::Hit& hit) const {
+  if (hit.primitive != raycast::Primitive::Triangle) return hit.normal;
   const gpu::GpuTriangle& t = scene_.triangles()[hit.index];
   const auto& p = scene_.flat().points;
   glm::vec3 n = (1 - hit.u - hit.v) * p[t.a].normal + hit.u * p[t.b].normal + hit.v * p[t.c].normal;
@@ -58,7 +58,7 @@ glm::vec3 WhittedTracer::radiance(const glm::vec3& origin, const glm::vec3& dir,
                                   Pcg32& rng) const {
   const auto& flat = scene_.flat();
   if (depth > options_.max_depth) return glm::vec3(0.0f);
-  const Hit hit = scene_.intersect(origin, dir, 0.0f);
+  const raycast::Hit hit = scene_.intersect(origin, dir, 0.0f);
   if (!hit) return flat.background;
   const std::uint32_t material = scene_.material(hit);
   const gpu::GpuMaterial& m = flat.materials[material];
@@ -71,7 +71,7 @@ glm::vec3 WhittedTracer::radiance(const glm::vec3& origin, const glm::vec3& dir,
   if (is_volume(m.kind)) {
     // Absorbing (and emitting) medium: on to the next surface, attenuated over the length inside.
     // Leaving without having entered: the ray started inside, over the distance to here.
-    const Hit exit = front ? scene_.intersect(p + dir * eps, dir, 0.0f) : hit;
+    const raycast::Hit exit = front ? scene_.intersect(p + dir * eps, dir, 0.0f) : hit;
     const float length = exit ? exit.t : 0.0f;
     const float t = std::exp(-m.param * length);
     return (1 - t) * m.emission + t * radiance(p + dir * eps, dir, depth, light_side, rng);
@@ -135,8 +135,8 @@ glm::vec3 WhittedTracer::preview(int x, int y) const {
                   light_side, rng);
 }
 
-Image WhittedTracer::render(const std::function<void(std::size_t, std::size_t)>& progress) const {
-  Image image(options_.width, options_.height);
+io::Image WhittedTracer::render(const std::function<void(std::size_t, std::size_t)>& progress) const {
+  io::Image image(options_.width, options_.height);
   const int tiles_x = (options_.width + kTile - 1) / kTile, tiles_y = (options_.height + kTile - 1) / kTile;
   for (int ty = 0; ty < tiles_y; ++ty) {
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x), [&](const tbb::blocked_range<int>& r) {

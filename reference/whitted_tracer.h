@@ -21,11 +21,11 @@
 #include <glm/vec3.hpp>
 
 #include "reference/emitter_sampler.h"
-#include "reference/image.h"
-#include "reference/ray_scene.h"
+#include "engine/io/image.h"
+#include "engine/raycast/ray_scene.h"
 #include "reference/sampling.h"
 #include "reference/texture_sampler.h"
-#include "scene/scene.h"
+#include "engine/scene/scene.h"
 
 namespace nusselt::reference {
 
@@ -48,10 +48,10 @@ struct PinholeCamera {
 class WhittedTracer {
  public:
   // `scene` (and its flat scene and materials) must outlive the tracer.
-  WhittedTracer(const RayScene& scene, const scene::Camera& camera, const TraceOptions& options);
+  WhittedTracer(const raycast::RayScene& scene, const scene::Camera& camera, const TraceOptions& options);
 
   // The whole image; `progress(done, total)` is called from the calling thread as rows of tiles finish.
-  Image render(const std::function<void(std::size_t, std::size_t)>& progress = {}) const;
+  io::Image render(const std::function<void(std::size_t, std::size_t)>& progress = {}) const;
   // One pixel at full quality (what render() puts there).
   glm::vec3 pixel(int x, int y) const;
   // A cheap preview of pixel (x, y): one sample through its centre, a quarter of the light samples.
@@ -64,10 +64,10 @@ class WhittedTracer {
   glm::vec3 radiance(const glm::vec3& origin, const glm::vec3& direction, int depth, int light_side, Pcg32& rng) const;
 
  private:
-  glm::vec3 shading_normal(const Hit& hit) const;
+  glm::vec3 shading_normal(const raycast::Hit& hit) const;
   glm::vec3 albedo_at(std::uint32_t material, const glm::vec3& p) const;
 
-  const RayScene& scene_;
+  const raycast::RayScene& scene_;
   TraceOptions options_;
   PinholeCamera camera_;
   TextureSampler textures_;

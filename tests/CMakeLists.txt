@@ -30,9 +30,8 @@ add_executable(nusselt_tests
   cpp/scene/flatten_test.cpp
   cpp/scene/mesh_format_test.cpp
   cpp/scene/scene_json_test.cpp)
-target_include_directories(nusselt_tests PRIVATE cpp)
 find_package(TBB REQUIRED)
-target_link_libraries(nusselt_tests PRIVATE nusselt_gl nusselt_scene nusselt_content nusselt_gi nusselt_reference nusselt_render nusselt_game TBB::tbb ZLIB::ZLIB GTest::gtest_main GTest::gmock)
+target_link_libraries(nusselt_tests PRIVATE nusselt_gl nusselt_scene nusselt_content nusselt_gi nusselt_reference nusselt_render nusselt_raycast nusselt_io nusselt_game TBB::tbb ZLIB::ZLIB GTest::gtest_main GTest::gmock)
 target_compile_definitions(nusselt_tests PRIVATE NUSSELT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(nusselt_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "NUSSELT_GL_DEBUG=1")
 

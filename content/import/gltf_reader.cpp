@@ -1,5 +1,5 @@
 // glTF 2.0 reading with tinygltf. The only file that includes tiny_gltf.h.
-#include "import/gltf_reader.h"
+#include "content/import/gltf_reader.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
-#include "scene/scene_error.h"
+#include "engine/scene/scene_error.h"
 
 namespace nusselt::content {
 namespace {

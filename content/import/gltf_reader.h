@@ -6,7 +6,7 @@
 #pragma once
 #include <filesystem>
 
-#include "import/imported_mesh.h"
+#include "content/import/imported_mesh.h"
 
 namespace nusselt::content {
 

@@ -1,5 +1,5 @@
 // From a reader's ImportedMesh to a valid single-level scene::Mesh.
-#include "import/mesh_import.h"
+#include "content/import/mesh_import.h"
 
 #include <cctype>
 #include <cmath>
@@ -8,10 +8,10 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
-#include "import/gltf_reader.h"
-#include "import/obj_reader.h"
-#include "import/openmesh_reader.h"
-#include "scene/scene_error.h"
+#include "content/import/gltf_reader.h"
+#include "content/import/obj_reader.h"
+#include "content/import/openmesh_reader.h"
+#include "engine/scene/scene_error.h"
 
 namespace nusselt::content {
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/mesh.h"
+#include "engine/scene/mesh.h"
 
 namespace nusselt::content {
 

@@ -1,5 +1,5 @@
 // tinyobjloader behind read_obj. The only file that includes it.
-#include "import/obj_reader.h"
+#include "content/import/obj_reader.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 #include <tiny_obj_loader.h>
 
-#include "scene/scene_error.h"
+#include "engine/scene/scene_error.h"
 
 namespace nusselt::content {
 

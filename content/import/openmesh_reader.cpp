@@ -1,5 +1,5 @@
 // OpenMesh-based reading. The only file that includes OpenMesh's headers.
-#include "import/openmesh_reader.h"
+#include "content/import/openmesh_reader.h"
 
 #include <unistd.h>
 
@@ -20,7 +20,7 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <fmt/format.h>
 
-#include "scene/scene_error.h"
+#include "engine/scene/scene_error.h"
 
 namespace nusselt::content {
 namespace {

@@ -1,5 +1,5 @@
 // Building, snapping, cleaning, linking and measuring the levels (see lod_builder.h).
-#include "lod/lod_builder.h"
+#include "content/lod/lod_builder.h"
 
 #include <algorithm>
 #include <array>
@@ -12,10 +12,10 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
-#include "lod/point_index.h"
-#include "lod/simplify.h"
-#include "lod/vdb_remesh.h"
-#include "scene/scene_error.h"
+#include "content/lod/point_index.h"
+#include "content/lod/simplify.h"
+#include "content/lod/vdb_remesh.h"
+#include "engine/scene/scene_error.h"
 
 namespace nusselt::content {
 namespace {

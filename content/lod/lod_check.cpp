@@ -1,5 +1,5 @@
 // The LOD invariants (see lod_check.h).
-#include "lod/lod_check.h"
+#include "content/lod/lod_check.h"
 
 #include <fmt/format.h>
 

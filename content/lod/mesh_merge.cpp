@@ -1,12 +1,12 @@
 // Concatenating LOD meshes level by level (see mesh_merge.h).
-#include "lod/mesh_merge.h"
+#include "content/lod/mesh_merge.h"
 
 #include <algorithm>
 #include <map>
 
 #include <fmt/format.h>
 
-#include "scene/scene_error.h"
+#include "engine/scene/scene_error.h"
 
 namespace nusselt::content {
 namespace {

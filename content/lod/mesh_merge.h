@@ -5,7 +5,7 @@
 #pragma once
 #include <vector>
 
-#include "scene/mesh.h"
+#include "engine/scene/mesh.h"
 
 namespace nusselt::content {
 

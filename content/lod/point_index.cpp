@@ -1,5 +1,5 @@
 // nanoflann behind PointIndex.
-#include "lod/point_index.h"
+#include "content/lod/point_index.h"
 
 #include <stdexcept>
 

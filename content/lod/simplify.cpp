@@ -1,5 +1,5 @@
 // meshoptimizer behind simplify_to.
-#include "lod/simplify.h"
+#include "content/lod/simplify.h"
 
 #include <meshoptimizer.h>
 

@@ -1,6 +1,6 @@
 // OpenVDB's mesh -> level set -> mesh. The only file that includes OpenVDB (its headers cost
 // a minute of compile time on two cores; nothing else should pay that).
-#include "lod/vdb_remesh.h"
+#include "content/lod/vdb_remesh.h"
 
 #include <algorithm>
 #include <cmath>

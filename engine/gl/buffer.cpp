@@ -1,4 +1,4 @@
-#include "gl/buffer.h"
+#include "engine/gl/buffer.h"
 
 #include <stdexcept>
 

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "gl/gl.h"
+#include "engine/gl/gl.h"
 
 namespace nusselt::gl {
 

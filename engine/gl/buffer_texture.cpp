@@ -1,4 +1,4 @@
-#include "gl/buffer_texture.h"
+#include "engine/gl/buffer_texture.h"
 
 #include <stdexcept>
 

@@ -4,8 +4,8 @@
 // turns every storage-buffer access at a varying address into a loop over the SIMD lanes, a texel
 // fetch into one gather (gi/hemisphere_kernel.h).
 #pragma once
-#include "gl/buffer.h"
-#include "gl/gl.h"
+#include "engine/gl/buffer.h"
+#include "engine/gl/gl.h"
 
 namespace nusselt::gl {
 

@@ -1,14 +1,14 @@
-#include "gl/context.h"
+#include "engine/gl/context.h"
 
 #include <cstdlib>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
-#include "gl/context_backends.h"
-#include "gl/debug_output.h"
-#include "gl/gl.h"
-#include "gl/gl_error.h"
+#include "engine/gl/context_backends.h"
+#include "engine/gl/debug_output.h"
+#include "engine/gl/gl.h"
+#include "engine/gl/gl_error.h"
 
 namespace nusselt::gl {
 namespace {

@@ -1,6 +1,6 @@
 // Factories of the three context backends; only context.cpp calls them.
 #pragma once
-#include "gl/context.h"
+#include "engine/gl/context.h"
 
 namespace nusselt::gl {
 std::unique_ptr<Context> create_egl_context(const ContextOptions& options);

@@ -1,4 +1,4 @@
-#include "gl/debug_output.h"
+#include "engine/gl/debug_output.h"
 
 #include <cstdarg>
 #include <string>
@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "gl/gl.h"
-#include "gl/gl_error.h"
+#include "engine/gl/gl.h"
+#include "engine/gl/gl_error.h"
 
 namespace nusselt::gl {
 namespace {

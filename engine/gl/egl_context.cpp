@@ -5,8 +5,8 @@
 
 #include <fmt/format.h>
 
-#include "gl/context_backends.h"
-#include "gl/gl_error.h"
+#include "engine/gl/context_backends.h"
+#include "engine/gl/gl_error.h"
 
 namespace nusselt::gl {
 namespace {

@@ -1,4 +1,4 @@
-#include "gl/gpu_timer.h"
+#include "engine/gl/gpu_timer.h"
 
 #include <stdexcept>
 

@@ -4,7 +4,7 @@
 // while timestamps are taken when the command stream reaches them on every driver.
 // Reading the result waits for the GPU.
 #pragma once
-#include "gl/gl.h"
+#include "engine/gl/gl.h"
 
 namespace nusselt::gl {
 

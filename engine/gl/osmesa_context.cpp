@@ -8,11 +8,11 @@
 
 #include <fmt/format.h>
 
-#include "gl/gl.h"  // before osmesa.h: glad provides the GL types that osmesa.h expects
+#include "engine/gl/gl.h"  // before osmesa.h: glad provides the GL types that osmesa.h expects
 #include <GL/osmesa.h>
 
-#include "gl/context_backends.h"
-#include "gl/gl_error.h"
+#include "engine/gl/context_backends.h"
+#include "engine/gl/gl_error.h"
 
 namespace nusselt::gl {
 namespace {

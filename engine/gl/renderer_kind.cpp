@@ -1,9 +1,9 @@
 // What kind of device the current GL renderer is (see the header).
-#include "gl/renderer_kind.h"
+#include "engine/gl/renderer_kind.h"
 
 #include <array>
 
-#include "gl/gl.h"
+#include "engine/gl/gl.h"
 
 namespace nusselt::gl {
 

@@ -1,4 +1,4 @@
-#include "gl/self_test.h"
+#include "engine/gl/self_test.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -6,10 +6,10 @@
 
 #include <fmt/format.h>
 
-#include "gl/buffer.h"
-#include "gl/gpu_timer.h"
-#include "gl/shader_program.h"
-#include "gpu_layout.h"
+#include "engine/gl/buffer.h"
+#include "engine/gl/gpu_timer.h"
+#include "engine/gl/shader_program.h"
+#include "shaders/gpu_layout.h"
 
 namespace nusselt::gl {
 namespace {

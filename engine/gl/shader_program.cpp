@@ -1,8 +1,8 @@
-#include "gl/shader_program.h"
+#include "engine/gl/shader_program.h"
 
 #include <fmt/format.h>
 
-#include "gl/gl_error.h"
+#include "engine/gl/gl_error.h"
 
 namespace nusselt::gl {
 namespace {

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "gl/gl.h"
-#include "gl/shader_source.h"
+#include "engine/gl/gl.h"
+#include "engine/gl/shader_source.h"
 
 namespace nusselt::gl {
 

@@ -1,4 +1,4 @@
-#include "gl/shader_source.h"
+#include "engine/gl/shader_source.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "gl/gl_error.h"
+#include "engine/gl/gl_error.h"
 
 namespace nusselt::gl {
 namespace {

@@ -1,5 +1,5 @@
 // Temporary file + fsync + rename, with POSIX calls: std::ofstream cannot fsync.
-#include "io/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>

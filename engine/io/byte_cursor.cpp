@@ -1,12 +1,12 @@
 // Bounds-checked byte reading.
-#include "io/byte_cursor.h"
+#include "engine/io/byte_cursor.h"
 
 #include <fmt/format.h>
 
 namespace nusselt::io {
 
 void ByteCursor::fail(std::string_view what, std::string_view message) const {
-  throw scene::SceneError(fmt::format("{}: byte {}: {}: {}", label_, offset_, what, message));
+  throw ByteCursorError(fmt::format("{}: byte {}: {}: {}", label_, offset_, what, message));
 }
 
 std::string_view ByteCursor::bytes(std::size_t n, std::string_view what) {

@@ -4,14 +4,20 @@
 #pragma once
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
 #include <glm/vec3.hpp>
 
-#include "scene/scene_error.h"
-
 namespace nusselt::io {
+
+// Bytes that do not hold what their format says: "<label>: byte N: <what>: <message>". The
+// layers above say which kind of input failed (scene::SceneError for mesh files).
+class ByteCursorError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the binary formats are little-endian, as is this host");
 
@@ -36,7 +42,7 @@ class ByteCursor {
   const std::string& label() const { return label_; }
   // Throws if bytes are left: every format accounts for all of its bytes.
   void expect_end();
-  // A SceneError at the current offset.
+  // A ByteCursorError at the current offset.
   [[noreturn]] void fail(std::string_view what, std::string_view message) const;
 
  private:

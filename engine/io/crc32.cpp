@@ -1,5 +1,5 @@
 // zlib takes uInt lengths: large buffers go in pieces.
-#include "io/crc32.h"
+#include "engine/io/crc32.h"
 
 #include <zlib.h>
 

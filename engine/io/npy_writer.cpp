@@ -1,5 +1,5 @@
 // .npy encoding.
-#include "io/npy_writer.h"
+#include "engine/io/npy_writer.h"
 
 #include <stdexcept>
 

@@ -1,5 +1,5 @@
 // The display's cut: bounds and neighbours once, then a walk per frame (render/display_lod.h).
-#include "render/display_lod.h"
+#include "engine/render/display_lod.h"
 
 #include <algorithm>
 #include <cmath>

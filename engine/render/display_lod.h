@@ -29,7 +29,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "scene/flatten.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::render {
 

@@ -1,5 +1,5 @@
 // The display pass's GL objects and the order of its passes.
-#include "render/display_pass.h"
+#include "engine/render/display_pass.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,8 +11,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "gl/gpu_timer.h"
-#include "render/read_pixels.h"
+#include "engine/gl/gpu_timer.h"
+#include "engine/render/read_pixels.h"
 
 namespace nusselt::render {
 namespace {

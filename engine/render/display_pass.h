@@ -22,10 +22,10 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include "gl/buffer.h"
-#include "gl/shader_program.h"
-#include "render/display_lod.h"
-#include "scene/flatten.h"
+#include "engine/gl/buffer.h"
+#include "engine/gl/shader_program.h"
+#include "engine/render/display_lod.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::render {
 

@@ -1,5 +1,5 @@
 // glReadPixels into RGB rows, top first.
-#include "render/read_pixels.h"
+#include "engine/render/read_pixels.h"
 
 namespace nusselt::render {
 

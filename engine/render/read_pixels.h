@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "gl/gl.h"
+#include "engine/gl/gl.h"
 
 namespace nusselt::render {
 

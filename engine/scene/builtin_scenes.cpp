@@ -1,10 +1,10 @@
 // The built-in scenes.
-#include "scene/builtin_scenes.h"
+#include "engine/scene/builtin_scenes.h"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
-#include "scene/scene_error.h"
+#include "engine/scene/scene_error.h"
 
 namespace nusselt::scene {
 namespace {

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "scene/scene.h"
+#include "engine/scene/scene.h"
 
 namespace nusselt::scene {
 

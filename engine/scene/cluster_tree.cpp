@@ -1,5 +1,5 @@
 // Building and refitting the view hierarchy (scene/cluster_tree.h).
-#include "scene/cluster_tree.h"
+#include "engine/scene/cluster_tree.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include <glm/geometric.hpp>
 #include <meshoptimizer.h>
 
-#include "scene/flatten.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::scene {
 namespace {

@@ -11,7 +11,7 @@
 
 #include <glm/vec2.hpp>
 
-#include "gpu_layout.h"
+#include "shaders/gpu_layout.h"
 
 namespace nusselt::scene {
 

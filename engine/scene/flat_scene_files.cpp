@@ -1,15 +1,15 @@
 // Writing the flattened tables as .npy files.
-#include "scene/flat_scene_files.h"
+#include "engine/scene/flat_scene_files.h"
 
 #include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "io/atomic_file.h"
-#include "io/crc32.h"
-#include "io/npy_writer.h"
-#include "scene/scene_error.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/crc32.h"
+#include "engine/io/npy_writer.h"
+#include "engine/scene/scene_error.h"
 
 namespace nusselt::scene {
 namespace {

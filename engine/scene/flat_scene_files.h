@@ -12,7 +12,7 @@
 #pragma once
 #include <filesystem>
 
-#include "scene/flatten.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::scene {
 

@@ -1,5 +1,5 @@
 // Scene graph -> flat GPU tables.
-#include "scene/flatten.h"
+#include "engine/scene/flatten.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
-#include "scene/scene_error.h"
+#include "engine/scene/scene_error.h"
 
 namespace nusselt::scene {
 namespace {

@@ -14,9 +14,9 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "gpu_layout.h"
-#include "scene/cluster_tree.h"
-#include "scene/scene.h"
+#include "shaders/gpu_layout.h"
+#include "engine/scene/cluster_tree.h"
+#include "engine/scene/scene.h"
 
 namespace nusselt::scene {
 

@@ -1,5 +1,5 @@
 // Material kinds, their field names and admissibility.
-#include "scene/material.h"
+#include "engine/scene/material.h"
 
 #include <array>
 #include <cmath>

@@ -9,8 +9,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "gpu_layout.h"
-#include "scene/texture.h"
+#include "shaders/gpu_layout.h"
+#include "engine/scene/texture.h"
 
 namespace nusselt::scene {
 

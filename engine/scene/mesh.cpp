@@ -1,5 +1,5 @@
 // Mesh invariants and bounds.
-#include "scene/mesh.h"
+#include "engine/scene/mesh.h"
 
 #include <algorithm>
 #include <cmath>

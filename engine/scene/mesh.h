@@ -10,7 +10,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "scene/material.h"
+#include "engine/scene/material.h"
 
 namespace nusselt::scene {
 

@@ -1,6 +1,6 @@
 // Encoding and validated decoding of the binary mesh set (layout: engine/scene/mesh-format.md).
-#include "scene/mesh_format.h"
-#include "scene/scene_json.h"
+#include "engine/scene/mesh_format.h"
+#include "engine/scene/scene_json.h"
 
 #include <signal.h>
 
@@ -11,10 +11,10 @@
 
 #include <fmt/format.h>
 
-#include "io/atomic_file.h"
-#include "io/byte_cursor.h"
-#include "io/crc32.h"
-#include "scene/scene_error.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/byte_cursor.h"
+#include "engine/io/crc32.h"
+#include "engine/scene/scene_error.h"
 
 namespace nusselt::scene {
 namespace {
@@ -135,7 +135,7 @@ MeshSetBytes encode_mesh_set(const Mesh& mesh, const std::string& base_name) {
 }
 
 // ---- Decoding -------------------------------------------------------------------------------
-MeshMeta decode_mesh_meta(std::string_view bytes, const std::string& label) {
+MeshMeta decode_mesh_meta(std::string_view bytes, const std::string& label) try {
   ByteCursor in(bytes, label);
   read_header(in, kMetaMagic, "mesh metadata");
   MeshMeta meta;
@@ -189,9 +189,11 @@ MeshMeta decode_mesh_meta(std::string_view bytes, const std::string& label) {
   }
   in.expect_end();
   return meta;
+} catch (const io::ByteCursorError& e) {
+  throw SceneError(e.what());  // a mesh file's bytes are scene input
 }
 
-MeshPoints decode_mesh_points(std::string_view bytes, std::uint32_t material_count, const std::string& label) {
+MeshPoints decode_mesh_points(std::string_view bytes, std::uint32_t material_count, const std::string& label) try {
   ByteCursor in(bytes, label);
   read_header(in, kPointsMagic, "mesh points");
   const std::uint32_t count = in.u32("point count");
@@ -221,10 +223,12 @@ MeshPoints decode_mesh_points(std::string_view bytes, std::uint32_t material_cou
     points.add(p, n, m, c);
   }
   return points;
+} catch (const io::ByteCursorError& e) {
+  throw SceneError(e.what());  // a mesh file's bytes are scene input
 }
 
 std::vector<LodLevel> decode_mesh_lod(std::string_view bytes, std::uint32_t point_count, std::uint32_t material_count,
-                                      const std::string& label) {
+                                      const std::string& label) try {
   ByteCursor in(bytes, label);
   read_header(in, kLodMagic, "mesh LOD");
   const std::uint32_t level_count = in.u32("level count");
@@ -293,6 +297,8 @@ std::vector<LodLevel> decode_mesh_lod(std::string_view bytes, std::uint32_t poin
   }
   in.expect_end();
   return levels;
+} catch (const io::ByteCursorError& e) {
+  throw SceneError(e.what());  // a mesh file's bytes are scene input
 }
 
 namespace {

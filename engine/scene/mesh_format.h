@@ -18,7 +18,7 @@
 #include <string>
 #include <string_view>
 
-#include "scene/mesh.h"
+#include "engine/scene/mesh.h"
 
 namespace nusselt::scene {
 

@@ -1,5 +1,5 @@
 // Typed, checked access to generator parameters.
-#include "scene/param_set.h"
+#include "engine/scene/param_set.h"
 
 #include <cmath>
 

@@ -11,7 +11,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "scene/scene_error.h"
+#include "engine/scene/scene_error.h"
 
 namespace nusselt::scene {
 

@@ -1,13 +1,13 @@
 // Writing the per-point table.
-#include "scene/point_table.h"
+#include "engine/scene/point_table.h"
 
 #include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
-#include "io/atomic_file.h"
-#include "io/npy_writer.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/npy_writer.h"
 
 namespace nusselt::scene {
 namespace {

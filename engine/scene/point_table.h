@@ -8,7 +8,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "scene/flatten.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::scene {
 

@@ -1,6 +1,6 @@
 // The procedural generators: quads, disks, boxes, spheres, a heightfield terrain with a true
 // triangle-linked LOD hierarchy, foliage cards and cloud blobs.
-#include "scene/procedural.h"
+#include "engine/scene/procedural.h"
 
 #include <algorithm>
 #include <cmath>

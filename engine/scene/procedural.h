@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "scene/mesh.h"
-#include "scene/param_set.h"
+#include "engine/scene/mesh.h"
+#include "engine/scene/param_set.h"
 
 namespace nusselt::scene {
 

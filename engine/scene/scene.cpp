@@ -1,5 +1,5 @@
 // Scene graph queries and consistency checks.
-#include "scene/scene.h"
+#include "engine/scene/scene.h"
 
 #include <cmath>
 #include <functional>
@@ -8,8 +8,8 @@
 #include <fmt/format.h>
 #include <glm/mat4x4.hpp>
 
-#include "scene/procedural.h"
-#include "scene/scene_error.h"
+#include "engine/scene/procedural.h"
+#include "engine/scene/scene_error.h"
 
 namespace nusselt::scene {
 

@@ -15,11 +15,11 @@
 
 #include <glm/vec3.hpp>
 
-#include "scene/material.h"
-#include "scene/mesh.h"
-#include "scene/param_set.h"
-#include "scene/sun.h"
-#include "scene/transform.h"
+#include "engine/scene/material.h"
+#include "engine/scene/mesh.h"
+#include "engine/scene/param_set.h"
+#include "engine/scene/sun.h"
+#include "engine/scene/transform.h"
 
 namespace nusselt::scene {
 

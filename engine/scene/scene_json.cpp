@@ -1,5 +1,5 @@
 // Strict JSON reading and exact writing of scenes.
-#include "scene/scene_json.h"
+#include "engine/scene/scene_json.h"
 
 #include <cctype>
 #include <cmath>
@@ -9,10 +9,10 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include "io/atomic_file.h"
-#include "scene/mesh_format.h"
-#include "scene/procedural.h"
-#include "scene/scene_error.h"
+#include "engine/io/atomic_file.h"
+#include "engine/scene/mesh_format.h"
+#include "engine/scene/procedural.h"
+#include "engine/scene/scene_error.h"
 
 namespace nusselt::scene {
 namespace {

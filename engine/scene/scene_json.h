@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "scene/scene.h"
+#include "engine/scene/scene.h"
 
 namespace nusselt::scene {
 

@@ -1,5 +1,5 @@
 // Sun orbits and sun meshes.
-#include "scene/sun.h"
+#include "engine/scene/sun.h"
 
 #include <cmath>
 
@@ -7,8 +7,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "scene/param_set.h"
-#include "scene/procedural.h"
+#include "engine/scene/param_set.h"
+#include "engine/scene/procedural.h"
 
 namespace nusselt::scene {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "scene/mesh.h"
+#include "engine/scene/mesh.h"
 
 namespace nusselt::scene {
 

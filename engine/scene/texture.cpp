@@ -1,5 +1,5 @@
 // Texture equality and admissibility.
-#include "scene/texture.h"
+#include "engine/scene/texture.h"
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
 // TRS composition and the normal matrix.
-#include "scene/transform.h"
+#include "engine/scene/transform.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>

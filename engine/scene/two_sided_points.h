@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "scene/flatten.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::scene {
 

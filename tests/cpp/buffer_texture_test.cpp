@@ -7,8 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "gl/buffer_texture.h"
-#include "gl_test_context.h"
+#include "engine/gl/buffer_texture.h"
+#include "tests/cpp/gl_test_context.h"
 
 namespace nusselt {
 namespace {

@@ -6,11 +6,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "gl/gl.h"
-#include "gl/gl_error.h"
-#include "gl/renderer_kind.h"
-#include "gl_test_context.h"
-#include "gpu_layout.h"
+#include "engine/gl/gl.h"
+#include "engine/gl/gl_error.h"
+#include "engine/gl/renderer_kind.h"
+#include "tests/cpp/gl_test_context.h"
+#include "shaders/gpu_layout.h"
 
 namespace nusselt {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "gl/context.h"
+#include "engine/gl/context.h"
 
 namespace nusselt::gl {
 // How gtest prints a backend parameter (test names and ctest's listing).

@@ -2,8 +2,8 @@
 // every headless backend, and the GPU timer measures the dispatch.
 #include <gtest/gtest.h>
 
-#include "gl/self_test.h"
-#include "gl_test_context.h"
+#include "engine/gl/self_test.h"
+#include "tests/cpp/gl_test_context.h"
 
 namespace nusselt {
 namespace {

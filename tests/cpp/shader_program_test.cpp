@@ -9,9 +9,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "gl/gl_error.h"
-#include "gl/shader_program.h"
-#include "gl_test_context.h"
+#include "engine/gl/gl_error.h"
+#include "engine/gl/shader_program.h"
+#include "tests/cpp/gl_test_context.h"
 
 namespace nusselt {
 namespace {

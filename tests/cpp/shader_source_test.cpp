@@ -7,8 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "gl/gl_error.h"
-#include "gl/shader_source.h"
+#include "engine/gl/gl_error.h"
+#include "engine/gl/shader_source.h"
 
 namespace nusselt {
 namespace {

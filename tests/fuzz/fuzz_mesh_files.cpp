@@ -8,8 +8,8 @@
 #include <cstring>
 #include <string_view>
 
-#include "scene/mesh_format.h"
-#include "scene/scene_error.h"
+#include "engine/scene/mesh_format.h"
+#include "engine/scene/scene_error.h"
 
 namespace {
 [[maybe_unused]] std::uint32_t word_at(const std::uint8_t* data, std::size_t size, std::size_t offset, std::uint32_t fallback) {

@@ -11,8 +11,8 @@
 #include <fstream>
 #include <string>
 
-#include "import/mesh_import.h"
-#include "scene/scene_error.h"
+#include "content/import/mesh_import.h"
+#include "engine/scene/scene_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "scene/scene_error.h"
-#include "scene/scene_json.h"
+#include "engine/scene/scene_error.h"
+#include "engine/scene/scene_json.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   nusselt::scene::SceneReadOptions options;

@@ -5,10 +5,10 @@
 #include <fstream>
 #include <iostream>
 
-#include "scene/builtin_scenes.h"
-#include "scene/mesh_format.h"
-#include "scene/procedural.h"
-#include "scene/scene_json.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/mesh_format.h"
+#include "engine/scene/procedural.h"
+#include "engine/scene/scene_json.h"
 
 namespace {
 void write(const std::filesystem::path& path, const std::string& bytes) {

@@ -1,4 +1,4 @@
-"""The command line's shared checks (engine/cli/option_checks.h): every numeric option of every
+"""The command line's shared checks (apps/cli/option_checks.h): every numeric option of every
 subcommand shows its default and what it accepts in --help, refuses what its variable cannot mean
 (NaN, infinities, "1e3" for an integer) with a message that names the option, before any work;
 output paths are checked before any work; and a subcommand that does not exist is named."""

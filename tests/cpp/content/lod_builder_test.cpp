@@ -11,12 +11,12 @@
 
 #include <glm/geometric.hpp>
 
-#include "import/mesh_import.h"
-#include "lod/lod_builder.h"
-#include "lod/lod_check.h"
-#include "lod/mesh_merge.h"
-#include "scene/procedural.h"
-#include "scene/scene_test_util.h"
+#include "content/import/mesh_import.h"
+#include "content/lod/lod_builder.h"
+#include "content/lod/lod_check.h"
+#include "content/lod/mesh_merge.h"
+#include "engine/scene/procedural.h"
+#include "tests/cpp/scene/scene_test_util.h"
 
 namespace nusselt::content {
 namespace {

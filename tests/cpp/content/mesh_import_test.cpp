@@ -11,15 +11,15 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
-#include "import/imported_mesh.h"
-#include "import/mesh_import.h"
-#include "scene/builtin_scenes.h"
-#include "scene/flatten.h"
-#include "scene/mesh_format.h"
-#include "scene/scene_error.h"
-#include "scene/scene_json.h"
-#include "scene/scene_test_util.h"
-#include "scene_loader.h"
+#include "content/import/imported_mesh.h"
+#include "content/import/mesh_import.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/mesh_format.h"
+#include "engine/scene/scene_error.h"
+#include "engine/scene/scene_json.h"
+#include "tests/cpp/scene/scene_test_util.h"
+#include "content/scene_loader.h"
 
 namespace nusselt::content {
 namespace {

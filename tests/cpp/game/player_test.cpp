@@ -3,9 +3,9 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "game/player.h"
-#include "scene/flatten.h"
-#include "scene/scene_json.h"
+#include "apps/game/player.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/scene_json.h"
 
 namespace nusselt::game {
 namespace {

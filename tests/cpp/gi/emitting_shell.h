@@ -4,7 +4,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "scene/scene.h"
+#include "engine/scene/scene.h"
 
 namespace nusselt::test {
 

@@ -12,12 +12,12 @@
 #include <gtest/gtest.h>
 
 #include "gi/irradiance_solver.h"
-#include "scene/point_table.h"
-#include "gl_test_context.h"
-#include "io/atomic_file.h"
-#include "scene/builtin_scenes.h"
-#include "scene/flatten.h"
-#include "scene/scene_test_util.h"
+#include "engine/scene/point_table.h"
+#include "tests/cpp/gl_test_context.h"
+#include "engine/io/atomic_file.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/flatten.h"
+#include "tests/cpp/scene/scene_test_util.h"
 
 namespace nusselt::gi {
 namespace {

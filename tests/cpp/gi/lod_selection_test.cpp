@@ -8,12 +8,12 @@
 
 #include <gtest/gtest.h>
 
-#include "emitting_shell.h"
+#include "tests/cpp/gi/emitting_shell.h"
 #include "gi/irradiance_solver.h"
-#include "gl_test_context.h"
-#include "scene/flatten.h"
-#include "scene/procedural.h"
-#include "scene/scene.h"
+#include "tests/cpp/gl_test_context.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/procedural.h"
+#include "engine/scene/scene.h"
 
 namespace nusselt::gi {
 namespace {

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "gi/radiance_refinement.h"
-#include "scene/flatten.h"
-#include "scene/scene.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/scene.h"
 
 namespace nusselt::gi {
 namespace {

@@ -10,9 +10,9 @@
 
 #include "gi/change_regions.h"
 #include "gi/update_scheduler.h"
-#include "gl_test_context.h"
-#include "scene/flatten.h"
-#include "scene/procedural.h"
+#include "tests/cpp/gl_test_context.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/procedural.h"
 
 namespace nusselt::gi {
 namespace {

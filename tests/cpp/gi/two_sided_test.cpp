@@ -7,11 +7,11 @@
 
 #include "gi/irradiance_solver.h"
 #include "gi/lighting_lod.h"
-#include "gl_test_context.h"
+#include "tests/cpp/gl_test_context.h"
 #include "reference/irradiance_reference.h"
-#include "scene/flatten.h"
-#include "scene/scene_json.h"
-#include "scene/two_sided_points.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/scene_json.h"
+#include "engine/scene/two_sided_points.h"
 
 namespace nusselt::gi {
 namespace {

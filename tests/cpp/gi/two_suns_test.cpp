@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "gi/irradiance_solver.h"
-#include "gl_test_context.h"
-#include "scene/builtin_scenes.h"
-#include "scene/flatten.h"
+#include "tests/cpp/gl_test_context.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::gi {
 namespace {

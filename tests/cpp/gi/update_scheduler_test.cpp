@@ -11,15 +11,15 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "emitting_shell.h"
+#include "tests/cpp/gi/emitting_shell.h"
 #include "gi/irradiance_solver.h"
 #include "gi/lighting_lod.h"
 #include "gi/update_scheduler.h"
-#include "gl_test_context.h"
-#include "scene/builtin_scenes.h"
-#include "scene/flatten.h"
-#include "scene/procedural.h"
-#include "scene/scene_json.h"
+#include "tests/cpp/gl_test_context.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/procedural.h"
+#include "engine/scene/scene_json.h"
 
 namespace nusselt::gi {
 namespace {

@@ -13,9 +13,9 @@
 
 #include "reference/irradiance_reference.h"
 #include "reference/sampling.h"
-#include "scene/builtin_scenes.h"
-#include "scene/flatten.h"
-#include "scene/procedural.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/procedural.h"
 
 namespace nusselt::reference {
 namespace {

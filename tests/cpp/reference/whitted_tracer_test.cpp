@@ -10,13 +10,13 @@
 
 #include <glm/geometric.hpp>
 
-#include "reference/image.h"
-#include "reference/ray_scene.h"
+#include "engine/io/image.h"
+#include "engine/raycast/ray_scene.h"
 #include "reference/texture_sampler.h"
 #include "reference/whitted_tracer.h"
-#include "scene/flatten.h"
-#include "scene/procedural.h"
-#include "scene/scene.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/procedural.h"
+#include "engine/scene/scene.h"
 
 namespace nusselt::reference {
 namespace {
@@ -30,15 +30,15 @@ std::filesystem::path temp_file(const std::string& name) {
 TEST(RayScene, IntersectsAnalyticSpheresAndQuads) {
   scene::FlatScene flat;  // no triangles at all
   flat.materials.push_back(scene::to_gpu(scene::Material{}));
-  Quad q;
+  raycast::Quad q;
   q.corners[0] = {-1, -1, 5}, q.corners[1] = {-1, 1, 5}, q.corners[2] = {1, 1, 5}, q.corners[3] = {1, -1, 5};
-  const RayScene rays(flat, {Sphere{{0, 0, 2}, 0.5f, 0}}, {q});
-  const Hit sphere = rays.intersect({0, 0, 0}, {0, 0, 1}, 0.0f);
-  ASSERT_EQ(sphere.primitive, Primitive::Sphere);
+  const raycast::RayScene rays(flat, {raycast::Sphere{{0, 0, 2}, 0.5f, 0}}, {q});
+  const raycast::Hit sphere = rays.intersect({0, 0, 0}, {0, 0, 1}, 0.0f);
+  ASSERT_EQ(sphere.primitive, raycast::Primitive::Sphere);
   EXPECT_NEAR(sphere.t, 1.5f, 1e-5f);
   EXPECT_NEAR(sphere.normal.z, -1.0f, 1e-5f);
-  const Hit quad = rays.intersect({0.8f, 0.8f, 0}, {0, 0, 1}, 0.0f);  // beside the sphere
-  ASSERT_EQ(quad.primitive, Primitive::Quad);
+  const raycast::Hit quad = rays.intersect({0.8f, 0.8f, 0}, {0, 0, 1}, 0.0f);  // beside the sphere
+  ASSERT_EQ(quad.primitive, raycast::Primitive::Quad);
   EXPECT_NEAR(quad.t, 5.0f, 1e-5f);
   EXPECT_TRUE(quad.front_facing({0, 0, 1}));  // counter-clockwise seen from -z
   EXPECT_FALSE(rays.intersect({3, 3, 0}, {0, 0, 1}, 0.0f));
@@ -80,7 +80,7 @@ struct LitFloor {
   // Radiance the floor's centre sends straight up, seen by a camera above it.
   float centre_radiance() const {
     const scene::FlatScene flat = scene::flatten(s);
-    const RayScene rays(flat);
+    const raycast::RayScene rays(flat);
     scene::Camera camera;
     camera.position = {0, 0.5f, 0};
     camera.target = {0, 0, 0};
@@ -110,11 +110,11 @@ TEST(WhittedTracer, DirectLightThroughSheetsAttenuatesAndMultiplies) {
 }
 
 TEST(TextureSampler, ImagesRepeatAlongTheirProjection) {
-  Image img(2, 1);
+  io::Image img(2, 1);
   img.at(0, 0) = glm::vec3(1, 0, 0);
   img.at(1, 0) = glm::vec3(0, 0, 1);
   const auto path = temp_file("texture.png");
-  write_image(path, img);
+  io::write_image(path, img);
   scene::Texture t;
   t.kind = scene::Texture::Kind::Image;
   t.file = path.string();
@@ -131,14 +131,14 @@ TEST(TextureSampler, ImagesRepeatAlongTheirProjection) {
 }
 
 TEST(Image, PngAndPpmRoundTripTheEncodedValues) {
-  Image img(3, 2);
+  io::Image img(3, 2);
   for (int y = 0; y < 2; ++y)
     for (int x = 0; x < 3; ++x) img.at(x, y) = glm::vec3(0.1f * x, 0.3f * y, 0.8f);
   for (const char* name : {"round.png", "round.ppm"}) {
     const auto path = temp_file(name);
-    write_image(path, img);
+    io::write_image(path, img);
     if (std::string(name).find(".png") != std::string::npos) {
-      const Image back = read_image(path);
+      const io::Image back = io::read_image(path);
       for (std::size_t i = 0; i < img.pixels.size(); ++i)
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(back.pixels[i][c], img.pixels[i][c], 0.005f);
     } else {
@@ -146,11 +146,11 @@ TEST(Image, PngAndPpmRoundTripTheEncodedValues) {
     }
     std::filesystem::remove(path);
   }
-  EXPECT_THROW(write_image(temp_file("x.bmp"), img), std::invalid_argument);
+  EXPECT_THROW(io::write_image(temp_file("x.bmp"), img), std::invalid_argument);
   EXPECT_FALSE(std::filesystem::exists(temp_file("x.bmp")));
   // A non-finite pixel is refused, not written as black.
   img.at(2, 1).y = std::numeric_limits<float>::quiet_NaN();
-  EXPECT_THAT([&] { write_image(temp_file("nan.png"), img); },
+  EXPECT_THAT([&] { io::write_image(temp_file("nan.png"), img); },
               ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr("pixel (2, 1) is not finite")));
   EXPECT_FALSE(std::filesystem::exists(temp_file("nan.png")));
 }

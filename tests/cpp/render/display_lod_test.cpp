@@ -13,12 +13,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "gl/buffer.h"
-#include "gl_test_context.h"
-#include "render/display_lod.h"
-#include "render/display_pass.h"
-#include "scene/flatten.h"
-#include "scene/scene.h"
+#include "engine/gl/buffer.h"
+#include "tests/cpp/gl_test_context.h"
+#include "engine/render/display_lod.h"
+#include "engine/render/display_pass.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/scene.h"
 
 namespace nusselt::render {
 namespace {

@@ -8,11 +8,11 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "scene/builtin_scenes.h"
-#include "scene/flatten.h"
-#include "scene/mesh_format.h"
-#include "scene/scene_json.h"
-#include "scene_test_util.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/mesh_format.h"
+#include "engine/scene/scene_json.h"
+#include "tests/cpp/scene/scene_test_util.h"
 
 namespace nusselt::scene {
 namespace {

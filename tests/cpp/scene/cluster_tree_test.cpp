@@ -10,9 +10,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "scene/builtin_scenes.h"
-#include "scene/cluster_tree.h"
-#include "scene/flatten.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/cluster_tree.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt::scene {
 namespace {

@@ -6,11 +6,11 @@
 
 #include <gtest/gtest.h>
 
-#include "gl/buffer.h"
-#include "gl/shader_program.h"
-#include "gl_test_context.h"
-#include "scene/builtin_scenes.h"
-#include "scene/flatten.h"
+#include "engine/gl/buffer.h"
+#include "engine/gl/shader_program.h"
+#include "tests/cpp/gl_test_context.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/flatten.h"
 
 namespace nusselt {
 namespace {

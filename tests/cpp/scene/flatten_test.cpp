@@ -9,11 +9,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "scene/builtin_scenes.h"
-#include "scene/flatten.h"
-#include "scene/procedural.h"
-#include "scene/scene_error.h"
-#include "scene_test_util.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/procedural.h"
+#include "engine/scene/scene_error.h"
+#include "tests/cpp/scene/scene_test_util.h"
 
 namespace nusselt::scene {
 namespace {

@@ -13,11 +13,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "io/atomic_file.h"
-#include "scene/builtin_scenes.h"
-#include "scene/mesh_format.h"
-#include "scene/procedural.h"
-#include "scene_test_util.h"
+#include "engine/io/atomic_file.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/mesh_format.h"
+#include "engine/scene/procedural.h"
+#include "tests/cpp/scene/scene_test_util.h"
 
 namespace nusselt::scene {
 namespace {

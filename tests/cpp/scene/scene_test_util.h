@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "scene/flatten.h"
-#include "scene/mesh.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/mesh.h"
 
 namespace nusselt::test {
 

@@ -1,5 +1,5 @@
 // The game's frame: clocks, suns, player, scheduler; then the display.
-#include "game/game_session.h"
+#include "apps/game/game_session.h"
 
 #include <algorithm>
 #include <chrono>

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "gi/update_scheduler.h"
-#include "game/player.h"
-#include "render/display_pass.h"
-#include "scene/flatten.h"
-#include "scene/scene.h"
+#include "apps/game/player.h"
+#include "engine/render/display_pass.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/scene.h"
 
 namespace nusselt::game {
 

@@ -1,13 +1,13 @@
 // Headless frames, PNG files and the stats CSV.
-#include "game/headless_game.h"
+#include "apps/game/headless_game.h"
 
 #include <stdexcept>
 
 #include <fmt/format.h>
 
-#include "io/atomic_file.h"
-#include "reference/image.h"
-#include "scene/point_table.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/image.h"
+#include "engine/scene/point_table.h"
 
 namespace nusselt::game {
 
@@ -27,7 +27,7 @@ FrameRecord run_headless(GameSession& session, const HeadlessOptions& options) {
     session.step(options.frame_time_s);
     const std::vector<std::uint8_t> rgb = session.render_pixels(options.frame_time_s);
     r = session.last_frame();
-    reference::write_png_srgb8(options.out / fmt::format("frame_{:04d}.png", f), session.display().width(),
+    io::write_png_srgb8(options.out / fmt::format("frame_{:04d}.png", f), session.display().width(),
                                session.display().height(), rgb);
     if (options.write_points) {
       const std::vector<glm::vec4> e4 = session.scheduler().read_irradiance();

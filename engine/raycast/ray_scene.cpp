@@ -1,6 +1,6 @@
 // Embree 3 behind RayScene: one device, one scene with up to three geometries (triangles,
 // sphere points, quads), committed once and then only queried.
-#include "reference/ray_scene.h"
+#include "engine/raycast/ray_scene.h"
 
 #include <stdexcept>
 #include <string>
@@ -10,7 +10,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
 
-namespace nusselt::reference {
+namespace nusselt::raycast {
 namespace {
 
 constexpr unsigned kTriangles = 0, kSpheres = 1, kQuads = 2;  // geometry ids, in attach order
@@ -146,4 +146,4 @@ std::uint32_t RayScene::material(const Hit& hit) const {
   }
 }
 
-}  // namespace nusselt::reference
+}  // namespace nusselt::raycast

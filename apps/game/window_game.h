@@ -9,8 +9,8 @@
 #pragma once
 #include <filesystem>
 
-#include "game/game_session.h"
-#include "gl/context.h"
+#include "apps/game/game_session.h"
+#include "engine/gl/context.h"
 
 namespace nusselt::game {
 

@@ -1,5 +1,5 @@
 // The progressive view's loop: input, coarse-to-fine rendering within a frame budget, upload.
-#include "reference/progressive_view.h"
+#include "apps/viewer/progressive_view.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,13 +11,13 @@
 #include <tbb/parallel_for.h>
 
 // glad's header first; GLFW must not pull in the system GL header.
-#include "gl/context.h"
-#include "gl/gl.h"
-#include "gl/shader_program.h"
+#include "engine/gl/context.h"
+#include "engine/gl/gl.h"
+#include "engine/gl/shader_program.h"
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-namespace nusselt::reference {
+namespace nusselt::viewer {
 namespace {
 
 constexpr int kTile = 16;
@@ -61,7 +61,7 @@ bool steer(GLFWwindow* window, scene::Camera& camera, double dt, float speed, gl
 
 }  // namespace
 
-ViewResult run_progressive_view(WhittedTracer& tracer, scene::Camera camera, const ViewOptions& options) {
+ViewResult run_progressive_view(reference::WhittedTracer& tracer, scene::Camera camera, const ViewOptions& options) {
   const int w = tracer.options().width, h = tracer.options().height;
   gl::ContextOptions context_options;
   context_options.width = w;
@@ -81,7 +81,7 @@ ViewResult run_progressive_view(WhittedTracer& tracer, scene::Camera camera, con
   glGenVertexArrays(1, &vao);
 
   ViewResult result;
-  result.image = Image(w, h);
+  result.image = io::Image(w, h);
   int block = kCoarsest;  // > 1: previews of that block size; 1: full-quality tiles
   int next_tile = 0;
   const int tiles_x = (w + kTile - 1) / kTile, tiles = tiles_x * ((h + kTile - 1) / kTile);
@@ -127,7 +127,7 @@ ViewResult run_progressive_view(WhittedTracer& tracer, scene::Camera camera, con
       }
     }
     result.converged = block == 1 && next_tile == tiles;
-    const std::vector<std::uint8_t> rgb = to_srgb8(result.image, options.exposure);
+    const std::vector<std::uint8_t> rgb = io::to_srgb8(result.image, options.exposure);
     glBindTexture(GL_TEXTURE_2D, texture);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
     int fw = 0, fh = 0;
@@ -148,4 +148,4 @@ ViewResult run_progressive_view(WhittedTracer& tracer, scene::Camera camera, con
   return result;
 }
 
-}  // namespace nusselt::reference
+}  // namespace nusselt::viewer

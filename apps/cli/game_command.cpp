@@ -1,4 +1,4 @@
-// `nusselt game [SCENE]`: the game prototype (engine/game/). In a GLFW window by default; with
+// `nusselt game [SCENE]`: the game prototype (apps/game/). In a GLFW window by default; with
 // --headless, N frames with the sun moving, written as PNGs with a stats CSV, on EGL.
 #include <chrono>
 #include <cstdlib>
@@ -6,15 +6,15 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "cli/commands.h"
-#include "cli/exposure_option.h"
-#include "cli/option_checks.h"
-#include "game/game_session.h"
-#include "game/headless_game.h"
-#include "game/window_game.h"
-#include "gl/context.h"
-#include "gl/gl_error.h"
-#include "scene_loader.h"
+#include "apps/cli/commands.h"
+#include "apps/cli/exposure_option.h"
+#include "apps/cli/option_checks.h"
+#include "apps/game/game_session.h"
+#include "apps/game/headless_game.h"
+#include "apps/game/window_game.h"
+#include "engine/gl/context.h"
+#include "engine/gl/gl_error.h"
+#include "content/scene_loader.h"
 
 namespace nusselt::cli {
 namespace {

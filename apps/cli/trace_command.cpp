@@ -9,16 +9,16 @@
 #include <glm/geometric.hpp>
 #include <spdlog/spdlog.h>
 
-#include "cli/commands.h"
-#include "cli/exposure_option.h"
-#include "cli/option_checks.h"
-#include "cli/progress_bar.h"
-#include "gl/gl_error.h"
-#include "reference/progressive_view.h"
-#include "reference/ray_scene.h"
+#include "apps/cli/commands.h"
+#include "apps/cli/exposure_option.h"
+#include "apps/cli/option_checks.h"
+#include "apps/cli/progress_bar.h"
+#include "engine/gl/gl_error.h"
+#include "apps/viewer/progressive_view.h"
+#include "engine/raycast/ray_scene.h"
 #include "reference/whitted_tracer.h"
-#include "scene/flatten.h"
-#include "scene_loader.h"
+#include "engine/scene/flatten.h"
+#include "content/scene_loader.h"
 
 namespace nusselt::cli {
 namespace {
@@ -40,7 +40,7 @@ scene::Camera pick_camera(const scene::Scene& s, const scene::FlatScene& flat, c
 }
 
 // Exposure that maps the image's mean luminance to 18 % grey (or the number given).
-float exposure_for(const std::string& spec, const reference::Image& image) {
+float exposure_for(const std::string& spec, const io::Image& image) {
   if (const float e = parse_exposure(spec); e > 0) return e;
   double log_sum = 0;
   for (const glm::vec3& p : image.pixels) log_sum += std::log(1e-4 + 0.2126 * p.x + 0.7152 * p.y + 0.0722 * p.z);
@@ -52,7 +52,7 @@ void run(const TraceArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   const scene::Scene s = content::load_scene(a.scene);
   const scene::FlatScene flat = scene::flatten(s, a.time);
-  const reference::RayScene rays(flat);
+  const raycast::RayScene rays(flat);
   reference::TraceOptions options;
   options.width = a.width;
   options.height = a.height;
@@ -63,21 +63,21 @@ void run(const TraceArgs& a) {
   const scene::Camera camera = pick_camera(s, flat, a.camera);
   reference::WhittedTracer tracer(rays, camera, options);
 
-  reference::Image image;
+  io::Image image;
   float exposure = 1.0f;
   bool shown = false;
   if (a.interactive) {
     try {
-      reference::ViewOptions view;
+      viewer::ViewOptions view;
       view.max_frames = a.frames;
       view.exposure = a.exposure == "auto" ? exposure_for("auto", [&] {
-        reference::Image probe(a.width / 8 + 1, a.height / 8 + 1);
+        io::Image probe(a.width / 8 + 1, a.height / 8 + 1);
         for (int y = 0; y < probe.height; ++y)
           for (int x = 0; x < probe.width; ++x) probe.at(x, y) = tracer.preview(std::min(a.width - 1, 8 * x), std::min(a.height - 1, 8 * y));
         return probe;
       }()) : exposure_for(a.exposure, image);
       view.move_speed = std::max(0.1f, 0.25f * glm::length(flat.bounds.max - flat.bounds.min));
-      const reference::ViewResult result = reference::run_progressive_view(tracer, camera, view);
+      const viewer::ViewResult result = viewer::run_progressive_view(tracer, camera, view);
       image = result.image;
       exposure = view.exposure;
       shown = true;
@@ -92,7 +92,7 @@ void run(const TraceArgs& a) {
     bar.finish();
     exposure = exposure_for(a.exposure, image);
   }
-  reference::write_image(a.out, image, exposure);
+  io::write_image(a.out, image, exposure);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("{}: {} x {}, {} samples per pixel, {} light samples, camera '{}', exposure {:.4g}\n", a.scene, a.width,
              a.height, options.supersampling * options.supersampling, a.light_samples, camera.name, exposure);

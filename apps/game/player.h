@@ -1,5 +1,5 @@
 // The player's camera: FPS controls over a scene. Walking keeps the eye at a fixed height above
-// the ground under it (a ray straight down through the opaque surfaces, reference/ray_scene.h);
+// the ground under it (a ray straight down through the opaque surfaces, engine/raycast/ray_scene.h);
 // flying moves freely. Respawn returns to the scene's camera.
 #pragma once
 #include <memory>
@@ -7,10 +7,10 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include "scene/flatten.h"
-#include "scene/scene.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/scene.h"
 
-namespace nusselt::reference {
+namespace nusselt::raycast {
 class RayScene;
 }
 
@@ -45,7 +45,7 @@ class Player {
  private:
   const scene::FlatScene& flat_;
   scene::Camera spawn_;
-  std::unique_ptr<reference::RayScene> rays_;
+  std::unique_ptr<raycast::RayScene> rays_;
   glm::vec3 eye_{0.0f};
   float yaw_deg_ = 0, pitch_deg_ = 0, fov_deg_ = 60;
   float speed_ = 10;          // metres per second walking; flying is 10 x faster

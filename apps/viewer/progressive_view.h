@@ -6,11 +6,11 @@
 #pragma once
 #include <string>
 
-#include "reference/image.h"
+#include "engine/io/image.h"
 #include "reference/whitted_tracer.h"
-#include "scene/scene.h"
+#include "engine/scene/scene.h"
 
-namespace nusselt::reference {
+namespace nusselt::viewer {
 
 struct ViewOptions {
   int max_frames = 0;     // stop after this many frames, or once converged if set (0: until closed)
@@ -20,12 +20,12 @@ struct ViewOptions {
 };
 
 struct ViewResult {
-  Image image;        // what the window showed last (linear radiance)
+  io::Image image;        // what the window showed last (linear radiance)
   int frames = 0;
   bool converged = false;  // every pixel at full quality for the final camera
 };
 
 // Opens the window (throws gl::ContextError without a display) and runs until closed.
-ViewResult run_progressive_view(WhittedTracer& tracer, scene::Camera camera, const ViewOptions& options);
+ViewResult run_progressive_view(reference::WhittedTracer& tracer, scene::Camera camera, const ViewOptions& options);
 
-}  // namespace nusselt::reference
+}  // namespace nusselt::viewer

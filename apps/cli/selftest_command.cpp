@@ -1,9 +1,9 @@
 // `nusselt selftest`: runs the compute self-test (exact reduction, std430 layouts) on a backend.
 #include <fmt/format.h>
 
-#include "cli/commands.h"
-#include "gl/context.h"
-#include "gl/self_test.h"
+#include "apps/cli/commands.h"
+#include "engine/gl/context.h"
+#include "engine/gl/self_test.h"
 
 namespace nusselt::cli {
 

@@ -10,10 +10,10 @@
 
 #include <glm/vec3.hpp>
 
-#include "gpu_layout.h"
-#include "scene/flatten.h"
+#include "shaders/gpu_layout.h"
+#include "engine/scene/flatten.h"
 
-namespace nusselt::reference {
+namespace nusselt::raycast {
 
 struct Sphere {
   glm::vec3 centre{0.0f};
@@ -78,4 +78,4 @@ class RayScene {
   std::unique_ptr<Embree> embree_;
 };
 
-}  // namespace nusselt::reference
+}  // namespace nusselt::raycast

@@ -8,7 +8,7 @@
 
 #include <glm/vec3.hpp>
 
-namespace nusselt::reference {
+namespace nusselt::io {
 
 struct Image {
   int width = 0, height = 0;
@@ -28,11 +28,11 @@ std::uint8_t srgb8(float linear);
 // io::IoError when the file cannot be written.
 void write_image(const std::filesystem::path& path, const Image& image, float exposure = 1.0f);
 
-// Reads an 8-bit PNG or JPEG into linear values (sRGB decoded), for image textures and tests.
-// Throws std::runtime_error naming the file and stb_image's reason.
 // Already encoded 8-bit sRGB pixels (RGB, rows top to bottom) as a PNG file, written atomically.
 void write_png_srgb8(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgb);
 
+// Reads an 8-bit PNG or JPEG into linear values (sRGB decoded), for image textures and tests.
+// Throws std::runtime_error naming the file and stb_image's reason.
 Image read_image(const std::filesystem::path& path);
 
-}  // namespace nusselt::reference
+}  // namespace nusselt::io

@@ -2,14 +2,14 @@
 // flatten, count), and export one to a scene file, optionally with binary mesh sets.
 #include <fmt/format.h>
 
-#include "cli/commands.h"
-#include "cli/option_checks.h"
-#include "scene/builtin_scenes.h"
-#include "scene/flat_scene_files.h"
-#include "scene/flatten.h"
-#include "scene/procedural.h"
-#include "scene/scene_json.h"
-#include "scene_loader.h"
+#include "apps/cli/commands.h"
+#include "apps/cli/option_checks.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/flat_scene_files.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/procedural.h"
+#include "engine/scene/scene_json.h"
+#include "content/scene_loader.h"
 
 namespace nusselt::cli {
 namespace {

@@ -5,13 +5,13 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.h"
-#include "cli/option_checks.h"
+#include "apps/cli/commands.h"
+#include "apps/cli/option_checks.h"
 #include "gi/irradiance_solver.h"
-#include "gl/context.h"
-#include "scene/flatten.h"
-#include "scene/point_table.h"
-#include "scene_loader.h"
+#include "engine/gl/context.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/point_table.h"
+#include "content/scene_loader.h"
 
 namespace nusselt::cli {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <spdlog/spdlog.h>
 
-#include "cli/commands.h"
-#include "cli/option_checks.h"
+#include "apps/cli/commands.h"
+#include "apps/cli/option_checks.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Nusselt: unified dynamic global illumination"};

@@ -4,8 +4,8 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.h"
-#include "gl/shader_source.h"
+#include "apps/cli/commands.h"
+#include "engine/gl/shader_source.h"
 
 namespace nusselt::cli {
 

@@ -4,9 +4,9 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.h"
-#include "gl/context.h"
-#include "gl/gl_error.h"
+#include "apps/cli/commands.h"
+#include "engine/gl/context.h"
+#include "engine/gl/gl_error.h"
 
 namespace nusselt::cli {
 namespace {

@@ -1,5 +1,5 @@
 // The windowed game loop and its overlay.
-#include "game/window_game.h"
+#include "apps/game/window_game.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -16,8 +16,8 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <spdlog/spdlog.h>
 
-#include "reference/image.h"
-#include "render/read_pixels.h"
+#include "engine/io/image.h"
+#include "engine/render/read_pixels.h"
 
 namespace nusselt::game {
 namespace {
@@ -71,7 +71,7 @@ class HemispherePanel {
     std::vector<std::uint8_t> rgba(pixels.size() * 4);
     const float exposure = s.display().exposure();
     for (std::size_t k = 0; k < pixels.size(); ++k) {
-      for (int c = 0; c < 3; ++c) rgba[k * 4 + c] = reference::srgb8(1.0f - std::exp(-pixels[k][c] * exposure));
+      for (int c = 0; c < 3; ++c) rgba[k * 4 + c] = io::srgb8(1.0f - std::exp(-pixels[k][c] * exposure));
       rgba[k * 4 + 3] = pixels[k].w > 0 ? 255 : 0;
     }
     if (!texture_) glGenTextures(1, &texture_);
@@ -219,11 +219,11 @@ void run_window(GameSession& session, gl::Context& context, const WindowOptions&
     const bool last_frame = options.max_frames > 0 && frame + 1 == options.max_frames;
     if (!ui && keys.pressed(GLFW_KEY_F12)) {
       const auto path = options.screenshot_dir / fmt::format("nusselt_{:03d}.png", screenshots++);
-      reference::write_png_srgb8(path, width, height, render::read_pixels_rgb(0, width, height));
+      io::write_png_srgb8(path, width, height, render::read_pixels_rgb(0, width, height));
       spdlog::info("screenshot: {}", path.string());
     }
     if (last_frame && !options.screenshot.empty())
-      reference::write_png_srgb8(options.screenshot, width, height, render::read_pixels_rgb(0, width, height));
+      io::write_png_srgb8(options.screenshot, width, height, render::read_pixels_rgb(0, width, height));
     glfwSwapBuffers(window);
   }
   ImGui_ImplOpenGL3_Shutdown();

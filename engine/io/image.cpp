@@ -1,5 +1,5 @@
 // Image files through stb_image and stb_image_write (Debian's libstb).
-#include "reference/image.h"
+#include "engine/io/image.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +9,9 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
-#include "io/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
-namespace nusselt::reference {
+namespace nusselt::io {
 namespace {
 
 float srgb_to_linear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
@@ -79,4 +79,4 @@ Image read_image(const std::filesystem::path& path) {
   return image;
 }
 
-}  // namespace nusselt::reference
+}  // namespace nusselt::io

@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-#include "game/game_session.h"
+#include "apps/game/game_session.h"
 
 namespace nusselt::game {
 

@@ -1,5 +1,5 @@
 // FPS camera and ground following.
-#include "game/player.h"
+#include "apps/game/player.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,12 +7,12 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "reference/ray_scene.h"
+#include "engine/raycast/ray_scene.h"
 
 namespace nusselt::game {
 
 Player::Player(const scene::FlatScene& flat, const scene::Camera& spawn)
-    : flat_(flat), spawn_(spawn), rays_(std::make_unique<reference::RayScene>(flat)) {
+    : flat_(flat), spawn_(spawn), rays_(std::make_unique<raycast::RayScene>(flat)) {
   const glm::vec3 extent = flat.bounds.empty ? glm::vec3(100.0f) : flat.bounds.max - flat.bounds.min;
   far_ = std::max(100.0f, 4.0f * glm::length(extent));
   speed_ = std::clamp(0.01f * glm::length(extent), 2.0f, 30.0f);
@@ -47,14 +47,14 @@ bool Player::ground_height(float x, float z, float& height) const {
   glm::vec3 origin(x, top, z);
   float t_near = 0;
   for (int crossing = 0; crossing < 64; ++crossing) {
-    const reference::Hit hit = rays_->intersect(origin, glm::vec3(0, -1, 0), t_near);
+    const raycast::Hit hit = rays_->intersect(origin, glm::vec3(0, -1, 0), t_near);
     if (!hit) return false;
     const gpu::GpuMaterial& m = flat_.materials[rays_->material(hit)];
     if (m.kind == NU_MATERIAL_DIFFUSE && glm::length(m.emission) == 0) {
       height = top - hit.t;
       return true;
     }
-    t_near = reference::next_t_near(hit.t);
+    t_near = raycast::next_t_near(hit.t);
   }
   return false;
 }

@@ -5,13 +5,13 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.h"
-#include "cli/option_checks.h"
-#include "cli/progress_bar.h"
+#include "apps/cli/commands.h"
+#include "apps/cli/option_checks.h"
+#include "apps/cli/progress_bar.h"
 #include "reference/irradiance_reference.h"
-#include "scene/flatten.h"
-#include "scene/point_table.h"
-#include "scene_loader.h"
+#include "engine/scene/flatten.h"
+#include "engine/scene/point_table.h"
+#include "content/scene_loader.h"
 
 namespace nusselt::cli {
 namespace {

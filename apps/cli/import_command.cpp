@@ -5,15 +5,15 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.h"
-#include "cli/option_checks.h"
-#include "cli/progress_bar.h"
-#include "import/mesh_import.h"
-#include "lod/lod_builder.h"
-#include "lod/lod_check.h"
-#include "lod/mesh_merge.h"
-#include "scene/mesh_format.h"
-#include "scene/scene_error.h"
+#include "apps/cli/commands.h"
+#include "apps/cli/option_checks.h"
+#include "apps/cli/progress_bar.h"
+#include "content/import/mesh_import.h"
+#include "content/lod/lod_builder.h"
+#include "content/lod/lod_check.h"
+#include "content/lod/mesh_merge.h"
+#include "engine/scene/mesh_format.h"
+#include "engine/scene/scene_error.h"
 
 namespace nusselt::cli {
 namespace {

@@ -1,5 +1,5 @@
 // Option checks and the unknown-subcommand message (see option_checks.h).
-#include "cli/option_checks.h"
+#include "apps/cli/option_checks.h"
 
 #include <cerrno>
 #include <cmath>
