@@ -19,7 +19,7 @@ std::vector<glm::uvec2> triangle_regions(const scene::FlatScene& scene) {
   for (std::size_t k = 0; k < tree.nodes.size(); ++k) {
     const gpu::GpuClusterNode& node = tree.nodes[k];
     if (tree.node_instance[k] == scene::ClusterTree::kNoInstance || node.region >= NU_CHANGE_REGIONS) continue;
-    for (std::uint32_t t = 0; t < (node.count_level >> 16); ++t) stack.push_back(node.first + t);
+    for (std::uint32_t t = 0; t < gpu::nu_walk_count(node.count_level); ++t) stack.push_back(node.first + t);
     while (!stack.empty()) {  // the cluster's triangles and everything below them
       const std::uint32_t t = stack.back();
       stack.pop_back();

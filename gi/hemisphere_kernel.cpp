@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "engine/gl/renderer_kind.h"
 
@@ -13,8 +15,8 @@ namespace nusselt::gi {
 
 HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config) {
   const int r = config.resolution;
-  if (r != 8 && r != 16 && r != 32 && r != 64)
-    throw std::invalid_argument(fmt::format("view resolution {} is not one of 8, 16, 32, 64", r));
+  if (std::find(std::begin(gpu::kViewResolutions), std::end(gpu::kViewResolutions), r) == std::end(gpu::kViewResolutions))
+    throw std::invalid_argument(fmt::format("view resolution {} is not one of {}", r, fmt::join(gpu::kViewResolutions, ", ")));
   if (config.profile_stage < 0 || config.profile_stage > 4)
     throw std::invalid_argument(fmt::format("profile stage {} is not one of 0 to 4", config.profile_stage));
   if (!(config.lod_pixels > 0) || !std::isfinite(config.lod_pixels))
@@ -48,29 +50,32 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
 }
 
 void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background, float origin_offset) const {
-  const gl::Buffer* bound[] = {b.points, b.triangles, b.materials, b.radiance_in, b.views, b.irradiance,
-                               b.radiance_out, b.stats, b.nudges, b.children, b.levels, b.roots};
-  for (GLuint i = 0; i < 12; ++i) bound[i]->bind_storage(i);
+  const std::pair<const gl::Buffer*, GLuint> bound[] = {
+      {b.points, NU_BIND_POINTS},           {b.triangles, NU_BIND_TRIANGLES}, {b.materials, NU_BIND_MATERIALS},
+      {b.radiance_in, NU_BIND_RADIANCE_IN}, {b.views, NU_BIND_VIEWS},         {b.irradiance, NU_BIND_IRRADIANCE_OUT},
+      {b.radiance_out, NU_BIND_RADIANCE_OUT}, {b.stats, NU_BIND_STATS},       {b.nudges, NU_BIND_NUDGES},
+      {b.children, NU_BIND_CHILDREN},       {b.levels, NU_BIND_LEVELS},       {b.roots, NU_BIND_ROOTS}};
+  for (const auto& [buffer, binding] : bound) buffer->bind_storage(binding);
   if (!b.nodes) throw std::invalid_argument("the kernel needs the cluster node table (binding 13)");
-  b.nodes->bind_storage(13);
+  b.nodes->bind_storage(NU_BIND_NODES);
   if (config_.capture) {
     if (!b.capture) throw std::invalid_argument("the capture kernel needs a capture buffer");
-    b.capture->bind_storage(12);
+    b.capture->bind_storage(NU_BIND_CAPTURE);
   }
   if (config_.texel_tables) {  // the units of the kernel's samplers (NU_TEXEL_TABLES)
     // Shaders before this dispatch may have written these tables as storage buffers (the last
     // bounce's radiance, the scheduler's resolve pass): texel fetches see such writes only after
     // this barrier.
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-    point_texels_.bind(0, *b.points, GL_RGBA32F, sizeof(glm::vec4));
-    triangle_texels_.bind(1, *b.triangles, GL_RGBA32UI, sizeof(gpu::GpuTriangle));
-    radiance_texels_.bind(2, *b.radiance_in, GL_RGBA32F, sizeof(glm::vec4));
-    material_texels_.bind(3, *b.materials, GL_RGBA32F, sizeof(glm::vec4));
-    child_texels_.bind(4, *b.children, GL_RGB32UI, sizeof(gpu::GpuChildRange));
-    node_texels_.bind(6, *b.nodes, GL_RGBA32UI, sizeof(glm::uvec4));
-    root_texels_.bind(7, *b.roots, GL_RG32UI, sizeof(glm::uvec2));
+    point_texels_.bind(NU_UNIT_POINTS, *b.points, GL_RGBA32F, sizeof(glm::vec4));
+    triangle_texels_.bind(NU_UNIT_TRIANGLES, *b.triangles, GL_RGBA32UI, sizeof(gpu::GpuTriangle));
+    radiance_texels_.bind(NU_UNIT_RADIANCE_IN, *b.radiance_in, GL_RGBA32F, sizeof(glm::vec4));
+    material_texels_.bind(NU_UNIT_MATERIALS, *b.materials, GL_RGBA32F, sizeof(glm::vec4));
+    child_texels_.bind(NU_UNIT_CHILDREN, *b.children, GL_RGB32UI, sizeof(gpu::GpuChildRange));
+    node_texels_.bind(NU_UNIT_NODES, *b.nodes, GL_RGBA32UI, sizeof(glm::uvec4));
+    root_texels_.bind(NU_UNIT_ROOTS, *b.roots, GL_RG32UI, sizeof(glm::uvec2));
     static_assert(sizeof(gpu::GpuLodLevel) == 5 * sizeof(float), "the kernel reads a level as five R32F texels");
-    level_texels_.bind(8, *b.levels, GL_R32F, sizeof(float));
+    level_texels_.bind(NU_UNIT_LEVELS, *b.levels, GL_R32F, sizeof(float));
   }
   program_.use();
   glUniform1ui(root_count_, b.root_count);
@@ -94,11 +99,11 @@ void HemisphereKernel::bind_scratch(std::uint32_t groups) const {
                                sizeof(glm::vec4));
     scratch_groups_ = std::uint32_t(shares);
   }
-  cut_table_.bind_storage(14);
-  winner_table_.bind_storage(16);
+  cut_table_.bind_storage(NU_BIND_CUTS);
+  winner_table_.bind_storage(NU_BIND_WINNERS);
   if (config_.texel_tables) {  // NU_TEXEL_TABLES: the winner table as image unit 0 (its view on texture unit 5)
-    winner_texels_.bind(5, winner_table_, GL_RGBA32F, sizeof(glm::vec4));
-    winner_texels_.bind_image(0, GL_RGBA32F, GL_READ_WRITE);
+    winner_texels_.bind(NU_UNIT_WINNERS, winner_table_, GL_RGBA32F, sizeof(glm::vec4));
+    winner_texels_.bind_image(NU_IMAGE_WINNERS, GL_RGBA32F, GL_READ_WRITE);
   }
 }
 
@@ -109,7 +114,8 @@ std::uint32_t disk_pixels(int resolution) {
     case 32: return NU_DISK_PIXELS_32;
     case 64: return NU_DISK_PIXELS_64;
   }
-  throw std::invalid_argument(fmt::format("view resolution {} is not one of 8, 16, 32, 64", resolution));
+  throw std::invalid_argument(
+      fmt::format("view resolution {} is not one of {}", resolution, fmt::join(gpu::kViewResolutions, ", ")));
 }
 
 std::uint32_t max_views_per_group(int resolution) { return resolution == 64 ? 1u : NU_MAX_VIEWS_PER_GROUP; }
@@ -128,7 +134,7 @@ void HemisphereKernel::run_indirect(const KernelBuffers& buffers, const gl::Buff
   if (count_offset % 4 != 0) throw std::invalid_argument("the view count must be a uint of the counts buffer");
   bind(buffers, background, origin_offset);
   bind_scratch(NU_KERNEL_GROUPS);
-  counts.bind_storage(15);
+  counts.bind_storage(NU_BIND_VIEW_COUNT);
   glUniform1i(view_count_slot_, GLint(count_offset / 4));
   glUniform1ui(view_count_, slice_views());
   glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, slices.id());
@@ -149,7 +155,7 @@ void HemisphereKernel::run(const KernelBuffers& b, std::uint32_t first, std::uin
   const std::uint32_t groups = std::min((dispatch_views + views_per_group_ - 1) / views_per_group_, NU_KERNEL_GROUPS);
   const std::uint32_t per_dispatch = std::min(chunk, groups * max_views_per_group(config_.resolution));
   bind_scratch(groups);
-  cut_table_.bind_storage(15);  // unread (u_view_count_slot < 0), but bound
+  cut_table_.bind_storage(NU_BIND_VIEW_COUNT);  // unread (u_view_count_slot < 0), but bound
   glUniform1i(view_count_slot_, -1);
   for (std::uint32_t done = 0; done < count; done += per_dispatch) {
     const std::uint32_t views = std::min(per_dispatch, count - done);
@@ -179,11 +185,11 @@ LodRoots lod_roots(const scene::FlatScene& scene, bool lod) {
       if (holds[i] != pick) continue;
       const scene::FlatInstance& inst = scene.instances[i];
       const std::uint32_t level = inst.first_level + (lod ? 0 : inst.level_count - 1);
-      if (level > 0xffff) throw std::invalid_argument("more than 65535 LOD levels in one scene");
+      if (level > NU_WALK_LEVEL_MASK) throw std::invalid_argument("more than 65535 LOD levels in one scene");
       const gpu::GpuLodLevel& l = scene.levels[level];
-      for (std::uint32_t done = 0; done < l.triangle_count; done += 0xffff) {
-        const std::uint32_t count = std::min<std::uint32_t>(0xffff, l.triangle_count - done);
-        out.ranges.emplace_back(l.first_triangle + done, (count << 16) | level);
+      for (std::uint32_t done = 0; done < l.triangle_count; done += NU_WALK_MAX_COUNT) {
+        const std::uint32_t count = std::min<std::uint32_t>(NU_WALK_MAX_COUNT, l.triangle_count - done);
+        out.ranges.push_back(gpu::nu_walk_entry(l.first_triangle + done, count, level));
         if (pick) ++out.see_through;
       }
     }

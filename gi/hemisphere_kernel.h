@@ -69,7 +69,7 @@ struct KernelConfig {
 std::uint32_t max_views_per_group(int resolution);
 
 // Whether a scene's materials need the NU_TRANSMITTANCE variant: any transparent sheet, cloud or
-// atmosphere. Other scenes get the kernel without it and never pay for it (DESIGN-NOTES section 5).
+// atmosphere. Other scenes get the kernel without it and never pay for it (docs/see-through.md).
 bool uses_transmittance(const scene::FlatScene& scene);
 
 // The buffers a pass reads and writes, bound to the kernel's bindings 0-11 and 13 (the kernel owns

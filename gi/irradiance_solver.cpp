@@ -9,10 +9,11 @@
 #include <fmt/format.h>
 #include <glm/vec4.hpp>
 
-#include "gi/radiance_refinement.h"
-#include "gi/two_sided_pass.h"
 #include "engine/gl/gpu_timer.h"
 #include "engine/scene/two_sided_points.h"
+#include "gi/gpu_scene.h"
+#include "gi/radiance_refinement.h"
+#include "gi/two_sided_pass.h"
 
 namespace nusselt::gi {
 namespace {
@@ -49,8 +50,6 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
   if (point_count == 0) return solution;
 
   solution.finest_triangles = static_cast<std::uint32_t>(scene.finest_triangles().size());
-  const LodRoots lod = lod_roots(scene, options.lod);
-  const std::vector<glm::uvec2>& roots = lod.ranges;
   std::vector<glm::vec4> emission(point_count);
   for (std::uint32_t i = 0; i < point_count; ++i)
     emission[i] = glm::vec4(scene.materials[scene.points[i].material].emission, 0.0f);
@@ -69,18 +68,12 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
   // Cards' two sides exchange the light they let through after each pass (gi/two_sided_pass.h).
   std::optional<TwoSidedPass> two_sided;
   if (has_two_sided_points(scene)) two_sided.emplace();
-  const gl::Buffer points = gl::Buffer::from(scene.points);
-  const gl::Buffer tris = gl::Buffer::table(scene.triangles);
+  const GpuScene gpu(scene, options.lod);
   // Flat patches refine by the radiance each pass reads (gi/radiance_refinement.h): their
   // distances are rewritten before every pass.
   const bool by_radiance = options.radiance_refinement && !scene.shaded_refinements.empty();
   std::vector<gpu::GpuChildRange> refined;
   if (by_radiance) refined = scene.children;
-  const gl::Buffer children = gl::Buffer::table(scene.children);
-  const gl::Buffer levels = gl::Buffer::table(scene.levels);
-  const gl::Buffer root_buffer = gl::Buffer::table(roots);
-  const gl::Buffer nodes = cluster_node_table(scene);
-  const gl::Buffer materials = gl::Buffer::from(scene.materials);
   // The bounce passes render every point (a probe's bounce light comes from all of them), the last
   // pass the probes only.
   const gl::Buffer all_views = gl::Buffer::from(every_point);
@@ -89,7 +82,6 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
   const gl::Buffer irradiance = gl::Buffer::from(std::vector<glm::vec4>(point_count, glm::vec4(0.0f)));
   const std::uint32_t most_views = options.bounces > 0 ? point_count : std::uint32_t(probes.size());
   const gl::Buffer stats(most_views * sizeof(gpu::GpuViewStats));
-  const gl::Buffer nudges = gl::Buffer::from(scene.view_nudges);
 
   std::vector<glm::vec4> previous = emission, now, e;
   int in = 0;
@@ -103,16 +95,14 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
     const int out = 1 - in;
     if (by_radiance) {
       refine_by_radiance(scene, previous, refined);
-      children.write_all(refined);
+      gpu.children.write_all(refined);
     }
-    const KernelBuffers buffers{&points,     &tris,  &materials, &radiance[in], &view_buffer, &irradiance, &radiance[out],
-                                &stats,      &nudges, &children, &levels,       &root_buffer, static_cast<std::uint32_t>(roots.size()),
-                                lod.see_through, nullptr, &nodes};
+    const KernelBuffers buffers = gpu.kernel_buffers(radiance[in], view_buffer, irradiance, radiance[out], stats);
     gl::GpuTimer timer;
     timer.begin();
     if (options.mode == BounceMode::Jacobi) {
       kernel.run(buffers, 0, view_count, options.chunk, scene.background, options.origin_offset);
-      if (two_sided) two_sided->run(points, materials, view_buffer, irradiance, radiance[out], 0, view_count);
+      if (two_sided) two_sided->run(gpu.points, gpu.materials, view_buffer, irradiance, radiance[out], 0, view_count);
     } else {
       // In place: each chunk's new radiance is copied into the input before the next chunk:
       // just the chunk's rows when the views are all points in order, else the whole table
@@ -122,7 +112,7 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
         const std::uint32_t count = std::min(options.chunk, view_count - first);
         kernel.run(buffers, first, count, count, scene.background, options.origin_offset);
         // A card whose other side is in a later chunk takes that side's irradiance of the pass before.
-        if (two_sided) two_sided->run(points, materials, view_buffer, irradiance, radiance[out], first, count);
+        if (two_sided) two_sided->run(gpu.points, gpu.materials, view_buffer, irradiance, radiance[out], first, count);
         glBindBuffer(GL_COPY_READ_BUFFER, radiance[out].id());
         glBindBuffer(GL_COPY_WRITE_BUFFER, radiance[in].id());
         const GLintptr offset = in_order ? GLintptr(first) * 16 : 0;

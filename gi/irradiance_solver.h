@@ -1,5 +1,5 @@
 // Per-point irradiance of a flattened scene: the hemisphere kernel over every point, iterated
-// for bounces (DESIGN-NOTES section 4). Pass 0 sees the emitters only; pass k sees the radiance
+// for bounces (docs/bounces.md). Pass 0 sees the emitters only; pass k sees the radiance
 // L = Le + albedo * E / pi of pass k - 1, so "B bounces" takes B + 1 passes.
 // - Jacobi: every view of a pass reads the previous pass's radiance (two buffers, ping-pong):
 //   reproducible bounce counts.

@@ -1,4 +1,4 @@
-// Lighting on a coarser LOD level (MISSION "Dynamic": far meshes interpolate lighting from a coarser
+// Lighting on a coarser LOD level (docs/scheduler.md: far meshes interpolate lighting from a coarser
 // LOD through barycentric coordinates in the parent triangle). Every level of a mesh indexes the
 // one shared point table, so a level's vertices are real points whose views can be rendered; a
 // point that is not a vertex of a level takes its irradiance from the level's triangle nearest to

@@ -23,11 +23,11 @@ void TwoSidedPass::run(const gl::Buffer& points, const gl::Buffer& materials, co
   if (count == 0) return;
   // The kernel's writes (storage buffers) must be visible to this pass's reads.
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-  points.bind_storage(0);
-  materials.bind_storage(2);
-  views.bind_storage(4);
-  irradiance.bind_storage(5);
-  radiance_out.bind_storage(6);
+  points.bind_storage(NU_BIND_POINTS);
+  materials.bind_storage(NU_BIND_MATERIALS);
+  views.bind_storage(NU_BIND_VIEWS);
+  irradiance.bind_storage(NU_BIND_IRRADIANCE_OUT);
+  radiance_out.bind_storage(NU_BIND_RADIANCE_OUT);
   program_.use();
   glUniform1ui(view_base_, first);
   glUniform1ui(view_count_, count);

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <iterator>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 #include <glm/gtc/type_ptr.hpp>
@@ -47,7 +48,7 @@ struct UpdateScheduler::Passes {
 };
 
 UpdateScheduler::UpdateScheduler(const scene::FlatScene& scene, const SchedulerConfig& config)
-    : scene_(scene), config_(config) {
+    : scene_(scene), config_(config), gpu_(scene, config.lod) {
   if (config.max_wait < 1) throw std::invalid_argument("the staleness bound must be at least one frame");
   if (!(config.blend_time_s >= 0)) throw std::invalid_argument("the blend time must be >= 0");
   if (!(config.lod_scale > 0) || !(config.near_distance > 0) || !(config.offscreen_weight > 0))
@@ -60,7 +61,6 @@ UpdateScheduler::UpdateScheduler(const scene::FlatScene& scene, const SchedulerC
   set_resolution(config.resolution);
 
   const LightingLod lod = build_lighting_lod(scene);
-  roots_ = lod_roots(scene, config.lod);
   std::vector<glm::vec4> emission(point_count_);
   for (std::uint32_t i = 0; i < point_count_; ++i)
     emission[i] = glm::vec4(scene.materials[scene.points[i].material].emission, 0.0f);
@@ -75,11 +75,8 @@ UpdateScheduler::UpdateScheduler(const scene::FlatScene& scene, const SchedulerC
   for (const glm::vec4& v : scene.view_nudges) nudge = std::max(nudge, glm::length(glm::vec3(v)));
   origin_slack_ = nudge + std::abs(config.origin_offset);
 
-  points_ = gl::Buffer::table(scene.points);
-  materials_ = gl::Buffer::table(scene.materials);
   point_lods_ = gl::Buffer::table(lod.points);
   sources_ = gl::Buffer::table(lod.sources);
-  levels_ = gl::Buffer::table(scene.levels);
   states_ = gl::Buffer::table(states);
   marks_ = gl::Buffer::table(std::vector<glm::uvec2>(point_count_, glm::uvec2(0u, NU_PRIORITY_NONE)));
   counters_ = gl::Buffer(sizeof(CountersBlock));
@@ -93,11 +90,6 @@ UpdateScheduler::UpdateScheduler(const scene::FlatScene& scene, const SchedulerC
   irradiance_ = gl::Buffer::table(zero);
   radiance_ = gl::Buffer::table(emission);
   display_ = gl::Buffer::table(emission);
-  triangles_ = gl::Buffer::table(scene.triangles);
-  children_ = gl::Buffer::table(scene.children);
-  root_buffer_ = gl::Buffer::table(roots_.ranges);
-  nodes_ = cluster_node_table(scene);
-  nudges_ = gl::Buffer::table(scene.view_nudges);
   scratch_radiance_ = gl::Buffer::table(zero);
   view_stats_ = gl::Buffer(std::max<std::uint32_t>(point_count_, 1) * sizeof(gpu::GpuViewStats));
 }
@@ -116,17 +108,24 @@ void UpdateScheduler::set_resolution(int resolution) {
 }
 
 void UpdateScheduler::bind_tables() const {
-  const gl::Buffer* bound[] = {&points_, &materials_, &point_lods_, &sources_, &levels_,     &states_,   &marks_,  &counters_,
-                               &blocks_, &queue_,     &lit_,        &fresh_,   &irradiance_, &radiance_, &display_,
-                               &slices_, &view_stats_};
-  for (GLuint i = 0; i < std::size(bound); ++i) bound[i]->bind_storage(i);
+  const std::pair<const gl::Buffer*, GLuint> bound[] = {
+      {&gpu_.points, NU_SCHEDULE_BIND_POINTS},   {&gpu_.materials, NU_SCHEDULE_BIND_MATERIALS},
+      {&point_lods_, NU_SCHEDULE_BIND_POINT_LODS}, {&sources_, NU_SCHEDULE_BIND_SOURCES},
+      {&gpu_.levels, NU_SCHEDULE_BIND_LEVELS},   {&states_, NU_SCHEDULE_BIND_STATES},
+      {&marks_, NU_SCHEDULE_BIND_MARKS},         {&counters_, NU_SCHEDULE_BIND_COUNTERS},
+      {&blocks_, NU_SCHEDULE_BIND_BLOCKS},       {&queue_, NU_SCHEDULE_BIND_QUEUE},
+      {&lit_, NU_SCHEDULE_BIND_LIT},             {&fresh_, NU_SCHEDULE_BIND_FRESH},
+      {&irradiance_, NU_SCHEDULE_BIND_IRRADIANCE}, {&radiance_, NU_SCHEDULE_BIND_RADIANCE},
+      {&display_, NU_SCHEDULE_BIND_DISPLAY},     {&slices_, NU_SCHEDULE_BIND_KERNEL_SLICES},
+      {&view_stats_, NU_SCHEDULE_BIND_VIEW_STATS}};
+  for (const auto& [buffer, binding] : bound) buffer->bind_storage(binding);
 }
 
 void UpdateScheduler::set_cluster_nodes(const std::vector<gpu::GpuClusterNode>& nodes) {
   if (nodes.size() != scene_.cluster_tree.nodes.size())
     throw std::invalid_argument(fmt::format("{} cluster nodes for a tree of {}", nodes.size(), scene_.cluster_tree.nodes.size()));
   if (nodes.empty()) return;
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, nodes_.id());
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, gpu_.nodes.id());
   glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(nodes.size() * sizeof(gpu::GpuClusterNode)), nodes.data());
   glMemoryBarrier(kBarrier);
 }
@@ -134,7 +133,7 @@ void UpdateScheduler::set_cluster_nodes(const std::vector<gpu::GpuClusterNode>& 
 void UpdateScheduler::set_points(std::uint32_t first, const std::vector<gpu::GpuPoint>& points) {
   if (std::size_t(first) + points.size() > point_count_)
     throw std::out_of_range(fmt::format("points {}..{} beyond the {} points", first, first + points.size(), point_count_));
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, points_.id());
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, gpu_.points.id());
   glBufferSubData(GL_SHADER_STORAGE_BUFFER, GLintptr(first) * sizeof(gpu::GpuPoint),
                   GLsizeiptr(points.size() * sizeof(gpu::GpuPoint)), points.data());
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
@@ -232,10 +231,7 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
   schedule_timer.end();
 
   kernel_timer.begin();
-  const KernelBuffers buffers{&points_,     &triangles_, &materials_, &radiance_,   &queue_,
-                              &fresh_,      &scratch_radiance_, &view_stats_, &nudges_, &children_,
-                              &levels_,     &root_buffer_, static_cast<std::uint32_t>(roots_.ranges.size()),
-                              roots_.see_through, nullptr, &nodes_};
+  const KernelBuffers buffers = gpu_.kernel_buffers(radiance_, queue_, fresh_, scratch_radiance_, view_stats_);
   kernel_->run_indirect(buffers, counters_, offsetof(gpu::GpuScheduleCounters, queued), slices_, slice_count_,
                         scene_.background, config_.origin_offset);
   kernel_timer.end();
@@ -294,10 +290,7 @@ std::vector<glm::vec4> UpdateScheduler::capture_view(std::uint32_t point) {
   }
   // Between frames the kernel's scratch outputs are free: the next frame writes them before reading.
   const gl::Buffer view = gl::Buffer::from(std::vector<std::uint32_t>{point});
-  KernelBuffers buffers{&points_,  &triangles_,        &materials_,  &radiance_, &view,
-                        &fresh_,   &scratch_radiance_, &view_stats_, &nudges_,   &children_,
-                        &levels_,  &root_buffer_,      static_cast<std::uint32_t>(roots_.ranges.size()),
-                        roots_.see_through, &capture_, &nodes_};
+  const KernelBuffers buffers = gpu_.kernel_buffers(radiance_, view, fresh_, scratch_radiance_, view_stats_, &capture_);
   capture_kernel_->run(buffers, 0, 1, 1, scene_.background, config_.origin_offset);
   return capture_.read_all<glm::vec4>();
 }

@@ -1,4 +1,4 @@
-// The GPU update scheduler (MISSION "Dynamic"): which points to relight each frame, within a
+// The GPU update scheduler (docs/scheduler.md): which points to relight each frame, within a
 // budget of views, and the per-point tables the display and the next frame read.
 //
 // Every frame, on the GPU (shaders/gi/schedule/, one pass per file, in this order):
@@ -37,6 +37,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "gi/gpu_scene.h"
 #include "gi/hemisphere_kernel.h"
 #include "engine/gl/buffer.h"
 #include "engine/gl/shader_program.h"
@@ -126,7 +127,7 @@ class UpdateScheduler {
   // Renders one point's view with the capture kernel: R x R radiance, w = 1 inside the disk.
   std::vector<glm::vec4> capture_view(std::uint32_t point);
 
-  const gl::Buffer& points() const { return points_; }
+  const gl::Buffer& points() const { return gpu_.points; }
   const gl::Buffer& display() const { return display_; }        // vec4 L per point, blended
   std::vector<glm::vec4> read_irradiance() const;                // resolved E per point
   std::vector<glm::vec4> read_display() const;
@@ -155,10 +156,10 @@ class UpdateScheduler {
   double ms_per_view_ = 0.0;        // schedule and kernel time per view, smoothed (0: none yet)
   std::unique_ptr<Passes> passes_;
   std::unique_ptr<HemisphereKernel> kernel_, capture_kernel_;
-  LodRoots roots_;
-  gl::Buffer points_, materials_, point_lods_, sources_, levels_, states_, marks_, counters_, blocks_, queue_, lit_,
-      fresh_, irradiance_, radiance_, display_, slices_, view_stats_;
-  gl::Buffer triangles_, children_, root_buffer_, nodes_, nudges_, scratch_radiance_, capture_;
+  GpuScene gpu_;  // the scene's tables, for the kernel and the passes alike
+  gl::Buffer point_lods_, sources_, states_, marks_, counters_, blocks_, queue_, lit_, fresh_, irradiance_, radiance_,
+      display_, slices_, view_stats_;
+  gl::Buffer scratch_radiance_, capture_;
 };
 
 }  // namespace nusselt::gi

@@ -26,7 +26,7 @@ using glm::vec4;
 #define NU_SHARED_MEMORY_BYTES 32768u
 // Invocations per workgroup of the compute self-test (a power of two for its tree reduction).
 #define NU_SELFTEST_GROUP_SIZE 128u
-// Capacity of a view's shared-memory LOD refinement queue, in child ranges (DESIGN-NOTES section 3):
+// Capacity of a view's shared-memory LOD refinement queue, in child ranges (docs/lod.md):
 // two lists of half of it each (the walk's current and next level); at R = 64 the pixels leave
 // room for 192 per list only (shaders/gi/hemisphere_view.comp).
 #define NU_LOD_QUEUE_CAPACITY 2048u
@@ -36,6 +36,13 @@ using glm::vec4;
 // the coarsest level of every instance. A walk entry whose level field is NU_NODE_LEVEL is a range
 // of nodes, not of triangles.
 #define NU_NODE_LEVEL 0xffffu
+// A walk entry (uvec2): .x the first node or triangle of a range, .y its count << 16 | its level
+// (NU_NODE_LEVEL for nodes). A range holds at most NU_WALK_MAX_COUNT entries, a scene at most
+// 65535 levels. The walk's roots, the tree's nodes and the refinement queue all pack them so; the
+// functions below (GLSL and C++ alike) are the one place that knows how.
+#define NU_WALK_COUNT_SHIFT 16u
+#define NU_WALK_LEVEL_MASK 0xffffu
+#define NU_WALK_MAX_COUNT 0xffffu
 // Refinement distances scale with a view's resolution R as min(R, this) / 32 (gi::lod_scale, and
 // the harness): finer views keep this resolution's cut (BENCHMARKS.md says why).
 #define NU_LOD_FINEST_CUT_RES 16u
@@ -102,11 +109,18 @@ using glm::vec4;
 #define NU_DISK_PIXELS_16 208u
 #define NU_DISK_PIXELS_32 812u
 #define NU_DISK_PIXELS_64 3228u
+// The view resolutions the kernel is built for (R x R pixels, each with its NU_DISK_PIXELS_R).
+#define NU_VIEW_RESOLUTIONS 8, 16, 32, 64
+// Where a point's hemisphere view starts: this many metres along its normal from the point,
+// besides its nudge (engine/scene/flatten.h), so that the view does not see its own triangles.
+#define NU_VIEW_ORIGIN_OFFSET 1e-5
+// 1 / pi: a Lambertian surface of albedo a under irradiance E sends out radiance a E / pi.
+#define NU_INV_PI 0.318309886183791
 // How a view turns pixels into irradiance (NU_COVERAGE, a kernel define):
 // point-sampled: every disk pixel centre sees one triangle and weighs 1/N_disk of the disk;
 // area-weighted: every visible triangle weighs its exact cosine-weighted solid angle, times the
 // share of its covered pixel centres that it wins; triangles that cover no pixel centre (a far
-// sun) are depth-tested at their centroid instead of vanishing (DESIGN-NOTES section 4).
+// sun) are depth-tested at their centroid instead of vanishing (docs/coverage.md).
 #define NU_COVERAGE_POINT 0
 #define NU_COVERAGE_AREA 1
 // Triangle id of a pixel that sees no triangle (it shows the background radiance).
@@ -162,6 +176,57 @@ using glm::vec4;
 // is a point index, with this bit set where it hangs into the surface.
 #define NU_SKIRT_HANG 0x80000000u
 
+// ---- Bindings -------------------------------------------------------------------------------
+// The hemisphere view kernel's storage buffers (shaders/gi/hemisphere_view.comp; gi/two_sided.comp
+// reads and writes the same tables at the same bindings, and so do the hosts that bind them).
+#define NU_BIND_POINTS 0
+#define NU_BIND_TRIANGLES 1
+#define NU_BIND_MATERIALS 2
+#define NU_BIND_RADIANCE_IN 3
+#define NU_BIND_VIEWS 4
+#define NU_BIND_IRRADIANCE_OUT 5
+#define NU_BIND_RADIANCE_OUT 6
+#define NU_BIND_STATS 7
+#define NU_BIND_NUDGES 8
+#define NU_BIND_CHILDREN 9
+#define NU_BIND_LEVELS 10
+#define NU_BIND_ROOTS 11
+#define NU_BIND_CAPTURE 12
+#define NU_BIND_NODES 13
+#define NU_BIND_CUTS 14
+#define NU_BIND_VIEW_COUNT 15
+#define NU_BIND_WINNERS 16
+// The texture units of the tables the kernel reads as buffer textures (NU_TEXEL_TABLES), and the
+// image unit of the winner table.
+#define NU_UNIT_POINTS 0
+#define NU_UNIT_TRIANGLES 1
+#define NU_UNIT_RADIANCE_IN 2
+#define NU_UNIT_MATERIALS 3
+#define NU_UNIT_CHILDREN 4
+#define NU_UNIT_WINNERS 5
+#define NU_UNIT_NODES 6
+#define NU_UNIT_ROOTS 7
+#define NU_UNIT_LEVELS 8
+#define NU_IMAGE_WINNERS 0
+// The update scheduler's storage buffers (shaders/gi/schedule/schedule_buffers.glsl).
+#define NU_SCHEDULE_BIND_POINTS 0
+#define NU_SCHEDULE_BIND_MATERIALS 1
+#define NU_SCHEDULE_BIND_POINT_LODS 2
+#define NU_SCHEDULE_BIND_SOURCES 3
+#define NU_SCHEDULE_BIND_LEVELS 4
+#define NU_SCHEDULE_BIND_STATES 5
+#define NU_SCHEDULE_BIND_MARKS 6
+#define NU_SCHEDULE_BIND_COUNTERS 7
+#define NU_SCHEDULE_BIND_BLOCKS 8
+#define NU_SCHEDULE_BIND_QUEUE 9
+#define NU_SCHEDULE_BIND_LIT 10
+#define NU_SCHEDULE_BIND_FRESH 11
+#define NU_SCHEDULE_BIND_IRRADIANCE 12
+#define NU_SCHEDULE_BIND_RADIANCE 13
+#define NU_SCHEDULE_BIND_DISPLAY 14
+#define NU_SCHEDULE_BIND_KERNEL_SLICES 15
+#define NU_SCHEDULE_BIND_VIEW_STATS 16
+
 // ---- std430 structs -------------------------------------------------------------------------
 // One lit point: a vertex of an LOD level (every level's vertices are points).
 struct GpuPoint {
@@ -188,7 +253,7 @@ struct GpuTriangle {
 
 // One level of one mesh instance in the flattened triangle table. Level 0 is the coarsest; a
 // triangle of a non-finest level is replaced by its children when the view point is closer than
-// distance_threshold (DESIGN-NOTES section 3).
+// distance_threshold (docs/lod.md).
 struct GpuLodLevel {
   uint first_triangle;       // index of the level's first triangle in the triangle table
   uint triangle_count;
@@ -301,6 +366,20 @@ struct GpuScheduleCounters {
   uvec2 changed_regions_before;  // the previous frame's, and what the host moved: what this frame reads
 };
 #ifdef __cplusplus
+#define NUSSELT_SHARED_FUNCTION inline
+#else
+#define NUSSELT_SHARED_FUNCTION
+#endif
+// Walk entries (NU_WALK_COUNT_SHIFT): packing and unpacking, the same text in both languages.
+NUSSELT_SHARED_FUNCTION uvec2 nu_walk_entry(uint first, uint count, uint level) {
+  return uvec2(first, (count << NU_WALK_COUNT_SHIFT) | level);
+}
+NUSSELT_SHARED_FUNCTION uint nu_walk_count(uint count_level) { return count_level >> NU_WALK_COUNT_SHIFT; }
+NUSSELT_SHARED_FUNCTION uint nu_walk_level(uint count_level) { return count_level & NU_WALK_LEVEL_MASK; }
+
+#ifdef __cplusplus
+// The resolutions as a list, for option checks and loops.
+inline constexpr int kViewResolutions[] = {NU_VIEW_RESOLUTIONS};
 static_assert(sizeof(GpuPoint) == 32, "GpuPoint must match its std430 layout");
 static_assert(sizeof(GpuMaterial) == 32, "GpuMaterial must match its std430 layout");
 static_assert(sizeof(GpuTriangle) == 16, "GpuTriangle must match its std430 layout");

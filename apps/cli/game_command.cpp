@@ -126,7 +126,7 @@ void add_game_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--width", a->width, "Frame width (default: window 1280, or what the screen offers; headless 640)")
       ->check(whole_in(16, 8192));
   cmd->add_option("--height", a->height, "Frame height (default: window 720; headless 360)")->check(whole_in(16, 8192));
-  cmd->add_option("--res", a->resolution, "Hemisphere view resolution")->check(CLI::IsMember({8, 16, 32, 64}));
+  cmd->add_option("--res", a->resolution, "Hemisphere view resolution")->check(CLI::IsMember(view_resolutions()));
   cmd->add_option("--coverage", a->coverage, "Kernel coverage mode")->check(CLI::IsMember({"area", "point"}));
   cmd->add_option("--budget", a->budget, "Views per frame (points past the staleness bound are added)");
   cmd->add_option("--budget-ms", a->budget_ms,

@@ -95,7 +95,7 @@ void add_irradiance_command(CLI::App& app, int& /*status*/) {
   auto a = std::make_shared<IrradianceArgs>();
   cmd->add_option("SCENE", a->scene, "Built-in scene name, scene .json, .numeta mesh set or mesh file")->required();
   cmd->add_option("--out", a->out, "Output table (.npy or .csv)")->required()->check(output_file({".npy", ".csv"}));
-  cmd->add_option("--res", a->res, "View resolution")->check(CLI::IsMember({8, 16, 32, 64}));
+  cmd->add_option("--res", a->res, "View resolution")->check(CLI::IsMember(view_resolutions()));
   cmd->add_option("--bounces", a->bounces, "Bounces B (B + 1 passes; 0: emitters only)")->check(whole_in(0, 1000));
   cmd->add_option("--tolerance", a->tolerance, "Stop once the relative change per pass is below this")
       ->check(finite_in(0.0, 1.0));

@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "shaders/gpu_layout.h"
+
 namespace nusselt::cli {
 namespace {
 
@@ -60,6 +62,10 @@ void check_options(CLI::App& app) {
 }
 
 }  // namespace
+
+std::vector<int> view_resolutions() {
+  return {std::begin(gpu::kViewResolutions), std::end(gpu::kViewResolutions)};
+}
 
 CLI::Validator whole_in(long long lo, long long hi, const std::string& help) {
   return CLI::Validator([lo, hi](std::string& text) { return check_whole(text, lo, hi); },

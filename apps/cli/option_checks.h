@@ -22,6 +22,10 @@ CLI::Validator finite_in(double lo, double hi);
 // folder.
 CLI::Validator output_file(const std::vector<std::string>& extensions);
 
+// The hemisphere view resolutions the kernel is built for (gpu::kViewResolutions), for a --res
+// option's IsMember check.
+std::vector<int> view_resolutions();
+
 // Gives every numeric option of `app` and of its subcommands that has neither check above the
 // plain one for its type (a whole number, a finite number), and makes the help of every option show
 // its default. Call it once every command is added, before parsing.

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -18,6 +19,7 @@
 
 #include "engine/io/image.h"
 #include "engine/render/read_pixels.h"
+#include "shaders/gpu_layout.h"
 
 namespace nusselt::game {
 namespace {
@@ -125,10 +127,15 @@ void draw_overlay(GameSession& s, const FrameRecord& r, double fps, HemispherePa
     if (ImGui::SliderFloat("GI budget (ms)", &budget_ms, 0.0f, 1000.0f, budget_ms > 0 ? "%.1f" : "off",
                            ImGuiSliderFlags_Logarithmic))
       s.options().budget_ms = std::max(0.0f, budget_ms);
-    static const int resolutions[] = {8, 16, 32, 64};
+    const auto& resolutions = gpu::kViewResolutions;
+    static const std::string names = [&] {  // ImGui's list: each name followed by a zero byte
+      std::string out;
+      for (int r : resolutions) out += std::to_string(r) + '\0';
+      return out;
+    }();
     int current = int(std::find(std::begin(resolutions), std::end(resolutions), s.scheduler().config().resolution) -
                       std::begin(resolutions));
-    if (ImGui::Combo("resolution", &current, "8\0" "16\0" "32\0" "64\0"))
+    if (ImGui::Combo("resolution", &current, names.c_str()))
       s.scheduler().set_resolution(resolutions[current]);
     float display_error = s.display().lod_error();
     if (ImGui::SliderFloat("display LOD (px)", &display_error, 0.0f, 16.0f, display_error > 0 ? "%.2f" : "finest"))

@@ -152,7 +152,7 @@ std::uint32_t depth_for(std::size_t n) {
 // Bounds of one cluster: everything below its triangles, every level.
 void bound_cluster(const FlatScene& flat, gpu::GpuClusterNode& node, bool cone) {
   std::vector<std::uint32_t> stack;
-  for (std::uint32_t k = 0; k < (node.count_level >> 16); ++k) stack.push_back(node.first + k);
+  for (std::uint32_t k = 0; k < gpu::nu_walk_count(node.count_level); ++k) stack.push_back(node.first + k);
   std::vector<std::uint32_t> subtree;
   glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
   while (!stack.empty()) {
@@ -197,7 +197,7 @@ void bound_cluster(const FlatScene& flat, gpu::GpuClusterNode& node, bool cone) 
 
 // Bounds of an inner node from its children's.
 void bound_inner(gpu::GpuClusterNode& node, const std::vector<gpu::GpuClusterNode>& nodes) {
-  const std::uint32_t first = node.first, count = node.count_level >> 16;
+  const std::uint32_t first = node.first, count = gpu::nu_walk_count(node.count_level);
   glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
   glm::vec3 axis_sum(0.0f);
   bool cone = true;
@@ -235,27 +235,27 @@ void bound_inner(gpu::GpuClusterNode& node, const std::vector<gpu::GpuClusterNod
 void assign_change_regions(ClusterTree& tree) {
   std::vector<std::uint32_t> frontier;
   for (const glm::uvec2& root : tree.roots)
-    for (std::uint32_t k = 0; k < (root.y >> 16); ++k) frontier.push_back(root.x + k);
+    for (std::uint32_t k = 0; k < gpu::nu_walk_count(root.y); ++k) frontier.push_back(root.x + k);
   for (;;) {
     std::size_t widest = frontier.size();
     for (std::size_t i = 0; i < frontier.size(); ++i) {
       const gpu::GpuClusterNode& node = tree.nodes[frontier[i]];
-      const bool inner = (node.count_level & 0xffffu) == NU_NODE_LEVEL;
-      if (!inner || frontier.size() - 1 + (node.count_level >> 16) > NU_CHANGE_REGIONS) continue;
+      const bool inner = gpu::nu_walk_level(node.count_level) == NU_NODE_LEVEL;
+      if (!inner || frontier.size() - 1 + gpu::nu_walk_count(node.count_level) > NU_CHANGE_REGIONS) continue;
       if (widest == frontier.size() || node.triangles > tree.nodes[frontier[widest]].triangles) widest = i;
     }
     if (widest == frontier.size()) break;
     const gpu::GpuClusterNode node = tree.nodes[frontier[widest]];
     frontier.erase(frontier.begin() + std::ptrdiff_t(widest));
-    for (std::uint32_t k = 0; k < (node.count_level >> 16); ++k) frontier.push_back(node.first + k);
+    for (std::uint32_t k = 0; k < gpu::nu_walk_count(node.count_level); ++k) frontier.push_back(node.first + k);
   }
   std::sort(frontier.begin(), frontier.end());
   for (gpu::GpuClusterNode& node : tree.nodes) node.region = NU_NO_REGION;
   for (std::size_t r = 0; r < frontier.size(); ++r) tree.nodes[frontier[r]].region = static_cast<std::uint32_t>(r);
   // Breadth first: a node's children come after it.
   for (const gpu::GpuClusterNode& node : tree.nodes)
-    if (node.region != NU_NO_REGION && (node.count_level & 0xffffu) == NU_NODE_LEVEL)
-      for (std::uint32_t k = 0; k < (node.count_level >> 16); ++k) tree.nodes[node.first + k].region = node.region;
+    if (node.region != NU_NO_REGION && gpu::nu_walk_level(node.count_level) == NU_NODE_LEVEL)
+      for (std::uint32_t k = 0; k < gpu::nu_walk_count(node.count_level); ++k) tree.nodes[node.first + k].region = node.region;
 }
 
 }  // namespace
@@ -305,10 +305,10 @@ ClusterTree build_cluster_tree(FlatScene& flat) {
     for (std::size_t m = 0; m < meshlets[i].size(); m += merge) {
       std::uint32_t count = 0;
       for (std::size_t k = m; k < std::min(meshlets[i].size(), m + merge); ++k) count += meshlets[i][k];
-      if (count > 0xffff) return ClusterTree{};
+      if (count > NU_WALK_MAX_COUNT) return ClusterTree{};
       gpu::GpuClusterNode node{};
       node.first = first;
-      node.count_level = count << 16 | flat.instances[i].first_level;
+      node.count_level = gpu::nu_walk_entry(0, count, flat.instances[i].first_level).y;
       node.triangles = count;
       bound_cluster(flat, node, cone[i]);
       groups[see_through[i] ? 0 : 1].push_back(static_cast<int>(clusters.size()));
@@ -338,7 +338,7 @@ ClusterTree build_cluster_tree(FlatScene& flat) {
       tree.nodes.emplace_back();
       tree.node_instance.push_back(kNone);
     }
-    tree.roots.emplace_back(first, static_cast<std::uint32_t>(tops[g].kids.size()) << 16 | NU_NODE_LEVEL);
+    tree.roots.push_back(gpu::nu_walk_entry(first, static_cast<std::uint32_t>(tops[g].kids.size()), NU_NODE_LEVEL));
   }
   tree.see_through_roots = groups[0].empty() ? 0u : 1u;
   while (!queue.empty()) {
@@ -357,7 +357,7 @@ ClusterTree build_cluster_tree(FlatScene& flat) {
       tree.node_instance.push_back(kNone);
     }
     tree.nodes[index].first = first;
-    tree.nodes[index].count_level = static_cast<std::uint32_t>(proto->kids.size()) << 16 | NU_NODE_LEVEL;
+    tree.nodes[index].count_level = gpu::nu_walk_entry(0, static_cast<std::uint32_t>(proto->kids.size()), NU_NODE_LEVEL).y;
   }
   tree.instance_cone.assign(cone.begin(), cone.end());
   refit_cluster_tree(flat, tree);

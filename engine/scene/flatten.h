@@ -30,7 +30,7 @@ struct FlatInstance {
 // Where a point's hemisphere view starts: kViewOriginOffset metres along its normal from the
 // point, plus its view nudge (FlatScene::view_nudges). The GPU kernel (shaders/gi/view_frame.glsl)
 // and the CPU reference (reference/) start there alike.
-inline constexpr float kViewOriginOffset = 1e-5f;
+inline constexpr float kViewOriginOffset = NU_VIEW_ORIGIN_OFFSET;
 
 // How much of an instance's median edge float32's rounding of its world positions may be before
 // flattening refuses the scene (chosen by the offset sweep of STABILITY.md).

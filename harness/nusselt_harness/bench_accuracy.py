@@ -5,7 +5,7 @@
 
 For `cornell`, `valley` (probed at every 1000th point) and the analytic `half_occluded_disk`, every
 method renders the same points and is scored against two Monte Carlo references from
-`nusselt reference` (DESIGN-NOTES section 6): the consistent one (the kernel's own vertex-radiance
+`nusselt reference` (docs/reference.md): the consistent one (the kernel's own vertex-radiance
 model, so its error is the rasterizer's) and the physical one (path tracing, so its error is the
 whole method's). Methods:
 - the compute kernel, area-weighted and point-sampled, at R = 8 ... 64 (exact spherical raster),
@@ -42,6 +42,7 @@ from .bench_kernel import make_kernel
 from .hemisphere import SHARP_EMITTER_RESOLUTIONS
 from .paths import REPO_ROOT
 from .hemicube import Hemicube
+from .layout import VIEW_RESOLUTIONS
 from .raster_baseline import RasterBaseline
 
 BEGIN, END = "<!-- bench_accuracy:begin -->", "<!-- bench_accuracy:end -->"
@@ -136,7 +137,7 @@ def kernel_modes(res: int) -> tuple[str, ...]:
 def benchmark(args, progress) -> tuple[list[Row], dict]:
     ctx = create_context()
     quick = args.quick
-    resolutions = (16, 32) if quick else (8, 16, 32, 64)
+    resolutions = (16, 32) if quick else VIEW_RESOLUTIONS
     plan = [("half_occluded_disk", 1, (0,)), ("cornell", 1, (0,) if quick else (0, 2))]
     if not quick:
         plan.append(("valley", 1000, (0,)))

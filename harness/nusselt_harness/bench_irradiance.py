@@ -16,6 +16,7 @@ import subprocess
 import tempfile
 from pathlib import Path
 
+from .layout import VIEW_RESOLUTIONS
 from .paths import REPO_ROOT
 
 ROW = re.compile(r"^\| 0 \| [^|]+ \| ([0-9.]+) \| ([0-9]+) \| ([0-9.]+) \| ([0-9.]+) \|", re.M)
@@ -46,7 +47,7 @@ def main():
         print("|---|---|---|---|---|---|---|---|")
         for lod in ([True, False] if args.no_lod else [True]):
             for coverage in ("point", "area"):
-                for res in (8, 16, 32, 64):
+                for res in VIEW_RESOLUTIONS:
                     points, rendered, triangles, views, visited, rasterized = run(
                         args.bin, scene, res, coverage, extra + ([] if lod else ["--no-lod"]))
                     print(f"| {coverage} | {'on' if lod else 'off'} | {res} | {points} ({rendered}) | {triangles} | "

@@ -181,7 +181,7 @@ def main():
         print(f"| {mode} | {res} | {np.abs(err).mean():.2f} | {np.abs(err).max():.2f} | {err.mean():+.2f} |")
         kernel.release()
 
-    print("\n### Small moving emitter (the sun problem, DESIGN-NOTES section 4)\n")
+    print("\n### Small moving emitter (the sun problem, docs/coverage.md)\n")
     steps = 30 if args.quick else 120
     print("An emitting sphere of angular radius asin(1/32) (its image is about one pixel across at "
           f"R = 32) crosses the sky in {steps} steps: E / E_exact over the path (E_exact = pi L (r/d)^2 "

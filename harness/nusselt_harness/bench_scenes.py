@@ -23,6 +23,7 @@ import numpy as np
 from .flat_scene import flatten_with_engine
 from .gl import create_context
 from .hemisphere import HemisphereKernel
+from .layout import VIEW_RESOLUTIONS
 from .paths import REPO_ROOT
 from .raster_baseline import RasterBaseline
 
@@ -69,7 +70,7 @@ def main():
               f"{'storage buffers' if args.storage_tables else 'buffer textures'}.\n")
         print("| R | raster views/s | point views/s | area views/s | raster vs area | point vs area |")
         print("|---|---|---|---|---|---|")
-        for res in (8, 16, 32, 64):
+        for res in VIEW_RESOLUTIONS:
             raster = RasterBaseline(ctx, res)
             texels = not args.storage_tables
             point = HemisphereKernel(ctx, res, "point", texel_tables=texels)

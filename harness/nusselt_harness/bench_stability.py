@@ -29,9 +29,10 @@ from pathlib import Path
 
 import numpy as np
 
+from .layout import CONSTANTS, VIEW_RESOLUTIONS
 from .paths import REPO_ROOT
 
-VIEW_ORIGIN_OFFSET = 1e-5  # scene::kViewOriginOffset, metres
+VIEW_ORIGIN_OFFSET = CONSTANTS["NU_VIEW_ORIGIN_OFFSET"]  # metres
 
 
 # ---- Closed forms ------------------------------------------------------------------------------
@@ -455,7 +456,7 @@ def report(rows: list[Row], res: int, seconds: float, command: str) -> str:
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--fast", action="store_true", help="the subset the tests run")
-    parser.add_argument("--res", type=int, default=32, choices=(8, 16, 32, 64))
+    parser.add_argument("--res", type=int, default=32, choices=VIEW_RESOLUTIONS)
     parser.add_argument("--out", type=Path, help="write the report here (default: print it)")
     parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
     args = parser.parse_args()

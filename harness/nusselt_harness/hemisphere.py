@@ -11,12 +11,12 @@ from . import buffer_texture as bt
 from .buffers import read_array, storage_buffer
 from .gl import compile_compute
 from .layout import (CONSTANTS, GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_CUT_ENTRY, GPU_LOD_LEVEL, GPU_VIEW_STATS,
-                     VIEW_RESOLUTIONS)
+                     VIEW_RESOLUTIONS, walk_entry)
 from .radiance_refinement import refine_by_radiance
 from .scene import Scene
 
 # Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).
-DEFAULT_ORIGIN_OFFSET = 1e-5
+DEFAULT_ORIGIN_OFFSET = CONSTANTS["NU_VIEW_ORIGIN_OFFSET"]
 # Refinement tolerance in pixels of the view's resolution (gi::kDefaultLodPixels).
 DEFAULT_LOD_PIXELS = 1.0
 # The resolutions at which `sharp_emitters` shades emitters below the pixel lattice (NU_SHARP_ON in
@@ -69,9 +69,12 @@ def uses_transmittance(materials: np.ndarray) -> bool:
 # fetches as texels, as gi::HemisphereKernel::bind binds them: points (two texels each, the
 # position first), triangles, radiance, materials (two texels), child ranges, nodes (three),
 # roots and levels (five R32F each); and the unit of the winner table's view, which is image unit 0.
-TEXEL_TABLES = ((0, 0, bt.GL_RGBA32F), (1, 1, bt.GL_RGBA32UI), (2, 3, bt.GL_RGBA32F), (3, 2, bt.GL_RGBA32F),
-                (4, 9, bt.GL_RGB32UI), (6, 13, bt.GL_RGBA32UI), (7, 11, bt.GL_RG32UI), (8, 10, bt.GL_R32F))
-WINNER_UNIT = 5
+TEXEL_TABLES = tuple((CONSTANTS[f"NU_UNIT_{name}"], CONSTANTS[f"NU_BIND_{name}"], texel_format) for name, texel_format in (
+    ("POINTS", bt.GL_RGBA32F), ("TRIANGLES", bt.GL_RGBA32UI), ("RADIANCE_IN", bt.GL_RGBA32F), ("MATERIALS", bt.GL_RGBA32F),
+    ("CHILDREN", bt.GL_RGB32UI), ("NODES", bt.GL_RGBA32UI), ("ROOTS", bt.GL_RG32UI), ("LEVELS", bt.GL_R32F)))
+WINNER_UNIT = CONSTANTS["NU_UNIT_WINNERS"]
+# The kernel's storage-buffer bindings by name (NU_BIND_POINTS -> "POINTS").
+BINDING = {name[len("NU_BIND_"):]: value for name, value in CONSTANTS.items() if name.startswith("NU_BIND_")}
 
 
 class HemisphereKernel:
@@ -161,7 +164,8 @@ class HemisphereKernel:
         moves each view origin into the point's own triangles, as the engine's flattener does
         for edge points; the harness's scenes default to none."""
         triangles = scene.gpu_triangles()
-        roots = [(first, (min(0xFFFF, len(triangles) - first) << 16) | 0) for first in range(0, len(triangles), 0xFFFF)]
+        most = CONSTANTS["NU_WALK_MAX_COUNT"]
+        roots = [walk_entry(first, min(most, len(triangles) - first), 0) for first in range(0, len(triangles), most)]
         levels = np.zeros(1, dtype=GPU_LOD_LEVEL)
         levels["triangle_count"] = len(triangles)
         return self.run_tables(scene.gpu_points(), triangles, scene.gpu_materials(), radiance_in, views, background,
@@ -203,10 +207,13 @@ class HemisphereKernel:
 
         # Storage-buffer binding -> buffer (12, the capture variant's, unused here): the tables, then
         # the outputs (irradiance, radiance, stats), zeroed.
-        tables = {0: points, 1: table(triangles), 2: table(materials), 3: radiance4, 4: views, 8: nudge4,
-                  9: table(children), 10: table(levels), 11: table(np.ascontiguousarray(roots, dtype=np.uint32)),
-                  13: table(np.zeros(0, GPU_CLUSTER_NODE) if nodes is None else nodes)}
-        outputs = {5: 16 * count, 6: 16 * count, 7: GPU_VIEW_STATS.itemsize * max(1, len(views))}
+        at = BINDING
+        tables = {at["POINTS"]: points, at["TRIANGLES"]: table(triangles), at["MATERIALS"]: table(materials),
+                  at["RADIANCE_IN"]: radiance4, at["VIEWS"]: views, at["NUDGES"]: nudge4, at["CHILDREN"]: table(children),
+                  at["LEVELS"]: table(levels), at["ROOTS"]: table(np.ascontiguousarray(roots, dtype=np.uint32)),
+                  at["NODES"]: table(np.zeros(0, GPU_CLUSTER_NODE) if nodes is None else nodes)}
+        outputs = {at["IRRADIANCE_OUT"]: 16 * count, at["RADIANCE_OUT"]: 16 * count,
+                   at["STATS"]: GPU_VIEW_STATS.itemsize * max(1, len(views))}
         buffers = {binding: storage_buffer(self.ctx, a, binding=binding) for binding, a in tables.items()}
         buffers.update({binding: storage_buffer(self.ctx, nbytes=size, binding=binding)
                         for binding, size in outputs.items()})
@@ -216,16 +223,16 @@ class HemisphereKernel:
         groups = max(1, min(chunk, len(views), self.max_groups))
         chunk = min(chunk, groups * (1 if self.res == 64 else CONSTANTS["NU_MAX_VIEWS_PER_GROUP"]))
         cut_table = self.cut_table(groups)
-        cut_table.bind_to_storage_buffer(14)
-        cut_table.bind_to_storage_buffer(15)  # unread: the view count is a uniform here
+        cut_table.bind_to_storage_buffer(at["CUTS"])
+        cut_table.bind_to_storage_buffer(at["VIEW_COUNT"])  # unread: the view count is a uniform here
         winners = self.winner_table(groups)
-        winners.bind_to_storage_buffer(16)
+        winners.bind_to_storage_buffer(at["WINNERS"])
         if self.texel_tables:  # the same units and formats as gi::HemisphereKernel::bind and bind_scratch
             bt.texture_fetch_barrier()
             for unit, binding, texel_format in TEXEL_TABLES:
                 self._texels[unit].bind(unit, buffers[binding], texel_format)
             self._texels[WINNER_UNIT].bind(WINNER_UNIT, winners, bt.GL_RGBA32F)
-            self._texels[WINNER_UNIT].bind_image(0, bt.GL_RGBA32F)
+            self._texels[WINNER_UNIT].bind_image(CONSTANTS["NU_IMAGE_WINNERS"], bt.GL_RGBA32F)
         shader = self.variant(uses_transmittance(materials))
         shader["u_root_count"] = len(roots) if len(triangles) else 0
         if "u_see_through_root_count" in shader:  # the plain variant has no see-through passes
@@ -249,9 +256,9 @@ class HemisphereKernel:
             self.ctx.memory_barrier()  # the kernel's writes, before this pass reads them
             two_sided.run((len(views) + group - 1) // group)
             self.ctx.memory_barrier()
-        irradiance = read_array(buffers[5], np.float32, (count, 4))[:, :3]
-        radiance = read_array(buffers[6], np.float32, (count, 4))[:, :3]
-        stats = read_array(buffers[7], GPU_VIEW_STATS)[:asked]
+        irradiance = read_array(buffers[at["IRRADIANCE_OUT"]], np.float32, (count, 4))[:, :3]
+        radiance = read_array(buffers[at["RADIANCE_OUT"]], np.float32, (count, 4))[:, :3]
+        stats = read_array(buffers[at["STATS"]], GPU_VIEW_STATS)[:asked]
         for b in buffers.values():
             b.release()
         return ViewResult(irradiance, radiance, stats)

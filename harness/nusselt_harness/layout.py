@@ -1,8 +1,9 @@
 """The std430 structs and constants of shaders/gpu_layout.h, read from the header itself (no
 hand-copied mirror to drift): every `struct Gpu...` becomes a numpy dtype (GpuPoint ->
-GPU_POINT), every `#define NU_... <integer>u` (decimal or hex) an entry of CONSTANTS, and each dtype's size is
-checked against the header's own static_assert. The driver's offsets are checked by
-`nusselt selftest` and the C++ tests."""
+GPU_POINT), every `#define NU_...` an entry of CONSTANTS (an int for integer literals, decimal or
+hex, a float for floating ones, the value of an expression of other constants, a tuple for a
+list such as NU_VIEW_RESOLUTIONS), and each dtype's size is checked against the header's own
+static_assert. The driver's offsets are checked by `nusselt selftest` and the C++ tests."""
 import re
 
 import numpy as np
@@ -29,8 +30,30 @@ def _parse(header: str):
                 fields.append((member, code, count) if count else (member, code))
         structs[name] = np.dtype(fields)
     sizes = dict((n, int(v)) for n, v in re.findall(r"static_assert\(sizeof\((Gpu\w+)\) == (\d+)", text))
-    constants = dict((n, int(v, 0)) for n, v in re.findall(r"#define (NU_\w+) (0x[0-9a-fA-F]+|\d+)u\b", text))
+    constants = {}
+    for name, value in re.findall(r"^#define (NU_\w+)[ \t]+([^\n]+)$", text, re.M):
+        constants[name] = _value(value.strip(), constants, name)
     return structs, sizes, constants
+
+
+_TOKEN = re.compile(r"\s*(?:(0x[0-9a-fA-F]+)u?|(\d+\.\d*(?:e[-+]?\d+)?|\d+e[-+]?\d+)|(\d+)u?|(NU_\w+)|([-+*/()|,]|<<|>>))")
+
+
+def _value(expression: str, known: dict, name: str):
+    """A define's value: its literals (C's suffix u dropped) and earlier NU_ constants, evaluated
+    as the C preprocessor and GLSL would (integer division for integers)."""
+    python, at = [], 0
+    while at < len(expression):
+        match = _TOKEN.match(expression, at)
+        if not match or match.end() == at:
+            raise ValueError(f"gpu_layout.h: #define {name}: cannot read '{expression[at:]}'")
+        hexadecimal, floating, decimal, constant, operator = match.groups()
+        if constant is not None and constant not in known:
+            raise ValueError(f"gpu_layout.h: #define {name}: {constant} is not defined above it")
+        python.append(str(int(hexadecimal, 16)) if hexadecimal else floating or decimal or
+                      (repr(known[constant]) if constant else ("//" if operator == "/" else operator)))
+        at = match.end()
+    return eval(" ".join(python), {"__builtins__": {}})  # only the literals and operators above
 
 
 _STRUCTS, _SIZES, CONSTANTS = _parse((SHADER_ROOT / "gpu_layout.h").read_text())
@@ -42,7 +65,13 @@ GPU_POINT, GPU_MATERIAL, GPU_TRIANGLE = _STRUCTS["GpuPoint"], _STRUCTS["GpuMater
 GPU_LOD_LEVEL, GPU_CHILD_RANGE, GPU_VIEW_STATS = _STRUCTS["GpuLodLevel"], _STRUCTS["GpuChildRange"], _STRUCTS["GpuViewStats"]
 GPU_CLUSTER_NODE, GPU_CUT_ENTRY = _STRUCTS["GpuClusterNode"], _STRUCTS["GpuCutEntry"]
 
-VIEW_RESOLUTIONS = (8, 16, 32, 64)
+VIEW_RESOLUTIONS = CONSTANTS["NU_VIEW_RESOLUTIONS"]
+
+
+def walk_entry(first: int, count: int, level: int) -> tuple:
+    """A walk entry (first, count << 16 | level), as nu_walk_entry in gpu_layout.h packs it."""
+    assert 0 <= count <= CONSTANTS["NU_WALK_MAX_COUNT"] and 0 <= level <= CONSTANTS["NU_WALK_LEVEL_MASK"]
+    return first, (count << CONSTANTS["NU_WALK_COUNT_SHIFT"]) | level
 
 
 def disk_pixel_count(res: int) -> int:

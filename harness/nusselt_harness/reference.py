@@ -1,4 +1,4 @@
-"""Independent answers for kernel tests: closed forms (DESIGN-NOTES section 7) and float64
+"""Independent answers for kernel tests: closed forms (docs/reference.md) and float64
 numpy emulations of one hemisphere view (ray casting through the same disk pixels), for both
 coverage modes of the kernel."""
 from __future__ import annotations

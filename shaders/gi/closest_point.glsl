@@ -1,6 +1,6 @@
 // Distance from the origin to the nearest point of triangle (a, b, c), by the Voronoi-region
 // walk of Ericson, "Real-Time Collision Detection", section 5.1.5. The LOD selection compares it
-// with a level's refinement distance (DESIGN-NOTES section 3). A degenerate triangle gives the
+// with a level's refinement distance (docs/lod.md). A degenerate triangle gives the
 // distance to one of its vertices or edges, never NaN.
 float distance_to_triangle(vec3 a, vec3 b, vec3 c) {
   vec3 ab = b - a, ac = c - a;

@@ -1,7 +1,7 @@
 #version 430
 // The hemisphere view kernel: one workgroup renders the Nusselt-projected hemisphere above one
 // point and writes the point's irradiance E and outgoing radiance L = Le + albedo * E / pi.
-// Visibility is deterministic (DESIGN-NOTES section 2): a depth pass (atomicMin on the bits of
+// Visibility is deterministic (docs/visibility.md): a depth pass (atomicMin on the bits of
 // positive float distances, which order like the floats), an id pass (the smallest triangle
 // index among those at the winning depth), a shade pass and a fixed-order reduction. The same
 // input gives bit-identical output.
@@ -20,7 +20,7 @@
 //   error of the areas. Unoccluded emitters are exact at any resolution, a uniform environment
 //   stays exactly pi * L, and a moving sun changes smoothly instead of popping at pixel centres.
 //
-// Triangle selection (gi/lod_walk.glsl, DESIGN-NOTES section 3): the depth pass walks the cut.
+// Triangle selection (gi/lod_walk.glsl, docs/lod.md): the depth pass walks the cut.
 // The walk starts from the roots the host gives: the top of the scene's view hierarchy (a tree of
 // clusters of every instance's coarsest level, engine/scene/cluster_tree.h), or plain triangle
 // ranges. A node whose bounds lie wholly below the view's horizon, or whose every triangle faces
@@ -195,34 +195,34 @@
 
 layout(local_size_x = NU_VIEW_THREADS) in;
 
-layout(std430, binding = 0) readonly buffer Points { GpuPoint points[]; };
-layout(std430, binding = 1) readonly buffer Triangles { GpuTriangle triangles[]; };
-layout(std430, binding = 2) readonly buffer Materials { GpuMaterial materials[]; };
-layout(std430, binding = 3) readonly buffer RadianceIn { vec4 radiance_in[]; };  // per point: what it sends out now
-layout(std430, binding = 4) readonly buffer Views { uint view_points[]; };       // the points to render
-layout(std430, binding = 5) writeonly buffer IrradianceOut { vec4 irradiance_out[]; };  // per point
-layout(std430, binding = 6) writeonly buffer RadianceOut { vec4 radiance_out[]; };      // per point
-layout(std430, binding = 7) writeonly buffer Stats { GpuViewStats stats[]; };           // per view
+layout(std430, binding = NU_BIND_POINTS) readonly buffer Points { GpuPoint points[]; };
+layout(std430, binding = NU_BIND_TRIANGLES) readonly buffer Triangles { GpuTriangle triangles[]; };
+layout(std430, binding = NU_BIND_MATERIALS) readonly buffer Materials { GpuMaterial materials[]; };
+layout(std430, binding = NU_BIND_RADIANCE_IN) readonly buffer RadianceIn { vec4 radiance_in[]; };  // per point: what it sends out now
+layout(std430, binding = NU_BIND_VIEWS) readonly buffer Views { uint view_points[]; };       // the points to render
+layout(std430, binding = NU_BIND_IRRADIANCE_OUT) writeonly buffer IrradianceOut { vec4 irradiance_out[]; };  // per point
+layout(std430, binding = NU_BIND_RADIANCE_OUT) writeonly buffer RadianceOut { vec4 radiance_out[]; };      // per point
+layout(std430, binding = NU_BIND_STATS) writeonly buffer Stats { GpuViewStats stats[]; };           // per view
 // Per point, world space: how far the view origin moves into the point's own triangles (w unused).
-layout(std430, binding = 8) readonly buffer Nudges { vec4 point_nudge[]; };
-layout(std430, binding = 9) readonly buffer Children { GpuChildRange children[]; };  // per triangle
-layout(std430, binding = 10) readonly buffer Levels { GpuLodLevel levels[]; };
-// Where the walk starts: entries (first, count << 16 | level), count at most 65535; level
+layout(std430, binding = NU_BIND_NUDGES) readonly buffer Nudges { vec4 point_nudge[]; };
+layout(std430, binding = NU_BIND_CHILDREN) readonly buffer Children { GpuChildRange children[]; };  // per triangle
+layout(std430, binding = NU_BIND_LEVELS) readonly buffer Levels { GpuLodLevel levels[]; };
+// Where the walk starts: walk entries (nu_walk_entry, gpu_layout.h); level
 // NU_NODE_LEVEL: a range of nodes of the view hierarchy (binding 13), else of triangles.
-layout(std430, binding = 11) readonly buffer Roots { uvec2 roots[]; };
-layout(std430, binding = 13) readonly buffer Nodes { GpuClusterNode nodes[]; };
+layout(std430, binding = NU_BIND_ROOTS) readonly buffer Roots { uvec2 roots[]; };
+layout(std430, binding = NU_BIND_NODES) readonly buffer Nodes { GpuClusterNode nodes[]; };
 // Scratch: per workgroup, 2 * NU_VIEW_THREADS * u_cut_slots + NU_SHARP_OCCLUDER_ROWS entries: the record of
 // its view's cut (see "One walk per view" in the header; entry n of invocation i at
 // n * NU_VIEW_THREADS + i), the shade pass's list of copies of its entries (shade_recorded), and the sharp
 // emitters' occluder list (gi/sharp_emitters.glsl).
-layout(std430, binding = 14) coherent buffer Cuts { GpuCutEntry cut[]; };
+layout(std430, binding = NU_BIND_CUTS) coherent buffer Cuts { GpuCutEntry cut[]; };
 // Scratch: per workgroup, NU_WINNER_VEC4S per disk pixel, the winner table (fill_winners), then as
 // many per occluder of the sharp emitters (gi/sharp_emitters.glsl).
-layout(std430, binding = 16) coherent buffer Winners { vec4 winner_table[]; };
+layout(std430, binding = NU_BIND_WINNERS) coherent buffer Winners { vec4 winner_table[]; };
 // Its reads and writes: with NU_TEXEL_TABLES through image unit 0, a view of the same buffer
 // (imageLoad and imageStore cost llvmpipe less than storage-buffer accesses), else as above.
 #if NU_TEXEL_TABLES
-layout(rgba32f, binding = 0) coherent uniform imageBuffer winner_image;
+layout(rgba32f, binding = NU_IMAGE_WINNERS) coherent uniform imageBuffer winner_image;
 vec4 winner_get(uint i) { return imageLoad(winner_image, int(i)); }
 void winner_put(uint i, vec4 v) { imageStore(winner_image, int(i), v); }
 #else
@@ -232,11 +232,11 @@ void winner_put(uint i, vec4 v) { winner_table[i] = v; }
 #if !NU_CAPTURE
 // With u_view_count_slot >= 0, the number of views is view_count_table[u_view_count_slot] (the
 // update scheduler's counters, written on the GPU) less u_view_base, else u_view_count.
-layout(std430, binding = 15) readonly buffer ViewCount { uint view_count_table[]; };
+layout(std430, binding = NU_BIND_VIEW_COUNT) readonly buffer ViewCount { uint view_count_table[]; };
 #endif  // the capture variant renders one view of a direct dispatch (and stays within 16 storage blocks)
 #if NU_CAPTURE
 // R x R pixels, row by row: the radiance each pixel shows (w = 1 inside the disk, 0 outside).
-layout(std430, binding = 12) writeonly buffer Capture { vec4 capture[]; };
+layout(std430, binding = NU_BIND_CAPTURE) writeonly buffer Capture { vec4 capture[]; };
 #endif
 
 uniform uint u_view_base;        // index into view_points of this dispatch's first view
@@ -282,17 +282,17 @@ uint overflow_count;  // refinements the depth pass's walk left out for a full l
 // on llvmpipe a texel fetch is one gather where a storage-buffer read at a varying address is a
 // loop over the SIMD lanes (see the header).
 #if NU_TEXEL_TABLES
-layout(binding = 0) uniform samplerBuffer point_texels;      // GpuPoint: two RGBA32F texels, position first
-layout(binding = 1) uniform usamplerBuffer triangle_texels;  // GpuTriangle: one RGBA32UI texel
-layout(binding = 2) uniform samplerBuffer radiance_texels;   // radiance_in: one RGBA32F texel a point
+layout(binding = NU_UNIT_POINTS) uniform samplerBuffer point_texels;      // GpuPoint: two RGBA32F texels, position first
+layout(binding = NU_UNIT_TRIANGLES) uniform usamplerBuffer triangle_texels;  // GpuTriangle: one RGBA32UI texel
+layout(binding = NU_UNIT_RADIANCE_IN) uniform samplerBuffer radiance_texels;   // radiance_in: one RGBA32F texel a point
 vec3 point_position(uint v) { return texelFetch(point_texels, int(v * 2u)).xyz; }
 GpuTriangle triangle_at(uint i) {
   uvec4 t = texelFetch(triangle_texels, int(i));
   return GpuTriangle(t.x, t.y, t.z, t.w);
 }
 vec3 radiance_at(uint p) { return texelFetch(radiance_texels, int(p)).rgb; }
-layout(binding = 3) uniform samplerBuffer material_texels;   // GpuMaterial: two RGBA32F texels
-layout(binding = 4) uniform usamplerBuffer child_texels;     // GpuChildRange: one RGB32UI texel
+layout(binding = NU_UNIT_MATERIALS) uniform samplerBuffer material_texels;   // GpuMaterial: two RGBA32F texels
+layout(binding = NU_UNIT_CHILDREN) uniform usamplerBuffer child_texels;     // GpuChildRange: one RGB32UI texel
 uint material_kind(uint m) { return floatBitsToUint(texelFetch(material_texels, int(2u * m)).w); }
 GpuMaterial material_at(uint m) {
   vec4 a = texelFetch(material_texels, int(2u * m)), b = texelFetch(material_texels, int(2u * m + 1u));
@@ -302,9 +302,9 @@ GpuChildRange child_range(uint t) {
   uvec3 c = texelFetch(child_texels, int(t)).xyz;
   return GpuChildRange(c.x, c.y, uintBitsToFloat(c.z));
 }
-layout(binding = 6) uniform usamplerBuffer node_texels;   // GpuClusterNode: three RGBA32UI texels
-layout(binding = 7) uniform usamplerBuffer root_texels;   // roots: one RG32UI texel each
-layout(binding = 8) uniform samplerBuffer level_texels;   // GpuLodLevel: five R32F texels
+layout(binding = NU_UNIT_NODES) uniform usamplerBuffer node_texels;   // GpuClusterNode: three RGBA32UI texels
+layout(binding = NU_UNIT_ROOTS) uniform usamplerBuffer root_texels;   // roots: one RG32UI texel each
+layout(binding = NU_UNIT_LEVELS) uniform samplerBuffer level_texels;   // GpuLodLevel: five R32F texels
 GpuClusterNode node_at(uint i) {
   uvec4 a = texelFetch(node_texels, int(3u * i)), b = texelFetch(node_texels, int(3u * i + 1u)),
         c = texelFetch(node_texels, int(3u * i + 2u));
@@ -1038,7 +1038,7 @@ bool render_view(uint view, bool walk_every_pass) {
     // (shaders/gi/schedule/schedule_resolve.comp), so both give the same bits.
     vec3 e = 3.14159265358979 * mean;
     irradiance_out[point_index] = vec4(e, 0.0);
-    radiance_out[point_index] = vec4(material.emission + material.albedo * e * 0.318309886183791, 0.0);
+    radiance_out[point_index] = vec4(material.emission + material.albedo * e * NU_INV_PI, 0.0);
     stats[view] = GpuViewStats(visited, rasterized, overflows, culled, walk_every_pass ? 0u : cut_entries, 0u,
                                uvec2(regions_seen[0], regions_seen[1]));
   }

@@ -88,7 +88,7 @@ WalkItem walk_item(uint k, uint total, uint source, uint entries, bool first_vis
   uvec2 at = lod_entry_of(k, entries);
   uvec2 entry = lod_entry(source, at.x);
   item.index = entry.x + (k - at.y);
-  uint level = entry.y & 0xffffu;
+  uint level = nu_walk_level(entry.y);
   item.node = level == NU_NODE_LEVEL;
   if (item.node) {
     GpuClusterNode n = node_at(item.index);
@@ -106,7 +106,7 @@ WalkItem walk_item(uint k, uint total, uint source, uint entries, bool first_vis
       GpuTriangle tri = triangle_at(item.index);
       item.distance = distance_to_triangle(view_corner(tri.a), view_corner(tri.b), view_corner(tri.c));
       item.reach = range.distance_threshold * u_lod_scale;
-      item.child = uvec2(range.first, (range.count << 16) | (level + 1u));
+      item.child = nu_walk_entry(range.first, range.count, level + 1u);
     }
   }
   return item;
@@ -141,7 +141,7 @@ struct StepSlots {
 StepSlots ballot_step(bool emit, uvec2 child, uint step) {
   uint thread = gl_LocalInvocationID.x;
   uint parity = step & 1u;
-  uint count = child.y >> 16, level = child.y & 0xffffu;
+  uint count = nu_walk_count(child.y), level = nu_walk_level(child.y);
   bool mergeable = emit && count <= NU_LOD_MERGE_MAX_COUNT;
   // This item's range end for the next invocation to join (none: ~0), and its level, once the
   // last step's merged_entry calls are done with the table.
@@ -179,7 +179,7 @@ uvec2 merged_entry(uvec2 child, StepSlots slots) {
   else if (gaps1 != 0u) stop = 32u + uint(findLSB(gaps1));
   uint last = stop - 1u;
   return last == thread ? child
-                        : uvec2(child.x, ((step_ends[last].x - child.x) << 16) | (child.y & 0xffffu));
+                        : nu_walk_entry(child.x, step_ends[last].x - child.x, nu_walk_level(child.y));
 }
 
 // 2^-n, exactly, from its bits (n < 127).
@@ -222,10 +222,10 @@ void walk(int pass, inout vec3 sum, inout float weight) {
     bool chunk_refines = false;
     for (uint e = lo; e < hi; ++e) {
       uvec2 entry = lod_entry(source, e);
-      uint level = entry.y & 0xffffu;
+      uint level = nu_walk_level(entry.y);
       bool node = level == NU_NODE_LEVEL;
-      chunk_items += entry.y >> 16;
-      if (counts_the_cut(pass) && !node) visited_count += entry.y >> 16;
+      chunk_items += nu_walk_count(entry.y);
+      if (counts_the_cut(pass) && !node) visited_count += nu_walk_count(entry.y);
       // A root of triangles, not of nodes: the view stands in no regions, so it may see them all.
       if (counts_the_cut(pass) && source == 2u && !node) regions_walked = uvec2(~0u);
       chunk_refines = chunk_refines || node || level_distance_threshold(level) > 0.0;
@@ -235,7 +235,7 @@ void walk(int pass, inout vec3 sum, inout float weight) {
     uint before = scan.x, total = scan.y;
     for (uint e = lo; e < hi; ++e) {
       lod_prefix[e] = before;
-      before += lod_entry(source, e).y >> 16;
+      before += nu_walk_count(lod_entry(source, e).y);
     }
     if (chunk_refines) atomicOr(lod_refines[round & 1u], 1u);
     barrier();

@@ -1,4 +1,4 @@
-// Exact coverage of a triangle in a hemisphere view (DESIGN-NOTES section 1). A direction d sees
+// Exact coverage of a triangle in a hemisphere view (docs/projection.md). A direction d sees
 // triangle (a, b, c) (view space, origin = view point) iff d is on the inner side of the three
 // planes through the origin and each edge; that is a point-in-spherical-triangle test, exact for
 // any size, with no clipping: parts below the horizon simply contain no pixel direction.

@@ -11,11 +11,11 @@
 
 layout(local_size_x = NU_SCHEDULE_GROUP) in;
 
-layout(std430, binding = 0) readonly buffer Points { GpuPoint points[]; };
-layout(std430, binding = 2) readonly buffer Materials { GpuMaterial materials[]; };
-layout(std430, binding = 4) readonly buffer Views { uint view_points[]; };
-layout(std430, binding = 5) readonly buffer Irradiance { vec4 irradiance[]; };  // per point
-layout(std430, binding = 6) buffer RadianceOut { vec4 radiance_out[]; };         // per point
+layout(std430, binding = NU_BIND_POINTS) readonly buffer Points { GpuPoint points[]; };
+layout(std430, binding = NU_BIND_MATERIALS) readonly buffer Materials { GpuMaterial materials[]; };
+layout(std430, binding = NU_BIND_VIEWS) readonly buffer Views { uint view_points[]; };
+layout(std430, binding = NU_BIND_IRRADIANCE_OUT) readonly buffer Irradiance { vec4 irradiance[]; };  // per point
+layout(std430, binding = NU_BIND_RADIANCE_OUT) buffer RadianceOut { vec4 radiance_out[]; };         // per point
 
 uniform uint u_view_base;
 uniform uint u_view_count;
@@ -32,5 +32,5 @@ void main() {
   // The kernel's expression (hemisphere_view.comp) with the light let through added: with no
   // transmission, the same bits.
   vec3 e = irradiance[p].xyz + through * irradiance[other].xyz;
-  radiance_out[p] = vec4(m.emission + m.albedo * e * 0.318309886183791, 0.0);
+  radiance_out[p] = vec4(m.emission + m.albedo * e * NU_INV_PI, 0.0);
 }

@@ -40,7 +40,7 @@ void main() {
     if (marks[p].x != 0u && (state.flags & NU_POINT_DIRTY) != 0u) states[p].wait = min(state.wait + 1u, 0xffffu);
   }
   marks[p].x = 0u;  // for the next frame's pass 2, which marks the needed points with atomics
-  vec3 l = m.emission + m.albedo * sent * 0.318309886183791;
+  vec3 l = m.emission + m.albedo * sent * NU_INV_PI;
   irradiance[p] = vec4(e, 0.0);
   radiance[p] = vec4(l, 0.0);
   vec3 shown = display[p].xyz;
