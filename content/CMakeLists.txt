@@ -29,9 +29,12 @@ find_package(meshoptimizer REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(TBB REQUIRED)
 add_library(nusselt_content STATIC
+  lod/level_cleaning.cpp
+  lod/level_error.cpp
   lod/lod_builder.cpp
   lod/lod_check.cpp
   lod/mesh_merge.cpp
+  lod/parent_links.cpp
   lod/point_index.cpp
   lod/simplify.cpp
   lod/vdb_remesh.cpp

@@ -15,12 +15,21 @@ add_library(nusselt_io STATIC
 target_include_directories(nusselt_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nusselt_io PUBLIC glm::glm fmt::fmt PRIVATE ZLIB::ZLIB PkgConfig::STB)
 
+# Level of detail as one concept (docs/lod.md): the level types, the error-to-distance rule and
+# the measured error, the invariants, and linking by parent. The content tool, the generators,
+# the flattener and the kernel's host side all take their rules from here.
+add_library(nusselt_lod STATIC lod/closest_point.cpp lod/invariants.cpp lod/linking.cpp lod/refinement.cpp)
+target_link_libraries(nusselt_lod PUBLIC nusselt_io glm::glm PRIVATE fmt::fmt)
+
 # The scene layer has no GL dependency: the fuzz build (tests/fuzz) compiles it alone.
 add_library(nusselt_scene STATIC
   scene/builtin_scenes.cpp
   scene/cluster_tree.cpp
   scene/flat_scene_files.cpp
   scene/flatten.cpp
+  scene/generators/foliage.cpp
+  scene/generators/shapes.cpp
+  scene/generators/terrain.cpp
   scene/material.cpp
   scene/mesh.cpp
   scene/mesh_format.cpp
@@ -29,11 +38,12 @@ add_library(nusselt_scene STATIC
   scene/procedural.cpp
   scene/scene.cpp
   scene/scene_json.cpp
+  scene/strict_json.cpp
   scene/sun.cpp
   scene/texture.cpp
   scene/transform.cpp)
 find_package(meshoptimizer REQUIRED)
-target_link_libraries(nusselt_scene PUBLIC nusselt_io glm::glm fmt::fmt
+target_link_libraries(nusselt_scene PUBLIC nusselt_lod nusselt_io glm::glm fmt::fmt
                                     PRIVATE meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 if(NUSSELT_FUZZ)

@@ -1,123 +1,30 @@
-// Building, snapping, cleaning, linking and measuring the levels (see lod_builder.h).
+// Building and snapping the levels, then linking and measuring them (see lod_builder.h); the error
+// estimation, the cleaning and the parents are level_error, level_cleaning and parent_links.
 #include "content/lod/lod_builder.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
-#include <numeric>
-#include <set>
 #include <stdexcept>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
+#include "content/lod/level_cleaning.h"
+#include "content/lod/level_error.h"
+#include "content/lod/parent_links.h"
 #include "content/lod/point_index.h"
 #include "content/lod/simplify.h"
 #include "content/lod/vdb_remesh.h"
+#include "engine/lod/linking.h"
 #include "engine/scene/scene_error.h"
 
 namespace nusselt::content {
 namespace {
 
-using Triangles = std::vector<std::array<std::uint32_t, 3>>;
-
 // Fewer triangles than this make no useful coarser level.
 constexpr std::size_t kSmallestLevel = 8;
-// Candidates (by centroid) searched for the nearest triangle to a point.
-constexpr std::size_t kCandidates = 16;
-
-glm::vec3 centroid(const std::vector<glm::vec3>& p, const std::array<std::uint32_t, 3>& t) {
-  return (p[t[0]] + p[t[1]] + p[t[2]]) / 3.0f;
-}
-
-// Distance from p to triangle (a, b, c) (Ericson, Real-Time Collision Detection, 5.1.5).
-float point_triangle_distance(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
-  const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
-  const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
-  if (d1 <= 0 && d2 <= 0) return glm::length(p - a);
-  const glm::vec3 bp = p - b;
-  const float d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return glm::length(p - b);
-  const float vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return glm::length(p - (a + ab * (d1 / (d1 - d3))));
-  const glm::vec3 cp = p - c;
-  const float d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return glm::length(p - c);
-  const float vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return glm::length(p - (a + ac * (d2 / (d2 - d6))));
-  const float va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-    return glm::length(p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)))));
-  const float denom = 1.0f / (va + vb + vc);
-  return glm::length(p - (a + ab * (vb * denom) + ac * (vc * denom)));
-}
-
-// Distance from each query point (every `step`-th) to the nearest of `triangles`, searched among
-// the triangles whose centroids are nearest to it.
-std::vector<float> nearest_distances(const std::vector<glm::vec3>& queries, const std::vector<glm::vec3>& p,
-                                     const Triangles& triangles, std::size_t step = 1) {
-  std::vector<float> out;
-  if (queries.empty() || triangles.empty()) return out;
-  std::vector<glm::vec3> centres;
-  centres.reserve(triangles.size());
-  for (const auto& t : triangles) centres.push_back(centroid(p, t));
-  const PointIndex index(std::move(centres));
-  for (std::size_t i = 0; i < queries.size(); i += step) {
-    float best = INFINITY;
-    for (std::uint32_t k : index.nearest(queries[i], kCandidates)) {
-      const auto& t = triangles[k];
-      best = std::min(best, point_triangle_distance(queries[i], p[t[0]], p[t[1]], p[t[2]]));
-    }
-    out.push_back(best);
-  }
-  return out;
-}
-
-// The largest of those distances: a Hausdorff-style bound from one side.
-float one_sided_distance(const std::vector<glm::vec3>& queries, const std::vector<glm::vec3>& p, const Triangles& triangles) {
-  const std::vector<float> d = nearest_distances(queries, p, triangles);
-  return d.empty() ? 0.0f : *std::max_element(d.begin(), d.end());
-}
-
-// Their mean over up to 4096 evenly picked query points.
-float mean_distance(const std::vector<glm::vec3>& queries, const std::vector<glm::vec3>& p, const Triangles& triangles) {
-  const std::vector<float> d = nearest_distances(queries, p, triangles, std::max<std::size_t>(1, queries.size() / 4096));
-  return d.empty() ? 0.0f : float(std::accumulate(d.begin(), d.end(), 0.0) / double(d.size()));
-}
-
-// Two-sided: the source's points to the level, and the level's centroids to the source.
-float geometric_error(const std::vector<glm::vec3>& p, const Triangles& level, const Triangles& source) {
-  std::vector<glm::vec3> level_centres;
-  for (const auto& t : level) level_centres.push_back(centroid(p, t));
-  std::set<std::uint32_t> used;
-  for (const auto& t : source) used.insert(t.begin(), t.end());
-  std::vector<glm::vec3> source_points;
-  for (std::uint32_t v : used) source_points.push_back(p[v]);
-  return std::max(one_sided_distance(source_points, p, level), one_sided_distance(level_centres, p, source));
-}
-
-// Drops triangles that repeat a corner or repeat another triangle (in any rotation or winding).
-Triangles clean(const Triangles& in) {
-  Triangles out;
-  std::set<std::array<std::uint32_t, 3>> seen;
-  for (const auto& t : in) {
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
-    std::array<std::uint32_t, 3> key = t;
-    std::sort(key.begin(), key.end());
-    if (seen.insert(key).second) out.push_back(t);
-  }
-  return out;
-}
-
-// Turns each triangle so that its front agrees with its points' mean normal.
-void orient(Triangles& triangles, const scene::MeshPoints& points) {
-  for (auto& t : triangles) {
-    const glm::vec3 a = points.positions[t[0]], b = points.positions[t[1]], c = points.positions[t[2]];
-    const glm::vec3 n = points.normals[t[0]] + points.normals[t[1]] + points.normals[t[2]];
-    if (glm::dot(glm::cross(b - a, c - a), n) < 0) std::swap(t[1], t[2]);
-  }
-}
 
 float mean_edge_length(const std::vector<glm::vec3>& p, const Triangles& triangles) {
   double sum = 0;
@@ -130,38 +37,6 @@ double surface_area(const std::vector<glm::vec3>& p, const Triangles& triangles)
   double sum = 0;
   for (const auto& t : triangles) sum += 0.5 * glm::length(glm::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]));
   return sum;
-}
-
-// Parents of `children` among `parents` (nearest centroid), every parent given at least one.
-std::vector<std::uint32_t> assign_parents(const std::vector<glm::vec3>& p, const Triangles& parents, const Triangles& children) {
-  std::vector<glm::vec3> parent_centres, child_centres;
-  for (const auto& t : parents) parent_centres.push_back(centroid(p, t));
-  for (const auto& t : children) child_centres.push_back(centroid(p, t));
-  const PointIndex by_parent(parent_centres);
-  std::vector<std::uint32_t> parent(children.size());
-  std::vector<std::uint32_t> count(parents.size(), 0);
-  for (std::size_t c = 0; c < children.size(); ++c) ++count[parent[c] = by_parent.nearest(child_centres[c])];
-  if (children.size() < parents.size())
-    throw std::logic_error("a coarser level cannot have more triangles than the next finer one");
-  const PointIndex by_child(child_centres);
-  for (std::uint32_t q = 0; q < parents.size(); ++q) {
-    if (count[q] > 0) continue;
-    // Take the nearest child whose parent can spare it, searching ever wider.
-    bool found = false;
-    for (std::size_t k = kCandidates; !found; k *= 4) {
-      for (std::uint32_t c : by_child.nearest(parent_centres[q], k)) {
-        if (count[parent[c]] < 2) continue;
-        --count[parent[c]];
-        parent[c] = q;
-        count[q] = 1;
-        found = true;
-        break;
-      }
-      if (k >= children.size()) break;
-    }
-    if (!found) throw std::logic_error("no child can be spared for a parent");
-  }
-  return parent;
 }
 
 }  // namespace
@@ -284,9 +159,8 @@ scene::Mesh build_lod(const scene::Mesh& source, const LodOptions& options, LodR
   for (const auto& t : source.levels[0].triangles) finest_materials.push_back(t.material);
   for (int l = int(levels.size()) - 2; l >= 0; --l) {
     const std::vector<std::uint32_t> parent = assign_parents(p, levels[l], levels[l + 1]);
-    std::vector<std::uint32_t> order(levels[l + 1].size());
-    std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return parent[a] < parent[b]; });
+    lod::Links links = lod::link_by_parent(parent, levels[l].size());
+    const std::vector<std::uint32_t>& order = links.order;
     Triangles reordered;
     std::vector<scene::ChildRange> carried;
     for (std::uint32_t c : order) {
@@ -300,12 +174,7 @@ scene::Mesh build_lod(const scene::Mesh& source, const LodOptions& options, LodR
     }
     levels[l + 1] = std::move(reordered);
     ranges[l + 1] = std::move(carried);
-    ranges[l].assign(levels[l].size(), scene::ChildRange{});
-    for (std::uint32_t k = 0; k < order.size(); ++k) {
-      scene::ChildRange& range = ranges[l][parent[order[k]]];
-      if (range.count == 0) range.first = k;
-      ++range.count;
-    }
+    ranges[l] = std::move(links.ranges);
   }
   for (std::size_t l = 0; l < levels.size(); ++l) {
     scene::LodLevel& level = out.levels[l];

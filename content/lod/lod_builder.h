@@ -1,4 +1,4 @@
-// The LOD hierarchy of one mesh (DESIGN-NOTES section 3, issue 4): the source is the finest level;
+// The LOD hierarchy of one mesh (docs/lod.md): the source is the finest level;
 // each coarser level comes from OpenVDB (mesh -> narrow-band level set -> iso-surface at twice the
 // previous voxel size) for closed meshes, or from meshoptimizer's simplification (which keeps
 // original vertices) for open or thin ones (foliage cards, a terrain sheet); it is reduced to a
@@ -8,7 +8,7 @@
 // level l (the nearest by centroid, then childless parents take a child from a neighbour that
 // has several) and reorders each level so that children are contiguous. Each level's geometric
 // error is a two-sided Hausdorff-style distance to the source, and its refinement distance keeps
-// that error under a pixel at R = 32 (scene::distance_threshold_for).
+// that error under a pixel at R = 32 (lod::distance_threshold_for, engine/lod/refinement.h).
 #pragma once
 #include <functional>
 #include <string>

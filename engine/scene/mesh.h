@@ -1,6 +1,6 @@
 // A mesh as Nusselt lights it: one point table shared by every level of detail, and per level a
 // triangle list into it, with a contiguous child range in the next level for every triangle above
-// the finest level (DESIGN-NOTES section 3). Level 0 is the coarsest, the last level the source.
+// the finest level (docs/lod.md). Level 0 is the coarsest, the last level the source.
 // Materials are indices into the mesh's own material table.
 #pragma once
 #include <array>
@@ -10,6 +10,9 @@
 
 #include <glm/vec3.hpp>
 
+#include "engine/lod/closest_point.h"
+#include "engine/lod/lod_level.h"
+#include "engine/lod/refinement.h"
 #include "engine/scene/material.h"
 
 namespace nusselt::scene {
@@ -35,32 +38,11 @@ struct MeshPoints {
                     const glm::vec3& colour = glm::vec3(1.0f));
 };
 
-struct MeshTriangle {
-  std::array<std::uint32_t, 3> v;  // counter-clockwise seen from the front
-  std::uint32_t material;
-  bool operator==(const MeshTriangle& other) const { return v == other.v && material == other.material; }
-};
-
-struct ChildRange {
-  std::uint32_t first = 0, count = 0;  // indices into the next level's triangles
-  bool operator==(const ChildRange& other) const { return first == other.first && count == other.count; }
-};
-
-struct LodLevel {
-  std::vector<MeshTriangle> triangles;
-  std::vector<ChildRange> children;  // one per triangle; empty on the finest level
-  float distance_threshold = 0.0f;   // metres; refine closer than this (0 on the finest level)
-  float geometric_error = 0.0f;      // metres
-  // Metres: the lighting detail a level drops, as a length that refines like a geometric error
-  // (a flat patch's coarse levels are exact in shape: their cells' size sets where they refine);
-  // a triangle refines by the larger of the two. 0 where the generator does not set it.
-  float shading_error = 0.0f;
-  // Metres: where the scheduler moves the lighting to a finer level (gi/update_scheduler.h), when
-  // that is nearer than distance_threshold (where the geometry refines): a level whose geometry a
-  // view must keep to a distance may still light what it stands for from farther away (foliage's
-  // stand-ins). 0: where the geometry refines.
-  float lighting_distance = 0.0f;
-};
+// The level types live with the rest of the LOD concept (engine/lod/); the scene layer names them
+// as its own.
+using lod::ChildRange;
+using lod::LodLevel;
+using lod::MeshTriangle;
 
 struct Mesh {
   std::string name;
@@ -74,26 +56,13 @@ struct Mesh {
   Bounds bounds() const;
 };
 
-// The distance below which a level with this geometric error must be refined: where the error
-// would subtend more than about one pixel of a 32 x 32 view. A pixel near the view's zenith
-// spans 2/32 of the unit disk, about 1/16 rad, so the threshold is 16 times the error.
-float distance_threshold_for(float geometric_error);
-// Metres: where the lighting moves to a level finer than `level` (LodLevel::lighting_distance
-// where it is set, at most the distance_threshold; else the distance_threshold).
-float lighting_distance_of(const LodLevel& level);
+// The LOD rules, under the names the scene layer has always used for them (engine/lod/).
+using lod::closest_point_weights;
+using lod::distance_threshold_for;
+using lod::lighting_distance_of;
+using lod::point_triangle_distance;
 
-// Distance from p to triangle (a, b, c), by the closest point's Voronoi region (Ericson,
-// Real-Time Collision Detection, 5.1.5).
-double point_triangle_distance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
-// Barycentric weights of the point of triangle (a, b, c) closest to p: each in [0, 1], summing
-// to 1 (Ericson, Real-Time Collision Detection, 5.1.5). A degenerate triangle gives its nearest
-// vertex or edge point.
-glm::vec3 closest_point_weights(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
-
-// Sets the geometric error of every level above the finest, the largest distance of a finest-level
-// point below one of its triangles (through the child ranges) from that triangle, an upper bound on
-// the finest surface's distance from the level, and its distance threshold from it; the finest
-// level gets 0 and 0. For generators whose levels are linked but whose error has no closed form.
+// lod::measure_level_errors over the mesh's points and levels.
 void measure_level_errors(Mesh& mesh);
 
 // Empty if `mesh` satisfies every invariant the kernel relies on, else the first violation, with
