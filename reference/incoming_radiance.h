@@ -1,5 +1,5 @@
 // What a ray sees in a flattened scene: the radiance arriving at its origin from its direction,
-// under one of the two models of DESIGN-NOTES section 6.
+// under one of the two models of docs/reference.md.
 // - Consistent: the GPU kernel's model. Surfaces send out their vertices' radiance interpolated at
 //   the hit (the table of the current bounce pass); opaque back faces are black, a card's back
 //   face shows its corners' backs (two-sided points, scene/two_sided_points.h).

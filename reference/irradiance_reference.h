@@ -1,4 +1,4 @@
-// The Monte Carlo reference for per-point irradiance (DESIGN-NOTES section 6): the hemisphere
+// The Monte Carlo reference for per-point irradiance (docs/reference.md): the hemisphere
 // integral at each point by stratified cosine-weighted ray casting, with a standard error from
 // independent replicas.
 // - Consistent: B + 1 Jacobi passes like the GPU solver's, every pass tracing every point (the

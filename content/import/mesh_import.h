@@ -2,7 +2,7 @@
 // into a single-level scene::Mesh that passes validate(Mesh). Degenerate triangles are dropped,
 // missing or unusable normals are computed from the faces (area-weighted), points are split
 // where materials meet (each lit point has one material), albedos of 1 or more are clamped to
-// 0.99 with a warning (DESIGN-NOTES section 4), and unreferenced vertices are dropped.
+// 0.99 with a warning (docs/bounces.md), and unreferenced vertices are dropped.
 #pragma once
 #include <filesystem>
 #include <string>

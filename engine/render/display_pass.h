@@ -1,4 +1,4 @@
-// The game's display (MISSION "Engine and game"): a vertex-lit pass over every mesh from the
+// The game's display (README.md, "Architecture notes"): a vertex-lit pass over every mesh from the
 // per-point radiance the GI computed, HDR throughout, see-through materials composited by the
 // kernel's own rule, then exposure (fixed, or adapted to the frame's mean log luminance) and a
 // filmic tone map to sRGB. Shaders in shaders/display/.

@@ -1,5 +1,5 @@
-// The built-in scenes, by name: the standard Cornell box, the analytic cases of DESIGN-NOTES
-// section 7 (each with its closed form in `summary`), and the valley, the default scene of the
+// The built-in scenes, by name: the standard Cornell box, the analytic cases of docs/reference.md
+// (each with its closed form in `summary`), and the valley, the default scene of the
 // demo and the benchmarks. Every one is built from generators, so it writes to JSON and reads
 // back identically.
 #pragma once

@@ -65,7 +65,7 @@ std::string_view param_name(MaterialKind kind);
 std::string_view albedo_name(MaterialKind kind);
 
 // Empty if the material is physically admissible, else what is wrong. Albedo must be below 1 in
-// every channel: with albedo >= 1 the bounce iteration would not converge (DESIGN-NOTES section 4).
+// every channel: with albedo >= 1 the bounce iteration would not converge (docs/bounces.md).
 std::string validate(const Material& material);
 
 gpu::GpuMaterial to_gpu(const Material& material);

@@ -1,4 +1,4 @@
-// The binary mesh set: three files that together hold one Mesh (MISSION "Content").
+// The binary mesh set: three files that together hold one Mesh (engine/scene/mesh-format.md).
 //
 //   NAME.numeta           materials, bounds, counts, units, source, and the names, sizes and
 //                         CRC-32s of the other two files (what a scene file or a user names)

@@ -1,5 +1,5 @@
 // A sun: an emissive sphere on a circular orbit around a centre, the only kind of light besides
-// emissive meshes (MISSION: "a sun is an emissive sphere"). Its angular size is what a viewer at
+// emissive meshes (docs/conventions.md: a sun is an emissive sphere). Its angular size is what a viewer at
 // the orbit's centre sees; its radiance is that of the sphere's surface.
 #pragma once
 #include <string>

@@ -1,4 +1,4 @@
-"""shaders/gi/hemisphere_view.comp against closed forms (DESIGN-NOTES section 7), float64
+"""shaders/gi/hemisphere_view.comp against closed forms (docs/reference.md), float64
 numpy emulations of the same views, and the invariants the kernel promises: watertight exact
 coverage, bit-identical determinism, no NaN or Inf from degenerate input, a small sun that moves
 smoothly. Both coverage modes are tested (NU_COVERAGE in shaders/gpu_layout.h).
@@ -297,7 +297,7 @@ def test_benchmark_quick_mode_runs():
     assert "nan" not in done.stdout.lower()
 
 
-# ---- a small sun: energy-conserving and smooth (DESIGN-NOTES section 4) ---------------------------
+# ---- a small sun: energy-conserving and smooth (docs/coverage.md) ---------------------------
 def sun_scene(theta, radius, distance, blocker=False):
     """Receiver at the origin facing +Y; an emissive sphere (radiance 1000) at `distance`, at
     angle theta from the zenith; optionally a large black quad at a third of the way hiding it."""

@@ -1,5 +1,5 @@
 // The C++ GI path end to end: built-in scenes flattened, the kernel dispatched in chunks, bounce
-// iteration, against the closed forms of DESIGN-NOTES section 7, and the output table.
+// iteration, against the closed forms of docs/reference.md, and the output table.
 #include <cmath>
 #include <cstring>
 #include <fstream>

@@ -1,5 +1,5 @@
 // The Monte Carlo reference (reference/): its sampler against its pdf, the closed forms of
-// DESIGN-NOTES section 7 within 3 standard errors, exact furnaces in both models, agreement of the
+// docs/reference.md within 3 standard errors, exact furnaces in both models, agreement of the
 // models at B = 0, see-through attenuation, and determinism across thread counts.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
