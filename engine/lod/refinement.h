@@ -1,6 +1,7 @@
 // The rule that turns a level's geometric error into the distance where a view refines it, and the
 // measurement of that error for levels that are linked but have no closed form (docs/lod.md). The
-// content tool's builder, the generators, the flattener and the scheduler all read it from here.
+// content tool's builder, the generators and the flattener (for the kernel and the scheduler)
+// all read it from here.
 #pragma once
 #include <vector>
 
