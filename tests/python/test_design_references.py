@@ -15,9 +15,12 @@ MARKDOWN_LINK = re.compile(r"\]\(([^)#\s]+\.md)(?:#[^)]*)?\)")
 OUTSIDE = re.compile(r"DESIGN-NOTES|MISSION(?![_S])")
 
 
+SELF = "tests/python/test_design_references.py"  # its made-up references are what the checks must find
+
+
 def tracked():
     listed = subprocess.run(["git", "ls-files", *TEXT], cwd=ROOT, check=True, capture_output=True, text=True)
-    return [p for p in listed.stdout.split() if "/glad/" not in p]
+    return [p for p in listed.stdout.split() if "/glad/" not in p and p != SELF]
 
 
 def unresolved(path, text):
@@ -40,7 +43,7 @@ def test_every_cited_document_is_in_the_repository():
 
 
 def test_nothing_cites_a_document_outside_the_repository():
-    cited = [f"{path}:{n}" for path in tracked() if path != "tests/python/test_design_references.py"
+    cited = [f"{path}:{n}" for path in tracked()
              for n, line in enumerate((ROOT / path).read_text(errors="replace").splitlines(), 1) if OUTSIDE.search(line)]
     assert cited == []
 
