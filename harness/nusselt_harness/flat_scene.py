@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from .layout import (CONSTANTS, GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_LOD_LEVEL, GPU_MATERIAL, GPU_POINT, GPU_TRIANGLE,
-                     walk_entry)
+                     walk_ranges)
 
 
 @dataclass
@@ -60,9 +60,7 @@ class FlatScene:
                     continue
                 level = inst["first_level"] + (0 if lod else inst["level_count"] - 1)
                 first, count = int(self.levels[level]["first_triangle"]), int(self.levels[level]["triangle_count"])
-                most = CONSTANTS["NU_WALK_MAX_COUNT"]
-                for done in range(0, count, most):
-                    roots.append(walk_entry(first + done, min(most, count - done), level))
+                roots += walk_ranges(first, count, level)
             if pick:
                 first_group = len(roots)
         return np.array(roots, dtype=np.uint32).reshape(-1, 2), first_group

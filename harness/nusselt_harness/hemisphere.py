@@ -11,7 +11,7 @@ from . import buffer_texture as bt
 from .buffers import read_array, storage_buffer
 from .gl import compile_compute
 from .layout import (CONSTANTS, GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_CUT_ENTRY, GPU_LOD_LEVEL, GPU_VIEW_STATS,
-                     VIEW_RESOLUTIONS, walk_entry)
+                     VIEW_RESOLUTIONS, walk_ranges)
 from .radiance_refinement import refine_by_radiance
 from .scene import Scene
 
@@ -69,9 +69,11 @@ def uses_transmittance(materials: np.ndarray) -> bool:
 # fetches as texels, as gi::HemisphereKernel::bind binds them: points (two texels each, the
 # position first), triangles, radiance, materials (two texels), child ranges, nodes (three),
 # roots and levels (five R32F each); and the unit of the winner table's view, which is image unit 0.
-TEXEL_TABLES = tuple((CONSTANTS[f"NU_UNIT_{name}"], CONSTANTS[f"NU_BIND_{name}"], texel_format) for name, texel_format in (
-    ("POINTS", bt.GL_RGBA32F), ("TRIANGLES", bt.GL_RGBA32UI), ("RADIANCE_IN", bt.GL_RGBA32F), ("MATERIALS", bt.GL_RGBA32F),
-    ("CHILDREN", bt.GL_RGB32UI), ("NODES", bt.GL_RGBA32UI), ("ROOTS", bt.GL_RG32UI), ("LEVELS", bt.GL_R32F)))
+TEXEL_TABLES = tuple((CONSTANTS[f"NU_UNIT_{name}"], CONSTANTS[f"NU_BIND_{name}"], texel_format)
+                     for name, texel_format in (("POINTS", bt.GL_RGBA32F), ("TRIANGLES", bt.GL_RGBA32UI),
+                                                ("RADIANCE_IN", bt.GL_RGBA32F), ("MATERIALS", bt.GL_RGBA32F),
+                                                ("CHILDREN", bt.GL_RGB32UI), ("NODES", bt.GL_RGBA32UI),
+                                                ("ROOTS", bt.GL_RG32UI), ("LEVELS", bt.GL_R32F)))
 WINNER_UNIT = CONSTANTS["NU_UNIT_WINNERS"]
 # The kernel's storage-buffer bindings by name (NU_BIND_POINTS -> "POINTS").
 BINDING = {name[len("NU_BIND_"):]: value for name, value in CONSTANTS.items() if name.startswith("NU_BIND_")}
@@ -164,8 +166,7 @@ class HemisphereKernel:
         moves each view origin into the point's own triangles, as the engine's flattener does
         for edge points; the harness's scenes default to none."""
         triangles = scene.gpu_triangles()
-        most = CONSTANTS["NU_WALK_MAX_COUNT"]
-        roots = [walk_entry(first, min(most, len(triangles) - first), 0) for first in range(0, len(triangles), most)]
+        roots = walk_ranges(0, len(triangles), 0)
         levels = np.zeros(1, dtype=GPU_LOD_LEVEL)
         levels["triangle_count"] = len(triangles)
         return self.run_tables(scene.gpu_points(), triangles, scene.gpu_materials(), radiance_in, views, background,
@@ -207,7 +208,7 @@ class HemisphereKernel:
 
         # Storage-buffer binding -> buffer (12, the capture variant's, unused here): the tables, then
         # the outputs (irradiance, radiance, stats), zeroed.
-        at = BINDING
+        at = BINDING  # by name
         tables = {at["POINTS"]: points, at["TRIANGLES"]: table(triangles), at["MATERIALS"]: table(materials),
                   at["RADIANCE_IN"]: radiance4, at["VIEWS"]: views, at["NUDGES"]: nudge4, at["CHILDREN"]: table(children),
                   at["LEVELS"]: table(levels), at["ROOTS"]: table(np.ascontiguousarray(roots, dtype=np.uint32)),

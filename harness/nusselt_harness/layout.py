@@ -36,7 +36,9 @@ def _parse(header: str):
     return structs, sizes, constants
 
 
-_TOKEN = re.compile(r"\s*(?:(0x[0-9a-fA-F]+)u?|(\d+\.\d*(?:e[-+]?\d+)?|\d+e[-+]?\d+)|(\d+)u?|(NU_\w+)|([-+*/()|,]|<<|>>))")
+# One token of a define's value: hex, floating, decimal (C's suffix u allowed), a constant, an operator.
+_TOKEN = re.compile(r"\s*(?:(0x[0-9a-fA-F]+)u?|(\d+\.\d*(?:e[-+]?\d+)?|\d+e[-+]?\d+)|(\d+)u?|(NU_\w+)"
+                    r"|([-+*/()|,]|<<|>>))")
 
 
 def _value(expression: str, known: dict, name: str):
@@ -72,6 +74,13 @@ def walk_entry(first: int, count: int, level: int) -> tuple:
     """A walk entry (first, count << 16 | level), as nu_walk_entry in gpu_layout.h packs it."""
     assert 0 <= count <= CONSTANTS["NU_WALK_MAX_COUNT"] and 0 <= level <= CONSTANTS["NU_WALK_LEVEL_MASK"]
     return first, (count << CONSTANTS["NU_WALK_COUNT_SHIFT"]) | level
+
+
+def walk_ranges(first: int, count: int, level: int) -> list:
+    """Walk entries over `count` triangles of `level` from `first`, at most NU_WALK_MAX_COUNT each
+    (how gi::lod_roots splits a level into roots)."""
+    most = CONSTANTS["NU_WALK_MAX_COUNT"]
+    return [walk_entry(first + done, min(most, count - done), level) for done in range(0, count, most)]
 
 
 def disk_pixel_count(res: int) -> int:

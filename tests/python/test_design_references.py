@@ -44,7 +44,8 @@ def test_every_cited_document_is_in_the_repository():
 
 def test_nothing_cites_a_document_outside_the_repository():
     cited = [f"{path}:{n}" for path in tracked()
-             for n, line in enumerate((ROOT / path).read_text(errors="replace").splitlines(), 1) if OUTSIDE.search(line)]
+             for n, line in enumerate((ROOT / path).read_text(errors="replace").splitlines(), 1)
+             if OUTSIDE.search(line)]
     assert cited == []
 
 

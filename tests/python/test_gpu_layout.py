@@ -44,3 +44,10 @@ def test_walk_entries_pack_count_above_level():
     assert walk_entry(0, CONSTANTS["NU_WALK_MAX_COUNT"], CONSTANTS["NU_NODE_LEVEL"]) == (0, 0xFFFFFFFF)
     with pytest.raises(AssertionError):
         walk_entry(0, CONSTANTS["NU_WALK_MAX_COUNT"] + 1, 0)
+
+
+def test_walk_ranges_cover_a_level_in_entries_of_at_most_the_largest_count():
+    most = CONSTANTS["NU_WALK_MAX_COUNT"]
+    entries = layout.walk_ranges(10, 2 * most + 3, 1)
+    assert entries == [walk_entry(10, most, 1), walk_entry(10 + most, most, 1), walk_entry(10 + 2 * most, 3, 1)]
+    assert layout.walk_ranges(0, 0, 0) == []

@@ -17,7 +17,6 @@ ROOT = Path(__file__).resolve().parents[2]
 
 # Each layer and the layers it may include, from the bottom of the house to the top. A layer is a
 # folder; a file belongs to the longest one its path starts with.
-FOUNDATION = {"shaders", "engine/io"}
 LAYERS = {
     "shaders": set(),  # gpu_layout.h: the facts C++, GLSL and Python share
     "engine/io": set(),
