@@ -77,7 +77,8 @@ target_link_libraries(nusselt_gl PUBLIC nusselt_glad glm::glm fmt::fmt spdlog::s
                                  PRIVATE OpenGL::EGL glfw ${CMAKE_DL_LIBS})
 
 # The display: the vertex-lit HDR pass, see-through compositing, exposure and tone map.
-add_library(nusselt_render STATIC render/display_lod.cpp render/display_pass.cpp render/read_pixels.cpp)
+add_library(nusselt_render STATIC render/display_lod.cpp render/display_pass.cpp render/exposure.cpp
+                           render/read_pixels.cpp)
 target_link_libraries(nusselt_render PUBLIC nusselt_gl nusselt_scene)
 
 # The ray-cast scene: Embree's BVH over a flattened scene, for the CPU reference and the game's

@@ -7,12 +7,9 @@
 
 #include <glm/geometric.hpp>
 
+#include "shaders/gpu_layout.h"
+
 namespace nusselt::reference {
-namespace {
-
-float luminance(const glm::vec3& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
-
-}  // namespace
 
 float fresnel_dielectric(float cos_i, float eta_i, float eta_t) {
   const float sin_t = eta_i / eta_t * std::sqrt(std::max(0.0f, 1.0f - cos_i * cos_i));
@@ -31,7 +28,7 @@ EmitterSampler::EmitterSampler(const raycast::RayScene& scene) : scene_(scene) {
   auto add = [&](raycast::Primitive primitive, std::uint32_t index, float area, std::uint32_t material) {
     const gpu::GpuMaterial& m = flat.materials[material];
     if (m.kind >= NU_MATERIAL_TRANSPARENT) return;  // see-through emitters are found by the rays that cross them
-    const float power = area * luminance(m.emission);
+    const float power = area * gpu::nu_luminance(m.emission);
     if (!(power > 0)) return;
     (primitive == raycast::Primitive::Triangle ? triangle_emitter_ : quad_emitter_)[index] = std::int32_t(emitters_.size());
     emitters_.push_back({primitive, index, area});
@@ -68,7 +65,7 @@ float EmitterSampler::mis_weight_of_ray(const raycast::Hit& hit, const glm::vec3
 bool EmitterSampler::samples(const raycast::Hit& hit, const glm::vec3& direction) const {
   if (!hit || !hit.front_facing(direction) || hit.primitive == raycast::Primitive::Sphere) return false;
   const gpu::GpuMaterial& m = scene_.flat().materials[scene_.material(hit)];
-  return m.kind < NU_MATERIAL_TRANSPARENT && luminance(m.emission) > 0;
+  return m.kind < NU_MATERIAL_TRANSPARENT && gpu::nu_luminance(m.emission) > 0;
 }
 
 float EmitterSampler::transmittance(const glm::vec3& from, const glm::vec3& to) const {

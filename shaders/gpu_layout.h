@@ -8,11 +8,13 @@
 #ifdef __cplusplus
 #pragma once
 #include <cstdint>
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 namespace nusselt::gpu {
 using uint = std::uint32_t;
+using glm::dot;
 using glm::uvec2;
 using glm::uvec4;
 using glm::vec3;
@@ -116,6 +118,14 @@ using glm::vec4;
 #define NU_VIEW_ORIGIN_OFFSET 1e-5
 // 1 / pi: a Lambertian surface of albedo a under irradiance E sends out radiance a E / pi.
 #define NU_INV_PI 0.318309886183791
+// Rec. 709 luminance of linear RGB (nu_luminance): what the automatic exposure measures
+// (engine/render/exposure.h) and what the reference weighs its emitters by.
+#define NU_LUMINANCE_R 0.2126
+#define NU_LUMINANCE_G 0.7152
+#define NU_LUMINANCE_B 0.0722
+// The automatic exposure counts a brighter pixel as this bright: one hot pixel (a sun's disk, an
+// overflow) must not set the log mean of a whole frame.
+#define NU_EXPOSURE_MAX_LUMINANCE 1e9
 // How a view turns pixels into irradiance (NU_COVERAGE, a kernel define):
 // point-sampled: every disk pixel centre sees one triangle and weighs 1/N_disk of the disk;
 // area-weighted: every visible triangle weighs its exact cosine-weighted solid angle, times the
@@ -376,6 +386,9 @@ NUSSELT_SHARED_FUNCTION uvec2 nu_walk_entry(uint first, uint count, uint level) 
 }
 NUSSELT_SHARED_FUNCTION uint nu_walk_count(uint count_level) { return count_level >> NU_WALK_COUNT_SHIFT; }
 NUSSELT_SHARED_FUNCTION uint nu_walk_level(uint count_level) { return count_level & NU_WALK_LEVEL_MASK; }
+NUSSELT_SHARED_FUNCTION float nu_luminance(vec3 c) {
+  return dot(c, vec3(NU_LUMINANCE_R, NU_LUMINANCE_G, NU_LUMINANCE_B));
+}
 
 #ifdef __cplusplus
 // The resolutions as a list, for option checks and loops.

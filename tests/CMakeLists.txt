@@ -23,6 +23,7 @@ add_executable(nusselt_tests
   cpp/reference/reference_test.cpp
   cpp/render/display_lod_test.cpp
   cpp/render/display_pass_test.cpp
+  cpp/render/exposure_test.cpp
   cpp/reference/whitted_tracer_test.cpp
   cpp/scene/builtin_scenes_test.cpp
   cpp/scene/cluster_tree_test.cpp

@@ -16,6 +16,7 @@
 #include "engine/gl/gl_error.h"
 #include "apps/viewer/progressive_view.h"
 #include "engine/raycast/ray_scene.h"
+#include "engine/render/exposure.h"
 #include "reference/whitted_tracer.h"
 #include "engine/scene/flatten.h"
 #include "content/scene_loader.h"
@@ -39,13 +40,11 @@ scene::Camera pick_camera(const scene::Scene& s, const scene::FlatScene& flat, c
   return scene::framing_camera(flat);
 }
 
-// Exposure that maps the image's mean luminance to 18 % grey (or the number given).
+// The exposure given, or the key-value rule's (engine/render/exposure.h); 1 for an image that
+// sees no light.
 float exposure_for(const std::string& spec, const io::Image& image) {
   if (const float e = parse_exposure(spec); e > 0) return e;
-  double log_sum = 0;
-  for (const glm::vec3& p : image.pixels) log_sum += std::log(1e-4 + 0.2126 * p.x + 0.7152 * p.y + 0.0722 * p.z);
-  const double mean = std::exp(log_sum / std::max<std::size_t>(1, image.pixels.size()));
-  return float(0.18 / std::max(mean, 1e-4));
+  return render::key_exposure(render::log_luminance(image), render::kTraceKey).value_or(1.0f);
 }
 
 void run(const TraceArgs& a) {
@@ -112,7 +111,8 @@ void add_trace_command(CLI::App& app, int& /*status*/) {
   cmd->add_option("--light-samples", a->light_samples, "Emitter samples per shading point")->check(whole_in(1, 4096));
   cmd->add_option("--depth", a->depth, "Reflections and refractions followed")->check(whole_in(0, 64));
   cmd->add_option("--camera", a->camera, "Camera name (default: the scene's first, or a framing one)");
-  cmd->add_option("--exposure", a->exposure, "Multiplier before sRGB encoding, or 'auto' (mean luminance to 18 % grey)");
+  cmd->add_option("--exposure", a->exposure,
+                  "Multiplier before sRGB encoding, or 'auto' (the lit pixels' geometric mean luminance to 18 % grey)");
   cmd->add_option("--seed", a->seed, "Random seed");
   cmd->add_option("--time", a->time, "Seconds since the start (places the suns)");
   cmd->add_flag("--interactive", a->interactive, "Progressive view in a window (WASD, mouse); the file gets the last image");

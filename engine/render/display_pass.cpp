@@ -403,8 +403,8 @@ void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye,
     const int top = int(std::floor(std::log2(std::max(width_, height_))));
     float mean[2] = {};
     glGetTexImage(GL_TEXTURE_2D, top, GL_RG, GL_FLOAT, mean);
-    // The mean over lit pixels: (sum of w log L) / (sum of w); an unlit frame keeps the exposure.
-    const float target = mean[1] > 0 ? exposure.key / std::exp2(mean[0] / mean[1]) : exposure_;
+    // The mean over lit pixels (exposure.h): an unlit frame keeps the exposure.
+    const float target = key_exposure(LogLuminance{mean[0], mean[1]}, exposure.key).value_or(exposure_);
     if (!adapted_ || !(exposure.adaptation_s > 0)) {
       exposure_ = target;
     } else {

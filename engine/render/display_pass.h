@@ -25,13 +25,14 @@
 #include "engine/gl/buffer.h"
 #include "engine/gl/shader_program.h"
 #include "engine/render/display_lod.h"
+#include "engine/render/exposure.h"
 #include "engine/scene/flatten.h"
 
 namespace nusselt::render {
 
 struct ExposureSettings {
   float fixed = 0.0f;         // > 0: this exposure; 0: automatic
-  float key = 0.1f;           // automatic: the frame's mean log luminance maps to this (before the filmic curve)
+  float key = kDisplayKey;    // automatic: the key of the frame's log mean (exposure.h)
   float adaptation_s = 0.5f;  // automatic: the eye adapts 1 - 1/e of the way in this time
 };
 

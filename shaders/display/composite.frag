@@ -5,7 +5,9 @@
 // (the silhouette), value noise at a fixed size in metres at the cloud's distance moves it by up to
 // u_feather of that change, clamped to [0, 1]; inside a cloud nothing changes. Target 1 holds the
 // log2 of the luminance of pixels that see light, and their count, whose mipmapped means drive the
-// automatic exposure (a black sky must not pull the exposure up).
+// automatic exposure (engine/render/exposure.h: a black sky must not pull the exposure up).
+#include "gpu_layout.h"
+
 uniform sampler2D u_opaque;
 uniform sampler2D u_glow;
 uniform sampler2D u_tau;
@@ -46,7 +48,7 @@ void main() {
                         0.0, 1.0);
     colour = colour * (1.0 - alpha) + cloud.rgb * (alpha / cloud.a);
   }
-  float luminance = dot(colour, vec3(0.2126, 0.7152, 0.0722));
+  float luminance = nu_luminance(colour);
   o_colour = vec4(colour, 1.0);
-  o_log_luminance = luminance > 0.0 ? vec2(log2(min(luminance, 1e9)), 1.0) : vec2(0.0);
+  o_log_luminance = luminance > 0.0 ? vec2(log2(min(luminance, NU_EXPOSURE_MAX_LUMINANCE)), 1.0) : vec2(0.0);
 }

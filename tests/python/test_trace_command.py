@@ -61,6 +61,22 @@ def test_mirror_facing_a_uniform_emitter(nusselt_bin, tmp_path):
     assert (image == srgb8(0.3)).all(), np.unique(image)
 
 
+def test_automatic_exposure_leaves_out_what_sees_no_light(nusselt_bin, tmp_path):
+    """The mirror again, with the emitter behind the camera over x < 0 only: half the pixels see
+    0.3, half see nothing. The automatic exposure (engine/render/exposure.h) maps the lit pixels'
+    geometric mean to 18 % grey, 0.18 / 0.3 = 0.6, and the black half does not pull it up."""
+    half = quad("behind", [-50, -50, -5], [0, -50, -5], [0, 50, -5], [-50, 50, -5], "lamp")
+    mirror = quad("mirror", [-5, -5, 0], [-5, 5, 0], [5, 5, 0], [5, -5, 0], "mirror")
+    scene = write_scene(tmp_path / "half.json",
+                        [LAMP, {"id": "mirror", "albedo": [0, 0, 0], "reflectance": [0.6, 0.6, 0.6]}],
+                        [EMITTER, half, mirror], LOOK)
+    out = trace(nusselt_bin, scene, tmp_path / "h.ppm", "--width", "32", "--height", "32", "--spp", "1")
+    assert "exposure 0.6\n" in out, out
+    image = read(tmp_path / "h.ppm")
+    lit = image == srgb8(0.18)
+    assert lit.all(axis=2).sum() == 32 * 16 and (image[~lit.all(axis=2)] == 0).all(), np.unique(image)
+
+
 def test_glass_pane_in_front_of_an_emitter(nusselt_bin, tmp_path):
     """A clear pane (opacity 0, ior 1.5) seen head-on transmits (1 - F)^2 of the emitter plus the
     inter-reflections, F = 0.04 at normal incidence: 0.5 * 0.9216 / (1 - F^2) = 0.4612 at the centre."""

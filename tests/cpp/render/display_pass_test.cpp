@@ -156,5 +156,30 @@ TEST_F(Display, CloudEdgesSoftenByDepthAndStayBounded) {
   EXPECT_EQ(noisy, render(near, feathered)) << "bit for bit";
 }
 
+// The automatic exposure (exposure.h) on a frame of known luminance: the left half sees a wall of
+// radiance 2, the right half a black sky, which is left out: the exposure is the key over 2, not
+// over the mean of the whole frame.
+TEST(DisplayExposure, MapsTheLitPixelsMeanToTheKey) {
+  const std::unique_ptr<gl::Context> context = test::debug_context(gl::Backend::Egl);
+  scene::Scene s;
+  s.background = glm::vec3(0.0f);
+  s.materials = {material("wall", scene::MaterialKind::Diffuse, 0)};
+  s.add_instance(s.add_generated_mesh(
+      "wall", "quad",
+      scene::ParamSet{{"p0", glm::vec3(-20, -20, -10)}, {"p1", glm::vec3(20, -20, -10)}, {"p2", glm::vec3(20, 20, -10)},
+                      {"p3", glm::vec3(-20, 20, -10)}, {"material", std::string("wall")}}));
+  const scene::FlatScene flat = scene::flatten(s);
+  const gl::Buffer points = gl::Buffer::from(flat.points);
+  const gl::Buffer radiance = gl::Buffer::from(std::vector<glm::vec4>(flat.points.size(), glm::vec4(2.0f)));
+  DisplayPass pass(flat, points, radiance, 64, 32);
+  const glm::vec3 eye(20, 0, 0);  // the wall's right edge runs down the middle of the view
+  const glm::mat4 vp = glm::perspective(glm::radians(60.0f), 2.0f, 0.1f, 100.0f) *
+                       glm::lookAt(eye, eye + glm::vec3(0, 0, -1), glm::vec3(0, 1, 0));
+  const std::vector<std::uint8_t> rgb = pass.render_to_pixels(vp, eye, 0.0, ExposureSettings{});
+  EXPECT_EQ(rgb[(16 * 64 + 60) * 3 + 1], 0) << "the sky is black";
+  EXPECT_FLOAT_EQ(pass.exposure(), kDisplayKey / 2.0f);
+  EXPECT_NEAR(rgb[(16 * 64 + 4) * 3 + 1], expected_byte(2.0, kDisplayKey / 2.0), 1.0);
+}
+
 }  // namespace
 }  // namespace nusselt::render
