@@ -41,7 +41,8 @@ add_library(nusselt_scene STATIC
   scene/strict_json.cpp
   scene/sun.cpp
   scene/texture.cpp
-  scene/transform.cpp)
+  scene/transform.cpp
+  scene/walk_roots.cpp)
 find_package(meshoptimizer REQUIRED)
 target_link_libraries(nusselt_scene PUBLIC nusselt_lod nusselt_io glm::glm fmt::fmt
                                     PRIVATE meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -4,7 +4,7 @@
 namespace nusselt::gi {
 
 GpuScene::GpuScene(const scene::FlatScene& scene, bool lod)
-    : roots(lod_roots(scene, lod)),
+    : roots(scene::walk_roots(scene, lod)),
       points(gl::Buffer::table(scene.points)),
       triangles(gl::Buffer::table(scene.triangles)),
       materials(gl::Buffer::table(scene.materials)),

@@ -5,13 +5,14 @@
 #pragma once
 #include "engine/gl/buffer.h"
 #include "engine/scene/flatten.h"
+#include "engine/scene/walk_roots.h"
 #include "gi/hemisphere_kernel.h"
 
 namespace nusselt::gi {
 
 struct GpuScene {
   // Uploads `scene`'s tables; the walk starts from its view hierarchy, or with `lod` false from
-  // the finest levels (lod_roots).
+  // the finest levels (engine/scene/walk_roots.h).
   GpuScene(const scene::FlatScene& scene, bool lod);
 
   // The kernel's buffers for one dispatch: these tables, and the caller's radiance it reads, the
@@ -20,7 +21,7 @@ struct GpuScene {
                                const gl::Buffer& radiance_out, const gl::Buffer& stats,
                                const gl::Buffer* capture = nullptr) const;
 
-  LodRoots roots;  // on the host too: the counts the kernel is told
+  scene::WalkRoots roots;  // on the host too: the counts the kernel is told
   gl::Buffer points, triangles, materials, children, levels, root_buffer, nodes, nudges;
 };
 

@@ -174,26 +174,5 @@ bool uses_transmittance(const scene::FlatScene& scene) {
 
 gl::Buffer cluster_node_table(const scene::FlatScene& scene) { return gl::Buffer::table(scene.cluster_tree.nodes); }
 
-LodRoots lod_roots(const scene::FlatScene& scene, bool lod) {
-  if (lod && !scene.cluster_tree.empty())
-    return LodRoots{scene.cluster_tree.roots, scene.cluster_tree.see_through_roots};
-  std::vector<bool> holds(scene.instances.size());
-  for (std::size_t i = 0; i < scene.instances.size(); ++i) holds[i] = scene::holds_see_through(scene, scene.instances[i]);
-  LodRoots out;
-  for (const bool pick : {true, false})
-    for (std::size_t i = 0; i < scene.instances.size(); ++i) {
-      if (holds[i] != pick) continue;
-      const scene::FlatInstance& inst = scene.instances[i];
-      const std::uint32_t level = inst.first_level + (lod ? 0 : inst.level_count - 1);
-      if (level > NU_WALK_LEVEL_MASK) throw std::invalid_argument("more than 65535 LOD levels in one scene");
-      const gpu::GpuLodLevel& l = scene.levels[level];
-      for (std::uint32_t done = 0; done < l.triangle_count; done += NU_WALK_MAX_COUNT) {
-        const std::uint32_t count = std::min<std::uint32_t>(NU_WALK_MAX_COUNT, l.triangle_count - done);
-        out.ranges.push_back(gpu::nu_walk_entry(l.first_triangle + done, count, level));
-        if (pick) ++out.see_through;
-      }
-    }
-  return out;
-}
 
 }  // namespace nusselt::gi

@@ -96,18 +96,6 @@ struct KernelBuffers {
 // The view hierarchy's nodes as a GPU table (one unused node when the scene has none).
 gl::Buffer cluster_node_table(const scene::FlatScene& scene);
 
-// The walk's starting entries (see shaders/gi/hemisphere_view.comp). With `lod`, the roots of the
-// scene's view hierarchy (scene/cluster_tree.h) where it has one, else the coarsest level of every
-// instance; without, the finest level of every instance (every view then draws the source meshes,
-// nothing culled); triangle ranges of at most 65535. The instances that hold see-through
-// materials come first (`see_through` entries), so that the kernel's see-through passes walk only
-// them. Throws std::invalid_argument beyond 65535 levels.
-struct LodRoots {
-  std::vector<glm::uvec2> ranges;
-  std::uint32_t see_through = 0;
-};
-LodRoots lod_roots(const scene::FlatScene& scene, bool lod);
-
 // What the kernel multiplies the levels' refinement distances by (u_lod_scale): min(R, 16) / 32 /
 // lod_pixels.
 float lod_scale(const KernelConfig& config);

@@ -30,7 +30,8 @@ add_executable(nusselt_tests
   cpp/scene/flatten_gpu_test.cpp
   cpp/scene/flatten_test.cpp
   cpp/scene/mesh_format_test.cpp
-  cpp/scene/scene_json_test.cpp)
+  cpp/scene/scene_json_test.cpp
+  cpp/scene/walk_roots_test.cpp)
 find_package(TBB REQUIRED)
 target_link_libraries(nusselt_tests PRIVATE nusselt_gl nusselt_scene nusselt_content nusselt_gi nusselt_reference nusselt_render nusselt_raycast nusselt_io nusselt_game TBB::tbb ZLIB::ZLIB GTest::gtest_main GTest::gmock)
 target_compile_definitions(nusselt_tests PRIVATE NUSSELT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

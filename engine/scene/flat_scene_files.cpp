@@ -2,6 +2,7 @@
 #include "engine/scene/flat_scene_files.h"
 
 #include <set>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include "engine/io/crc32.h"
 #include "engine/io/npy_writer.h"
 #include "engine/scene/scene_error.h"
+#include "engine/scene/walk_roots.h"
 
 namespace nusselt::scene {
 namespace {
@@ -67,6 +69,13 @@ void remove_stale_tables(const std::filesystem::path& folder, const std::set<std
   for (const std::filesystem::path& p : doomed) std::filesystem::remove(p, ec);
 }
 
+// Walk entries as [[first, count_level], ...].
+nlohmann::ordered_json entries(const std::vector<glm::uvec2>& ranges) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const glm::uvec2& r : ranges) out.push_back({r.x, r.y});
+  return out;
+}
+
 }  // namespace
 
 void write_flat_scene(const FlatScene& scene, const std::filesystem::path& folder) {
@@ -94,9 +103,15 @@ void write_flat_scene(const FlatScene& scene, const std::filesystem::path& folde
                                    {"point_count", i.point_count},
                                    {"first_level", i.first_level},
                                    {"level_count", i.level_count}});
-    nlohmann::ordered_json roots = nlohmann::ordered_json::array();
-    for (const glm::uvec2& r : scene.cluster_tree.roots) roots.push_back({r.x, r.y});
-    meta["cluster_tree"] = {{"roots", roots}, {"see_through_roots", scene.cluster_tree.see_through_roots}};
+    meta["cluster_tree"] = {{"roots", entries(scene.cluster_tree.roots)},
+                            {"see_through_roots", scene.cluster_tree.see_through_roots}};
+    // The walk's roots without the view hierarchy (walk_roots.h), as the GI path computes them.
+    meta["instance_roots"] = nlohmann::ordered_json::object();
+    using Named = std::pair<const char*, RootLevel>;
+    for (const auto& [name, level] : {Named{"coarsest", RootLevel::Coarsest}, Named{"finest", RootLevel::Finest}}) {
+      const WalkRoots roots = instance_roots(scene, level);
+      meta["instance_roots"][name] = {{"ranges", entries(roots.ranges)}, {"see_through", roots.see_through}};
+    }
     // The commit point: until this rename the folder holds the previous scene whole.
     io::write_file_atomically(folder / "flat.json", meta.dump(2) + "\n");
     std::set<std::string> keep;

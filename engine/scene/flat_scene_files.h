@@ -1,7 +1,8 @@
 // The flattened tables as files, for tools outside the engine (the Python harness reads them
 // with numpy): one .npy per table, with the structured dtypes of shaders/gpu_layout.h, and
 // flat.json with the tables' file names, the background, the instances, the material ids, the
-// view hierarchy's roots and the radiance tolerance of flat patches' refinement.
+// view hierarchy's roots, every instance's coarsest and finest walk roots (walk_roots.h) and the
+// radiance tolerance of flat patches' refinement.
 //
 //   points.CRC.npy  triangles.CRC.npy  children.CRC.npy  levels.CRC.npy  materials.CRC.npy
 //   nudges.CRC.npy  nodes.CRC.npy  shaded.CRC.npy  shading_samples.CRC.npy  flat.json

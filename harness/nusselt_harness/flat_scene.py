@@ -10,8 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .layout import (CONSTANTS, GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_LOD_LEVEL, GPU_MATERIAL, GPU_POINT, GPU_TRIANGLE,
-                     walk_ranges)
+from .layout import GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_LOD_LEVEL, GPU_MATERIAL, GPU_POINT, GPU_TRIANGLE
 
 
 @dataclass
@@ -27,6 +26,7 @@ class FlatScene:
     nodes: np.ndarray       # GPU_CLUSTER_NODE: the view hierarchy (engine/scene/cluster_tree.h), maybe empty
     tree_roots: np.ndarray  # (entries, 2) uint32: its root entries, the see-through group's first
     see_through_tree_roots: int
+    walk_roots: dict        # "coarsest", "finest": (entries (n, 2) uint32, see-through entries first)
     shaded: np.ndarray           # SHADED_REFINEMENT: flat patches' coarse triangles (engine/scene/flatten.h)
     shading_samples: np.ndarray  # SHADING_SAMPLE: the finest points below them, with their weights
     radiance_tolerance: float    # scene::kRadianceTolerance
@@ -35,35 +35,17 @@ class FlatScene:
         return self.materials["emission"][self.points["material"]].astype(np.float64)
 
     def lod_roots(self, lod: bool = True) -> tuple[np.ndarray, int]:
-        """Where each view's LOD walk starts (gi::lod_roots): with LOD the view hierarchy's roots
-        where the scene has one, else the coarsest (or, without LOD, the finest) level of every
-        instance, in ranges of at most 65535 triangles; the instances that hold see-through
-        materials first; and how many entries those are."""
+        """Where each view's walk starts (engine/scene/walk_roots.h): with LOD the view hierarchy's
+        roots where the scene has one, else instance_roots; the see-through group first, and how
+        many entries it holds."""
         if lod and len(self.nodes):
             return self.tree_roots, self.see_through_tree_roots
         return self.instance_roots(lod)
 
-    def instance_roots(self, lod: bool):
-        """One root range per instance (no view hierarchy): its coarsest level with `lod`, else its
-        finest; see-through instances first. Returns the entries and how many are see-through."""
-        see = self.materials["kind"] >= CONSTANTS["NU_MATERIAL_TRANSPARENT"]
-
-        def has_see_through(inst):
-            levels = self.levels[inst["first_level"]:inst["first_level"] + inst["level_count"]]
-            return any(see[self.triangles["material"][l["first_triangle"]:l["first_triangle"] + l["triangle_count"]]].any()
-                       for l in levels)
-
-        roots, first_group = [], 0
-        for pick in (True, False):
-            for inst in self.instances:
-                if has_see_through(inst) != pick:
-                    continue
-                level = inst["first_level"] + (0 if lod else inst["level_count"] - 1)
-                first, count = int(self.levels[level]["first_triangle"]), int(self.levels[level]["triangle_count"])
-                roots += walk_ranges(first, count, level)
-            if pick:
-                first_group = len(roots)
-        return np.array(roots, dtype=np.uint32).reshape(-1, 2), first_group
+    def instance_roots(self, lod: bool) -> tuple[np.ndarray, int]:
+        """Every instance's coarsest level with `lod`, else its finest, the view hierarchy aside: the
+        entries `nusselt scene flatten` wrote, and how many of them are see-through."""
+        return self.walk_roots["coarsest" if lod else "finest"]
 
     def finest_triangles(self) -> np.ndarray:
         parts = []
@@ -87,6 +69,11 @@ def _load(path: Path, dtype: np.dtype) -> np.ndarray:
     return array
 
 
+def entries(ranges: list) -> np.ndarray:
+    """Walk entries as flat.json lists them, [[first, count_level], ...], as (n, 2) uint32."""
+    return np.array(ranges, dtype=np.uint32).reshape(-1, 2)
+
+
 def load_flat_scene(folder: Path | str) -> FlatScene:
     folder = Path(folder)
     meta = json.loads((folder / "flat.json").read_text())
@@ -101,7 +88,9 @@ def load_flat_scene(folder: Path | str) -> FlatScene:
                      _load(tables["children"], GPU_CHILD_RANGE), _load(tables["levels"], GPU_LOD_LEVEL),
                      _load(tables["materials"], GPU_MATERIAL), nudges, tuple(meta["background"]),
                      meta["instances"], _load(tables["nodes"], GPU_CLUSTER_NODE),
-                     np.array(tree["roots"], dtype=np.uint32).reshape(-1, 2), int(tree["see_through_roots"]),
+                     entries(tree["roots"]), int(tree["see_through_roots"]),
+                     {level: (entries(r["ranges"]), int(r["see_through"]))
+                      for level, r in meta["instance_roots"].items()},
                      _load(tables["shaded"], SHADED_REFINEMENT), _load(tables["shading_samples"], SHADING_SAMPLE),
                      float(meta["radiance_tolerance"]))
 

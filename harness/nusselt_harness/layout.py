@@ -78,7 +78,7 @@ def walk_entry(first: int, count: int, level: int) -> tuple:
 
 def walk_ranges(first: int, count: int, level: int) -> list:
     """Walk entries over `count` triangles of `level` from `first`, at most NU_WALK_MAX_COUNT each
-    (how gi::lod_roots splits a level into roots)."""
+    (how engine/scene/walk_roots.cpp splits a level into roots)."""
     most = CONSTANTS["NU_WALK_MAX_COUNT"]
     return [walk_entry(first + done, min(most, count - done), level) for done in range(0, count, most)]
 
