@@ -6,8 +6,8 @@
 Per frame size and --display-error (0: every finest level whole; then the cut within that many
 pixels, render/display_lod.h), runs of the game from its first camera, alternated --repeats
 times; per run the medians over frames 2 to the last of the display's GPU time, the triangles it
-drew (a skirt's two included), the CPU time of its cut and the frame's wall time. Prints a
-Markdown table for BENCHMARKS.md.
+drew (a skirt's two included), the CPU time of its cut and the frame's wall time. Reports a
+Markdown table for BENCHMARKS.md (bench_report.py: --save, --report).
 """
 from __future__ import annotations
 
@@ -18,6 +18,7 @@ import subprocess
 import tempfile
 from pathlib import Path
 
+from . import bench_report
 from .paths import REPO_ROOT
 
 
@@ -34,17 +35,9 @@ def run(nusselt: Path, scene: str, width: int, height: int, error: float, frames
             for key in ("display_ms", "display_triangles", "display_cut_ms", "cpu_ms")}
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--scene", default="valley")
-    parser.add_argument("--sizes", nargs="+", default=["640x360", "1280x720"], help="frame sizes, WIDTHxHEIGHT")
-    parser.add_argument("--errors", nargs="+", type=float, default=[0.0, 1.0], help="--display-error values")
-    parser.add_argument("--frames", type=int, default=12)
-    parser.add_argument("--repeats", type=int, default=2)
-    parser.add_argument("--nusselt", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
-    args = parser.parse_args()
+def measure(args) -> dict:
     if args.frames < 3:
-        parser.error("--frames must be at least 3 (frames 0 and 1 are not measured)")
+        raise SystemExit("--frames must be at least 3 (frames 0 and 1 are not measured)")
     results: dict[tuple[str, float], list[dict[str, float]]] = {}
     for _ in range(args.repeats):
         for size in args.sizes:
@@ -52,16 +45,33 @@ def main():
             for error in args.errors:
                 results.setdefault((size, error), []).append(run(args.nusselt, args.scene, width, height, error,
                                                                  args.frames))
-    print(f"{args.scene}, frames 2-{args.frames - 1}, medians per run, {args.repeats} alternated run(s)")
-    print()
-    print("| frame | display error | triangles drawn | display GPU ms | cut CPU ms | frame ms |")
-    print("|---|---|---|---|---|---|")
-    for (size, error), runs in results.items():
-        def cell(key, fmt, runs=runs):
+    return {"scene": args.scene, "frames": args.frames, "repeats": args.repeats, "machine": bench_report.machine(),
+            "rows": [{"size": size, "error": error, "runs": runs} for (size, error), runs in results.items()]}
+
+
+def report(m: dict) -> str:
+    rows = []
+    for row in m["rows"]:
+        def cell(key, fmt, runs=row["runs"]):
             return ", ".join(format(r[key], fmt) for r in runs)
-        label = "finest levels whole" if error == 0 else f"{error:g} px"
-        print(f"| {size} | {label} | {cell('display_triangles', ',.0f')} | {cell('display_ms', '.1f')} | "
-              f"{cell('display_cut_ms', '.2f')} | {cell('cpu_ms', '.0f')} |")
+        label = "finest levels whole" if row["error"] == 0 else f"{row['error']:g} px"
+        rows.append([row["size"], label, cell("display_triangles", ",.0f"), cell("display_ms", ".1f"),
+                     cell("display_cut_ms", ".2f"), cell("cpu_ms", ".0f")])
+    return (f"{m['scene']}, frames 2-{m['frames'] - 1}, medians per run, {m['repeats']} alternated run(s); "
+            f"{bench_report.machine_line(m['machine'])}\n\n"
+            + bench_report.table(["frame", "display error", "triangles drawn", "display GPU ms", "cut CPU ms",
+                                  "frame ms"], rows))
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scene", default="valley")
+    parser.add_argument("--sizes", nargs="+", default=["640x360", "1280x720"], help="frame sizes, WIDTHxHEIGHT")
+    parser.add_argument("--errors", nargs="+", type=float, default=[0.0, 1.0], help="--display-error values")
+    parser.add_argument("--frames", type=int, default=12)
+    parser.add_argument("--repeats", type=int, default=2)
+    parser.add_argument("--nusselt", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
+    bench_report.run(parser, measure, report, argv)
 
 
 if __name__ == "__main__":

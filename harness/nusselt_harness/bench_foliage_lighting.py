@@ -11,8 +11,8 @@ needed points, the warm start's GI time, the frame's mean |difference| from the 
 255, the largest channel), and over the cards' points (both sides) the mean absolute radiance
 error over the reference's mean radiance, and their mean radiance over the reference's (frame 0
 is the sun's direct light alone: a card side that faces away from it and sees no lit ground is
-black, so per point the error is large wherever a card takes another's light). Prints a
-Markdown table for BENCHMARKS.md.
+black, so per point the error is large wherever a card takes another's light). Reports a
+Markdown table for BENCHMARKS.md (bench_report.py: --save, --report).
 """
 from __future__ import annotations
 
@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
+from . import bench_report
 from .flat_scene import flatten_with_engine
 from .paths import REPO_ROOT
 
@@ -46,10 +47,7 @@ def warm_start(nusselt: Path, scene: Path, out: Path, lod_scale: float) -> dict:
             "image": image, "radiance": radiance}
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--angles", type=float, nargs="+", default=[0.0, 0.15, 0.25, 0.4])
-    args = parser.parse_args()
+def measure(args) -> dict:
     nusselt = REPO_ROOT / "build" / "bin" / "nusselt"
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
@@ -72,17 +70,31 @@ def main():
 
         reference = warm_start(nusselt, scene_with(0.0), tmp / "reference", 4.0)
         ref_cards = reference["radiance"][cards]
-        print(f"reference (angle 0, --lod-scale 4): {reference['needed']} needed, warm start {reference['gi_s']:.1f} s")
-        print("| lighting angle | needed points | warm start GI s | frame: mean abs diff (of 255) | "
-              "cards: MAE / mean L | cards: mean L / reference |")
-        print("|---|---|---|---|---|---|")
+        rows = []
         for angle in args.angles:
             run = warm_start(nusselt, scene_with(angle), tmp / f"angle_{angle}", 1.0)
-            frame = np.abs(run["image"] - reference["image"]).max(axis=2).mean()
             card = run["radiance"][cards]
-            mae = np.abs(card - ref_cards).mean() / ref_cards.mean()
-            print(f"| {angle:g} | {run['needed']:,} | {run['gi_s']:.1f} | {frame:.2f} | {mae * 100:.1f} % | "
-                  f"{card.mean() / ref_cards.mean():.3f} |")
+            rows.append({"angle": angle, "needed": run["needed"], "gi_s": run["gi_s"],
+                         "frame_diff": np.abs(run["image"] - reference["image"]).max(axis=2).mean(),
+                         "cards_mae": np.abs(card - ref_cards).mean() / ref_cards.mean(),
+                         "cards_mean": card.mean() / ref_cards.mean()})
+    return {"reference": {"needed": reference["needed"], "gi_s": reference["gi_s"]}, "rows": rows,
+            "machine": bench_report.machine()}
+
+
+def report(m: dict) -> str:
+    ref = m["reference"]
+    rows = [[f"{r['angle']:g}", f"{r['needed']:,}", f"{r['gi_s']:.1f}", f"{r['frame_diff']:.2f}",
+             f"{r['cards_mae'] * 100:.1f} %", f"{r['cards_mean']:.3f}"] for r in m["rows"]]
+    return (f"reference (angle 0, --lod-scale 4): {ref['needed']} needed, warm start {ref['gi_s']:.1f} s\n"
+            + bench_report.table(["lighting angle", "needed points", "warm start GI s", "frame: mean abs diff (of 255)",
+                                  "cards: MAE / mean L", "cards: mean L / reference"], rows))
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--angles", type=float, nargs="+", default=[0.0, 0.15, 0.25, 0.4])
+    bench_report.run(parser, measure, report, argv)
 
 
 if __name__ == "__main__":

@@ -13,18 +13,18 @@ least important visible points (far, small) may wait up to the staleness bound (
 60 frames here). Frame time is the wall time of a frame's work (scheduling, the queued views, resolving, the
 display and reading the counters back), its mean over the frames after the jump; views/s are the
 views those frames rendered (the overdue ones beyond the budget included) over their wall time.
-Prints a Markdown table for BENCHMARKS.md.
+Reports a Markdown table for BENCHMARKS.md (bench_report.py: --save, --report).
 """
 from __future__ import annotations
 
 import argparse
 import csv
 import math
-import os
 import subprocess
 import tempfile
 from pathlib import Path
 
+from . import bench_report
 from .paths import REPO_ROOT
 
 
@@ -70,7 +70,31 @@ def run(nusselt: Path, scene: str, budget: int, resolution: int, width: int, hei
             "frames": len(after)}
 
 
-def main():
+def measure(args) -> dict:
+    return {"scene": args.scene, "width": args.width, "height": args.height, "res": args.res,
+            "game_options": args.game_option, "machine": bench_report.machine(),
+            "runs": [run(args.bin, args.scene, b, args.res, args.width, args.height, args.step, args.max_wait,
+                         args.game_option) for b in args.budgets]}
+
+
+def report(m: dict) -> str:
+    rows = []
+    for r in m["runs"]:
+        lat = [f"{x[0]} frames, {x[1]:.1f} s" if x else f"not within {r['frames']} frames" for x in r["latency"]]
+        rows.append([r["budget"], f"{r['needed']:,}", f"{r['visible']:,}",
+                     f"{r['warm_views']:,} views, {r['warm_s']:.1f} s", f"{r['frame_ms']:.0f} ms",
+                     f"{r['gi_ms']:.0f} ms", f"{r['display_ms']:.1f} ms", f"{r['views_per_s']:.0f}", lat[0], lat[1],
+                     f"{lat[2]} ({r['max_wait']} frames)"])
+    options = f", {' '.join(m['game_options'])}" if m["game_options"] else ""
+    return (f"{m['scene']}, {m['width']} x {m['height']}, views at {m['res']} x {m['res']}, "
+            f"{m['machine']['cores']} cores{options}\n\n"
+            + bench_report.table(["budget (views/frame)", "needed points", "of them visible", "warm start",
+                                  "frame time", "of it: GI passes (GPU)", "display (GPU)", "views/s",
+                                  "50 % of the visible relit after a sun jump", "90 %", "all (staleness bound)"],
+                                 rows))
+
+
+def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--scene", default="valley")
     parser.add_argument("--budgets", type=int, nargs="+", default=[256])
@@ -82,21 +106,7 @@ def main():
     parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
     parser.add_argument("--game-option", action="append", default=[],
                         help="passed on to `nusselt game` (repeatable), e.g. --game-option=--budget-ms=300")
-    args = parser.parse_args()
-    results = [run(args.bin, args.scene, b, args.res, args.width, args.height, args.step, args.max_wait,
-                   args.game_option) for b in args.budgets]
-    options = f", {' '.join(args.game_option)}" if args.game_option else ""
-    print(f"{args.scene}, {args.width} x {args.height}, views at {args.res} x {args.res}, "
-          f"{os.cpu_count()} cores{options}")
-    print()
-    print("| budget (views/frame) | needed points | of them visible | warm start | frame time | of it: GI passes (GPU) | "
-          "display (GPU) | views/s | 50 % of the visible relit after a sun jump | 90 % | all (staleness bound) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
-    for r in results:
-        lat = [f"{x[0]} frames, {x[1]:.1f} s" if x else f"not within {r['frames']} frames" for x in r["latency"]]
-        print(f"| {r['budget']} | {r['needed']:,} | {r['visible']:,} | {r['warm_views']:,} views, {r['warm_s']:.1f} s | "
-              f"{r['frame_ms']:.0f} ms | {r['gi_ms']:.0f} ms | {r['display_ms']:.1f} ms | {r['views_per_s']:.0f} | "
-              f"{lat[0]} | {lat[1]} | {lat[2]} ({r['max_wait']} frames) |")
+    bench_report.run(parser, measure, report, argv)
 
 
 if __name__ == "__main__":

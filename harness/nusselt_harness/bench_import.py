@@ -10,7 +10,6 @@ comes from getrusage(RUSAGE_CHILDREN).
 from __future__ import annotations
 
 import argparse
-import os
 import resource
 import subprocess
 import tempfile
@@ -19,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import bench_report
 from .paths import REPO_ROOT
 
 
@@ -55,12 +55,7 @@ def write_binary_ply(path: Path, p: np.ndarray, t: np.ndarray):
     path.write_bytes(head + p.astype("<f4").tobytes() + faces.tobytes())
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--triangles", type=int, default=1_000_000)
-    parser.add_argument("--open", action="store_true", help="an open terrain grid instead of a closed torus")
-    parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
-    args = parser.parse_args()
+def measure(args) -> dict:
     p, t = (grid if args.open else torus)(args.triangles)
     with tempfile.TemporaryDirectory() as tmp:
         source = Path(tmp) / "big.ply"
@@ -73,8 +68,21 @@ def main():
             raise SystemExit(done.stdout + done.stderr)
         peak_mib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
         summary = done.stdout.splitlines()[0].split(": ", 1)[1]
-    print(f"| {'open grid' if args.open else 'closed torus'} | {len(t):,} | {len(p):,} | {seconds:.1f} | {peak_mib:,.0f} | "
-          f"{os.cpu_count()} | {summary} |")
+    return {"mesh": "open grid" if args.open else "closed torus", "triangles": len(t), "vertices": len(p),
+            "seconds": seconds, "peak_mib": peak_mib, "summary": summary, "machine": bench_report.machine()}
+
+
+def report(m: dict) -> str:
+    return (f"| {m['mesh']} | {m['triangles']:,} | {m['vertices']:,} | {m['seconds']:.1f} | {m['peak_mib']:,.0f} | "
+            f"{m['machine']['cores']} | {m['summary']} |")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--triangles", type=int, default=1_000_000)
+    parser.add_argument("--open", action="store_true", help="an open terrain grid instead of a closed torus")
+    parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
+    bench_report.run(parser, measure, report, argv)
 
 
 if __name__ == "__main__":

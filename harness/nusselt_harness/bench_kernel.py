@@ -1,4 +1,4 @@
-"""Accuracy and speed of the hemisphere view kernel, as Markdown for BENCHMARKS.md.
+"""Accuracy and speed of the hemisphere view kernel, reported as Markdown for BENCHMARKS.md.
 
     .venv/bin/python -m nusselt_harness.bench_kernel [--quick]   (run from harness/ or with it on PYTHONPATH)
 
@@ -16,11 +16,11 @@ context, so ratios between rows are meaningful.
 from __future__ import annotations
 
 import argparse
-import platform
 import time
 
 import numpy as np
 
+from . import bench_report
 from . import scene as sc
 from .gl import create_context
 from .hemisphere import SHARP_EMITTER_RESOLUTIONS, HemisphereKernel
@@ -141,78 +141,97 @@ def views_per_second(kernel, scene, views, repeats):
     return len(views) / best
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--quick", action="store_true", help="fewer cases (seconds instead of a minute)")
-    args = parser.parse_args()
+def measure(args) -> dict:
     ctx = create_context()
     rng = np.random.default_rng(20261213)
     sin_thetas = np.linspace(0.3, 0.95, 6 if args.quick else 27)
     quads = 10 if args.quick else 60
     boxes = [(12, 1728), (32, 12288)] if not args.quick else [(12, 1728)]
+    m = {"machine": bench_report.machine(ctx), "disk_sizes": len(sin_thetas), "quads": quads}
 
-    print(f"Machine: {platform.machine()}, {ctx.info['GL_RENDERER']}, {ctx.info['GL_VERSION']}.\n")
-    print("### Accuracy against closed forms (relative error of E, in %)\n")
-    print(f"Coaxial disk: {len(sin_thetas)} sizes, sin(theta) = 0.30 ... 0.95. "
-          f"Random quads: {quads} placements above the horizon.\n")
-    print("| method | R | disk mean abs | disk max abs | quads mean abs | quads max abs | quads mean (bias) |")
-    print("|---|---|---|---|---|---|---|")
+    m["closed_forms"] = []
     quad_seed = rng.integers(2**32)
     for mode, res in accuracy_cases():
         kernel = make_kernel(ctx, res, mode)
-        disk = np.abs(coaxial_errors(kernel, sin_thetas)) * 100
-        quad = random_quad_errors(kernel, np.random.default_rng(quad_seed), quads) * 100
-        print(f"| {mode} | {res} | {disk.mean():.4f} | {disk.max():.4f} | {np.abs(quad).mean():.4f} | "
-              f"{np.abs(quad).max():.4f} | {quad.mean():+.4f} |")
+        disk = np.abs(coaxial_errors(kernel, sin_thetas))
+        quad = random_quad_errors(kernel, np.random.default_rng(quad_seed), quads)
+        m["closed_forms"].append({"mode": mode, "res": res, "disk_mean_abs": disk.mean(), "disk_max_abs": disk.max(),
+                                  "quads_mean_abs": np.abs(quad).mean(), "quads_max_abs": np.abs(quad).max(),
+                                  "quads_mean": quad.mean()})
         kernel.release()
 
-    print("\n### Partial occlusion (relative error of E against a 256 x 256 float64 ray cast, in %)\n")
     occluded_count = 4 if args.quick else 24
     occluded_rng = np.random.default_rng(rng.integers(2**32))
     occluded = [occluded_scene(occluded_rng) for _ in range(occluded_count)]
     references = occluded_references(occluded, 256)
-    print(f"{occluded_count} random scenes: a receiver under two emitting disks with 12 random black blockers in "
-          "between; the reference casts 51,468 float64 rays (its own error about 0.1 %).\n")
-    print("| method | R | mean abs | max abs | mean (bias) |")
-    print("|---|---|---|---|---|")
+    m["occluded_scenes"], m["occlusion"] = occluded_count, []
     for mode, res in accuracy_cases():
         kernel = make_kernel(ctx, res, mode)
-        err = occluded_errors(kernel, occluded, references) * 100
-        print(f"| {mode} | {res} | {np.abs(err).mean():.2f} | {np.abs(err).max():.2f} | {err.mean():+.2f} |")
+        err = occluded_errors(kernel, occluded, references)
+        m["occlusion"].append({"mode": mode, "res": res, "mean_abs": np.abs(err).mean(), "max_abs": np.abs(err).max(),
+                               "mean": err.mean()})
         kernel.release()
 
-    print("\n### Small moving emitter (the sun problem, docs/coverage.md)\n")
-    steps = 30 if args.quick else 120
-    print("An emitting sphere of angular radius asin(1/32) (its image is about one pixel across at "
-          f"R = 32) crosses the sky in {steps} steps: E / E_exact over the path (E_exact = pi L (r/d)^2 "
-          "cos theta, a true sphere; the 16 x 8 tessellation is about 4 % smaller), and the largest jump "
-          "between consecutive steps.\n")
-    print("| method | R | min E/E_exact | max E/E_exact | largest step |")
-    print("|---|---|---|---|---|")
+    m["sun_steps"], m["sun"] = 30 if args.quick else 120, []
     for mode, res in accuracy_cases():
         kernel = make_kernel(ctx, res, mode)
-        ratios, jump = moving_sun(kernel, steps, np.arcsin(1.0 / 32))
-        print(f"| {mode} | {res} | {ratios.min():.3f} | {ratios.max():.3f} | {jump:.3f} |")
+        ratios, jump = moving_sun(kernel, m["sun_steps"], np.arcsin(1.0 / 32))
+        m["sun"].append({"mode": mode, "res": res, "min": ratios.min(), "max": ratios.max(), "largest_step": jump})
         kernel.release()
 
-    print("\n### Speed (views per second, whole dispatch including upload and read-back)\n")
-    header = " | ".join(f"box {tris} tris" for _, tris in boxes)
-    print(f"| method | R | {header} |")
-    print("|---|---|" + "---|" * len(boxes))
     scenes = []
     for cells, _ in boxes:
         s = Scene()
         s.add_mesh(*sc.inward_box(2.0, cells), s.material(albedo=0.5, emission=1.0))
         scenes.append(s)
+    m["boxes"], m["speed"] = [tris for _, tris in boxes], []
     for mode in MODES:
         for res in VIEW_RESOLUTIONS:
             kernel = make_kernel(ctx, res, mode)
-            cells = []
+            rates = []
             for s in scenes:
                 views = np.arange(min(256 if not args.quick else 64, len(s.point_positions)))
-                cells.append(f"{views_per_second(kernel, s, views, 1 if args.quick else 3):,.0f}")
-            print(f"| {mode} | {res} | " + " | ".join(cells) + " |")
+                rates.append(views_per_second(kernel, s, views, 1 if args.quick else 3))
+            m["speed"].append({"mode": mode, "res": res, "views_per_s": rates})
             kernel.release()
+    return m
+
+
+def report(m: dict) -> str:
+    def pct(x, spec):
+        return format(100 * x, spec)
+    closed = [[r["mode"], r["res"], pct(r["disk_mean_abs"], ".4f"), pct(r["disk_max_abs"], ".4f"),
+               pct(r["quads_mean_abs"], ".4f"), pct(r["quads_max_abs"], ".4f"), pct(r["quads_mean"], "+.4f")]
+              for r in m["closed_forms"]]
+    occlusion = [[r["mode"], r["res"], pct(r["mean_abs"], ".2f"), pct(r["max_abs"], ".2f"), pct(r["mean"], "+.2f")]
+                 for r in m["occlusion"]]
+    sun = [[r["mode"], r["res"], f"{r['min']:.3f}", f"{r['max']:.3f}", f"{r['largest_step']:.3f}"] for r in m["sun"]]
+    speed = [[r["mode"], r["res"], *(f"{v:,.0f}" for v in r["views_per_s"])] for r in m["speed"]]
+    return "\n".join([
+        bench_report.machine_line(m["machine"]), "",
+        "### Accuracy against closed forms (relative error of E, in %)", "",
+        f"Coaxial disk: {m['disk_sizes']} sizes, sin(theta) = 0.30 ... 0.95. "
+        f"Random quads: {m['quads']} placements above the horizon.", "",
+        bench_report.table(["method", "R", "disk mean abs", "disk max abs", "quads mean abs", "quads max abs",
+                            "quads mean (bias)"], closed), "",
+        "### Partial occlusion (relative error of E against a 256 x 256 float64 ray cast, in %)", "",
+        f"{m['occluded_scenes']} random scenes: a receiver under two emitting disks with 12 random black blockers in "
+        "between; the reference casts 51,468 float64 rays (its own error about 0.1 %).", "",
+        bench_report.table(["method", "R", "mean abs", "max abs", "mean (bias)"], occlusion), "",
+        "### Small moving emitter (the sun problem, docs/coverage.md)", "",
+        "An emitting sphere of angular radius asin(1/32) (its image is about one pixel across at "
+        f"R = 32) crosses the sky in {m['sun_steps']} steps: E / E_exact over the path (E_exact = pi L (r/d)^2 "
+        "cos theta, a true sphere; the 16 x 8 tessellation is about 4 % smaller), and the largest jump "
+        "between consecutive steps.", "",
+        bench_report.table(["method", "R", "min E/E_exact", "max E/E_exact", "largest step"], sun), "",
+        "### Speed (views per second, whole dispatch including upload and read-back)", "",
+        bench_report.table(["method", "R", *(f"box {tris} tris" for tris in m["boxes"])], speed)])
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--quick", action="store_true", help="fewer cases (seconds instead of a minute)")
+    bench_report.run(parser, measure, report, argv)
 
 
 if __name__ == "__main__":

@@ -13,13 +13,13 @@ area-weighted kernel over the rendered points that receive light.
 from __future__ import annotations
 
 import argparse
-import platform
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
+from . import bench_report
 from .flat_scene import flatten_with_engine
 from .gl import create_context
 from .hemisphere import HemisphereKernel
@@ -37,22 +37,9 @@ def timed(fn, repeats):
     return best, result
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--scenes", nargs="+", default=["cornell", "valley"])
-    parser.add_argument("--views", type=int, default=256, help="points rendered per scene")
-    parser.add_argument("--repeats", type=int, default=2)
-    parser.add_argument("--bounces", type=int, default=0,
-                        help="the views read the radiance after this many bounces (0: the emission), so that flat "
-                             "patches refine by lit walls")
-    parser.add_argument("--static-patches", action="store_true",
-                        help="flat patches refine by their cells' size alone (nusselt irradiance --static-patches)")
-    parser.add_argument("--storage-tables", action="store_true",
-                        help="the kernel reads its tables as storage buffers (NU_TEXEL_TABLES = 0), not as the engine does")
-    parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
-    args = parser.parse_args()
+def measure(args) -> dict:
     ctx = create_context()
-    print(f"Machine: {platform.machine()}, {ctx.info['GL_RENDERER']}, {ctx.info['GL_VERSION']}.")
+    scenes = []
     for name in args.scenes:
         with tempfile.TemporaryDirectory() as tmp:
             flat = flatten_with_engine(args.bin, name, Path(tmp) / "flat")
@@ -64,12 +51,7 @@ def main():
             for _ in range(args.bounces):
                 radiance = light.run_flat(flat, radiance, radiance_refinement=by_radiance).radiance
             light.release()
-        print(f"\n`{name}`: {len(flat.points):,} points, {len(flat.finest_triangles()):,} finest-level triangles, "
-              f"{len(views)} views rendered, reading the radiance after {args.bounces} bounces (R = 32), flat patches "
-              f"refined by {'their cells' if args.static_patches else 'radiance'}, the kernel's tables read as "
-              f"{'storage buffers' if args.storage_tables else 'buffer textures'}.\n")
-        print("| R | raster views/s | point views/s | area views/s | raster vs area | point vs area |")
-        print("|---|---|---|---|---|---|")
+        rows = []
         for res in VIEW_RESOLUTIONS:
             raster = RasterBaseline(ctx, res)
             texels = not args.storage_tables
@@ -92,12 +74,48 @@ def main():
             lit = reference > 1e-6 * max(reference.max(), 1e-30)
 
             def rel(e):
-                return np.abs(e[lit] - reference[lit]).mean() / reference[lit].mean() * 100 if lit.any() else 0.0
+                return np.abs(e[lit] - reference[lit]).mean() / reference[lit].mean() if lit.any() else 0.0
 
-            print(f"| {res} | {len(views) / t_raster:,.0f} | {len(views) / t_point:,.0f} | {len(views) / t_area:,.0f} | "
-                  f"{rel(e_raster[:, 0]):.1f} % | {rel(r_point.irradiance[views, 0]):.1f} % |")
+            rows.append({"res": res, "raster_views_per_s": len(views) / t_raster,
+                         "point_views_per_s": len(views) / t_point, "area_views_per_s": len(views) / t_area,
+                         "raster_vs_area": rel(e_raster[:, 0]), "point_vs_area": rel(r_point.irradiance[views, 0])})
             for k in (raster, point, area):
                 k.release()
+        scenes.append({"scene": name, "points": len(flat.points), "finest_triangles": len(flat.finest_triangles()),
+                       "views": len(views), "rows": rows})
+    return {"bounces": args.bounces, "static_patches": args.static_patches, "storage_tables": args.storage_tables,
+            "machine": bench_report.machine(ctx), "scenes": scenes}
+
+
+def report(m: dict) -> str:
+    parts = [bench_report.machine_line(m["machine"])]
+    for s in m["scenes"]:
+        rows = [[r["res"], f"{r['raster_views_per_s']:,.0f}", f"{r['point_views_per_s']:,.0f}",
+                 f"{r['area_views_per_s']:,.0f}", f"{r['raster_vs_area'] * 100:.1f} %",
+                 f"{r['point_vs_area'] * 100:.1f} %"] for r in s["rows"]]
+        parts.append(f"`{s['scene']}`: {s['points']:,} points, {s['finest_triangles']:,} finest-level triangles, "
+                     f"{s['views']} views rendered, reading the radiance after {m['bounces']} bounces (R = 32), flat "
+                     f"patches refined by {'their cells' if m['static_patches'] else 'radiance'}, the kernel's tables "
+                     f"read as {'storage buffers' if m['storage_tables'] else 'buffer textures'}.\n\n"
+                     + bench_report.table(["R", "raster views/s", "point views/s", "area views/s", "raster vs area",
+                                           "point vs area"], rows))
+    return "\n\n".join(parts)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--scenes", nargs="+", default=["cornell", "valley"])
+    parser.add_argument("--views", type=int, default=256, help="points rendered per scene")
+    parser.add_argument("--repeats", type=int, default=2)
+    parser.add_argument("--bounces", type=int, default=0,
+                        help="the views read the radiance after this many bounces (0: the emission), so that flat "
+                             "patches refine by lit walls")
+    parser.add_argument("--static-patches", action="store_true",
+                        help="flat patches refine by their cells' size alone (nusselt irradiance --static-patches)")
+    parser.add_argument("--storage-tables", action="store_true",
+                        help="the kernel reads its tables as storage buffers (NU_TEXEL_TABLES = 0), not as the engine does")
+    parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
+    bench_report.run(parser, measure, report, argv)
 
 
 if __name__ == "__main__":

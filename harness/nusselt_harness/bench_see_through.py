@@ -5,12 +5,14 @@ did before they were blended). Best of three, alternating.
 
     .venv/bin/python -m nusselt_harness.bench_see_through
 """
+import argparse
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
+from . import bench_report
 from .flat_scene import flatten_with_engine
 from .gl import create_context
 from .hemisphere import DEFAULT_ORIGIN_OFFSET, HemisphereKernel
@@ -18,7 +20,7 @@ from .layout import CONSTANTS
 from .paths import REPO_ROOT
 
 
-def main():
+def measure(args) -> dict:
     ctx = create_context()
     with tempfile.TemporaryDirectory() as tmp:
         flat = flatten_with_engine(REPO_ROOT / "build" / "bin" / "nusselt", "valley", Path(tmp) / "flat")
@@ -28,6 +30,7 @@ def main():
     opaque_roots = roots[see_through:]  # the see-through instances' roots come first
     plain = flat.materials.copy()
     plain["kind"][see] = CONSTANTS["NU_MATERIAL_DIFFUSE"]
+    modes = []
     for mode in ("area", "point"):
         k = HemisphereKernel(ctx, 32, mode)
 
@@ -45,8 +48,19 @@ def main():
                 run(materials, r)
                 best[label] = max(best.get(label, 0), len(views) / (time.perf_counter() - start))
         k.release()
-        print(f"{mode}: {best['drawn']:.0f} views/s with see-through drawn, {best['left out']:.0f} left out "
-              f"({best['drawn'] / best['left out']:.2f}x)")
+        modes.append({"mode": mode, "drawn_views_per_s": best["drawn"], "left_out_views_per_s": best["left out"]})
+    return {"views": len(views), "modes": modes, "machine": bench_report.machine(ctx)}
+
+
+def report(m: dict) -> str:
+    return "\n".join(f"{r['mode']}: {r['drawn_views_per_s']:.0f} views/s with see-through drawn, "
+                     f"{r['left_out_views_per_s']:.0f} left out "
+                     f"({r['drawn_views_per_s'] / r['left_out_views_per_s']:.2f}x)" for r in m["modes"])
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    bench_report.run(parser, measure, report, argv)
 
 
 if __name__ == "__main__":

@@ -10,7 +10,7 @@ Two measurements, both in one run on one context so that the times compare:
 - the Cornell box without bounces (direct light only, where emitter visibility is all there is),
   against `nusselt reference --mode consistent` at 16,384 rays per point, every point a view;
   the kernel's time per view through the harness (upload, dispatch, read-back).
-Prints Markdown for BENCHMARKS.md.
+Reports Markdown for BENCHMARKS.md (bench_report.py: --save, --report).
 """
 from __future__ import annotations
 
@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import bench_kernel
+from . import bench_kernel, bench_report
 from .bench_accuracy import flatten_with_engine, kernel_solve, run_reference, scores, timed
 from .gl import create_context
 from .hemisphere import SHARP_EMITTER_RESOLUTIONS, HemisphereKernel
@@ -40,13 +40,8 @@ def bounce_errors(kernel, scenes, references):
     return (np.array(got) - references) / references
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
-    args = parser.parse_args(argv)
+def measure(args) -> dict:
     ctx = create_context()
-    print(f"Machine: {ctx.info['GL_RENDERER']}, {ctx.info['GL_VERSION']}.\n")
-
     # The same scenes as bench_kernel's partial-occlusion table (its generator, its seeds).
     rng = np.random.default_rng(20261213)
     rng.integers(2**32)
@@ -61,23 +56,39 @@ def main(argv=None):
         _, table = run_reference(args.bin, "cornell", "consistent", 0, 16384, 1, tmp / "c.npy")
         cornell_ref = table[views, 6:9]
 
-    print("| R | sharp emitters | partial occlusion: mean abs | max abs | the same as bounce light: mean abs | "
-          "Cornell B = 0: mean | ms per view |")
-    print("|---|---|---|---|---|---|---|")
+    rows = []
     for res in VIEW_RESOLUTIONS:
         for sharp in (False, True):
             kernel = HemisphereKernel(ctx, res, "area", sharp_emitters=sharp)
-            errors = np.abs(bench_kernel.occluded_errors(kernel, occluded, references)) * 100
-            bounce = np.abs(bounce_errors(kernel, occluded, references)) * 100
+            errors = np.abs(bench_kernel.occluded_errors(kernel, occluded, references))
+            bounce = np.abs(bounce_errors(kernel, occluded, references))
             kernel_solve(kernel, flat, views[:2], 0)  # compile and warm up
             seconds, (e, _) = timed(lambda: kernel_solve(kernel, flat, views, 0))
-            cornell = scores(e, cornell_ref)["mean"] * 100
-            note = "on" if sharp else "off"
-            if sharp and res not in SHARP_EMITTER_RESOLUTIONS:
-                note = "on (none at R = 64: shared memory)"
-            print(f"| {res} | {note} | {errors.mean():.2f} % | {errors.max():.2f} % | {bounce.mean():.2f} % | {cornell:.2f} % | "
-                  f"{seconds / len(views) * 1e3:.3f} |")
+            rows.append({"res": res, "sharp": sharp, "sharp_built": res in SHARP_EMITTER_RESOLUTIONS,
+                         "occluded_mean": errors.mean(), "occluded_max": errors.max(), "bounce_mean": bounce.mean(),
+                         "cornell_mean": scores(e, cornell_ref)["mean"], "seconds_per_view": seconds / len(views)})
             kernel.release()
+    return {"machine": bench_report.machine(ctx), "rows": rows}
+
+
+def report(m: dict) -> str:
+    rows = []
+    for r in m["rows"]:
+        note = "on" if r["sharp"] else "off"
+        if r["sharp"] and not r["sharp_built"]:
+            note = f"on (none at R = {r['res']}: shared memory)"
+        rows.append([r["res"], note, f"{r['occluded_mean'] * 100:.2f} %", f"{r['occluded_max'] * 100:.2f} %",
+                     f"{r['bounce_mean'] * 100:.2f} %", f"{r['cornell_mean'] * 100:.2f} %",
+                     f"{r['seconds_per_view'] * 1e3:.3f}"])
+    return (bench_report.machine_line(m["machine"]) + "\n\n"
+            + bench_report.table(["R", "sharp emitters", "partial occlusion: mean abs", "max abs",
+                                  "the same as bounce light: mean abs", "Cornell B = 0: mean", "ms per view"], rows))
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
+    bench_report.run(parser, measure, report, argv)
 
 
 if __name__ == "__main__":

@@ -24,11 +24,13 @@ import re
 import subprocess
 import tempfile
 import time
+import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from . import bench_report
 from .layout import CONSTANTS, VIEW_RESOLUTIONS
 from .paths import REPO_ROOT
 
@@ -430,45 +432,48 @@ def fmt(v, spec):
     return "" if v is None else format(v, spec)
 
 
-def report(rows: list[Row], res: int, seconds: float, command: str) -> str:
+def measure(args) -> dict:
+    start = time.perf_counter()
+    rows = run_suite(args.bin, args.fast, args.res)
+    command = "PYTHONPATH=harness .venv/bin/python -m nusselt_harness.bench_stability" + (" --fast" if args.fast else "") + \
+        (f" --out {args.out}" if args.out else "")
+    return {"res": args.res, "seconds": time.perf_counter() - start, "command": command,
+            "rows": [dataclasses.asdict(w) for w in rows]}
+
+
+def report(m: dict) -> str:
+    rows = [Row(**w) for w in m["rows"]]
     lines = [
         "# Numerical stability: the stress report",
         "",
-        f"Regenerate with `{command}` ({seconds:.0f} s here; `--fast` runs the subset the tests run,",
+        f"Regenerate with `{m['command']}` ({m['seconds']:.0f} s here; `--fast` runs the subset the tests run,",
         "tests/python/test_stability.py). Each row is a scene built to stress float arithmetic, run",
-        f"through the command line (`nusselt irradiance`, R = {res} unless the row says otherwise) and",
+        f"through the command line (`nusselt irradiance`, R = {m['res']} unless the row says otherwise) and",
         "compared at one probe point with a closed form computed in float64 from the intended",
         "geometry; the tolerance beside each row follows from the method (the header of",
         "harness/nusselt_harness/bench_stability.py and each case's docstring there).",
         "",
-        "| case | variant | closed form | kernel | relative error | tolerance | finite | s | outcome |",
-        "|---|---|---|---|---|---|---|---|---|",
+        bench_report.table(["case", "variant", "closed form", "kernel", "relative error", "tolerance", "finite", "s",
+                            "outcome"],
+                           [[w.case, w.variant, fmt(w.expected, ".7g"), fmt(w.measured, ".7g"), fmt(w.error, ".2e"),
+                             fmt(w.tolerance, ".1e"), "" if w.finite is None else ("yes" if w.finite else "NO"),
+                             f"{w.seconds:.1f}", w.outcome] for w in rows]),
     ]
-    for w in rows:
-        lines.append(f"| {w.case} | {w.variant} | {fmt(w.expected, '.7g')} | {fmt(w.measured, '.7g')} | "
-                     f"{fmt(w.error, '.2e')} | {fmt(w.tolerance, '.1e')} | "
-                     f"{'' if w.finite is None else ('yes' if w.finite else 'NO')} | {w.seconds:.1f} | {w.outcome} |")
     bad = [w for w in rows if not w.ok]
     lines += ["", f"{len(rows) - len(bad)} of {len(rows)} rows pass.", "", *FINDINGS]
     return "\n".join(lines) + "\n"
 
 
-def main():
+def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--fast", action="store_true", help="the subset the tests run")
     parser.add_argument("--res", type=int, default=32, choices=VIEW_RESOLUTIONS)
-    parser.add_argument("--out", type=Path, help="write the report here (default: print it)")
+    parser.add_argument("--out", type=Path, help="also write the report here")
     parser.add_argument("--bin", type=Path, default=REPO_ROOT / "build" / "bin" / "nusselt")
-    args = parser.parse_args()
-    start = time.perf_counter()
-    rows = run_suite(args.bin, args.fast, args.res)
-    command = "PYTHONPATH=harness .venv/bin/python -m nusselt_harness.bench_stability" + (" --fast" if args.fast else "") + \
-        (f" --out {args.out}" if args.out else "")
-    text = report(rows, args.res, time.perf_counter() - start, command)
+    args, measured, text = bench_report.run(parser, measure, report, argv)
     if args.out:
         args.out.write_text(text)
-    print(text, end="")
-    raise SystemExit(0 if all(w.ok for w in rows) else 1)
+    raise SystemExit(0 if all(w["ok"] for w in measured["rows"]) else 1)
 
 
 if __name__ == "__main__":

@@ -12,11 +12,19 @@ from PIL import Image
 from nusselt_harness.paths import REPO_ROOT
 
 
-def test_quick_mode_writes_report_and_plots(nusselt_bin, tmp_path):
-    done = subprocess.run([sys.executable, "-m", "nusselt_harness.bench_accuracy", "--quick", "--bin", str(nusselt_bin),
-                           "--out", str(tmp_path)], capture_output=True, text=True, timeout=300, cwd=REPO_ROOT / "harness")
+def bench_accuracy(*args):
+    done = subprocess.run([sys.executable, "-m", "nusselt_harness.bench_accuracy", *args], capture_output=True,
+                          text=True, timeout=300, cwd=REPO_ROOT / "harness")
     assert done.returncode == 0, done.stderr
+
+
+def test_quick_mode_writes_report_and_plots(nusselt_bin, tmp_path):
+    bench_accuracy("--quick", "--bin", str(nusselt_bin), "--out", str(tmp_path), "--save", str(tmp_path / "m.json"))
     report = (tmp_path / "report.md").read_text()
+    # The saved measurement reports again to the same text and plots, without measuring.
+    (tmp_path / "again").mkdir()
+    bench_accuracy("--report", str(tmp_path / "m.json"), "--out", str(tmp_path / "again"))
+    assert (tmp_path / "again" / "report.md").read_text() == report
     assert "nan" not in report.lower() and "inf %" not in report
     for name in ("error_vs_time_cornell.png", "error_vs_time_half_occluded_disk.png", "cornell_point_error.png"):
         with Image.open(tmp_path / name) as image:

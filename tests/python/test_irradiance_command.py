@@ -146,17 +146,24 @@ def test_flat_patches_refine_by_radiance_in_engine_and_harness(run_nusselt, nuss
     assert drawn < 0.1 * drawn_static
 
 
-def test_scene_benchmark_runs(nusselt_bin):
-    """The benchmark BENCHMARKS.md records on the engine's scenes keeps working (numbers not asserted)."""
+def test_scene_benchmark_runs(nusselt_bin, tmp_path):
+    """The benchmark BENCHMARKS.md records on the engine's scenes keeps working (numbers not
+    asserted), and its saved measurement reports again to the same text without measuring."""
     import sys
     from nusselt_harness.paths import REPO_ROOT
-    done = subprocess.run([sys.executable, "-m", "nusselt_harness.bench_scenes", "--scenes", "cornell", "--views", "8",
-                           "--repeats", "1", "--bin", str(nusselt_bin)], capture_output=True, text=True, timeout=300,
-                          cwd=REPO_ROOT / "harness")
-    assert done.returncode == 0, done.stderr
+
+    def bench(*args):
+        done = subprocess.run([sys.executable, "-m", "nusselt_harness.bench_scenes", *args], capture_output=True,
+                              text=True, timeout=300, cwd=REPO_ROOT / "harness")
+        assert done.returncode == 0, done.stderr
+        return done.stdout
+
+    measured = bench("--scenes", "cornell", "--views", "8", "--repeats", "1", "--bin", str(nusselt_bin),
+                     "--save", str(tmp_path / "scenes.json"))
     for res in (8, 16, 32, 64):
-        assert f"\n| {res} | " in done.stdout
-    assert "nan" not in done.stdout.lower()
+        assert f"\n| {res} | " in measured
+    assert "nan" not in measured.lower()
+    assert bench("--report", str(tmp_path / "scenes.json"), "--bin", str(tmp_path / "no-such-binary")) == measured
 
 
 def test_lod_on_against_lod_off_in_the_harness(nusselt_bin, tmp_path, gl_session):
