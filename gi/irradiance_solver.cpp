@@ -30,6 +30,21 @@ void require_finite(const std::vector<glm::vec4>& values, const char* what, int 
       throw std::runtime_error(fmt::format("pass {}: the kernel wrote a non-finite {} for point {}", pass, what, i));
 }
 
+// Refuses a pass with a view the driver cut short or never rendered (NU_LOOP_PROBE_TRIPS and
+// NU_VIEW_UNRENDERED in gpu_layout.h): its irradiance misses triangles and pixels without a sign.
+void require_whole_views(const std::vector<gpu::GpuViewStats>& stats, const std::vector<std::uint32_t>& views,
+                         int pass) {
+  std::size_t cut = 0, first = 0;
+  for (std::size_t v = 0; v < stats.size(); ++v)
+    if (stats[v].loops_cut != 0 && cut++ == 0) first = v;
+  if (cut == 0) return;
+  throw std::runtime_error(fmt::format(
+      "pass {}: the GL driver ended the loops of {} of {} views early or skipped them (point {} first): llvmpipe "
+      "stops a shader's loops after 65,535 iterations in all, and these views drew too many triangles; render "
+      "them with LOD on",
+      pass, cut, stats.size(), views[first]));
+}
+
 double relative_change(const std::vector<glm::vec4>& now, const std::vector<glm::vec4>& before) {
   double diff = 0, total = 0;
   for (std::size_t i = 0; i < now.size(); ++i)
@@ -98,6 +113,7 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
       gpu.children.write_all(refined);
     }
     const KernelBuffers buffers = gpu.kernel_buffers(radiance[in], view_buffer, irradiance, radiance[out], stats);
+    stats.fill_words(NU_VIEW_UNRENDERED);  // every view the kernel renders overwrites its row
     gl::GpuTimer timer;
     timer.begin();
     if (options.mode == BounceMode::Jacobi) {
@@ -128,12 +144,13 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
     ps.pass = pass;
     ps.views = view_count;
     ps.gpu_ms = timer.elapsed_ms();
+    std::vector<gpu::GpuViewStats> view_stats = stats.read_all<gpu::GpuViewStats>();
+    view_stats.resize(view_count);
+    require_whole_views(view_stats, probes_only ? probes : every_point, pass);
     now = radiance[out].read_all<glm::vec4>();
     e = irradiance.read_all<glm::vec4>();
     require_finite(now, "radiance", pass);
     require_finite(e, "irradiance", pass);
-    std::vector<gpu::GpuViewStats> view_stats = stats.read_all<gpu::GpuViewStats>();
-    view_stats.resize(view_count);
     double visited = 0, rasterized = 0, culled = 0, recorded = 0;
     for (const auto& s : view_stats) {
       visited += s.triangles_visited;

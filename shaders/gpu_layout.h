@@ -32,6 +32,17 @@ using glm::vec4;
 // two lists of half of it each (the walk's current and next level); at R = 64 the pixels leave
 // room for 192 per list only (shaders/gi/hemisphere_view.comp).
 #define NU_LOD_QUEUE_CAPACITY 2048u
+// llvmpipe ends every loop of a shader invocation once its loops together have run 65,535
+// iterations (gallivm's loop limiter: one count per SIMD group for the whole of a workgroup's
+// dispatch, never reset), and a view past it silently loses triangles and pixels: the valley at
+// R = 32 with LOD off, about 150,000 triangles drawn per view. The kernel ends every view with a
+// probe loop of this many trips; a shorter run sets GpuViewStats.loops_cut, and the hosts refuse
+// the pass (gi/irradiance_solver.cpp, harness/nusselt_harness/hemisphere.py).
+#define NU_LOOP_PROBE_TRIPS 4u
+// Once the limit is spent, the loop over a workgroup's views ends too, and its later views are not
+// rendered at all: the hosts fill the stats table with this word before a pass, and a view whose
+// loops_cut still holds it was never written.
+#define NU_VIEW_UNRENDERED 0xffffffffu
 // Most LOD levels a mesh set may hold (level 0 is the coarsest).
 #define NU_MAX_LOD_LEVELS 8u
 // The view hierarchy (engine/scene/cluster_tree.h): a tree of GpuClusterNode over clusters of
@@ -294,7 +305,7 @@ struct GpuViewStats {
   uint queue_overflows;       // refinements refused because the queue was full
   uint triangles_culled;      // coarsest-level triangles under the tree nodes the view culled whole
   uint triangles_recorded;    // triangles of the recorded cut (0: it overflowed, every pass walked)
-  uint padding;
+  uint loops_cut;             // nonzero: the driver ended the view's loops early (NU_LOOP_PROBE_TRIPS)
   // The regions of change detection (bit r: NU_CHANGE_REGIONS) of the nodes the view walked into,
   // that is, did not cull; all bits when its walk started from triangle ranges (no hierarchy).
   uvec2 regions_seen;

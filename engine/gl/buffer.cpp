@@ -39,6 +39,12 @@ void Buffer::read(void* out, size_t bytes, size_t offset) const {
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
 }
 
+void Buffer::fill_words(std::uint32_t word) const {
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, id_);
+  glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &word);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+}
+
 void Buffer::write(const void* data, size_t bytes, size_t offset) const {
   if (offset + bytes > bytes_) throw std::out_of_range("Buffer::write past the end of the buffer");
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, id_);

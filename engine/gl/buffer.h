@@ -2,6 +2,7 @@
 // GL 4.3 entry points (no direct state access), the baseline Nusselt promises.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "engine/gl/gl.h"
@@ -33,6 +34,8 @@ class Buffer {
   void bind_storage(GLuint binding) const { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, id_); }
   void read(void* out, size_t bytes, size_t offset = 0) const;
   void write(const void* data, size_t bytes, size_t offset = 0) const;
+  // Sets every 32-bit word of the buffer to `word`, on the GPU (glClearBufferData).
+  void fill_words(std::uint32_t word) const;
   template <class T>
   void write_all(const std::vector<T>& items) const {
     write(items.data(), items.size() * sizeof(T));

@@ -207,14 +207,16 @@ class HemisphereKernel:
             return a if len(a) else np.zeros(1, a.dtype)
 
         # Storage-buffer binding -> buffer (12, the capture variant's, unused here): the tables, then
-        # the outputs (irradiance, radiance, stats), zeroed.
+        # the outputs (irradiance, radiance), zeroed, and the stats.
         at = BINDING  # by name
         tables = {at["POINTS"]: points, at["TRIANGLES"]: table(triangles), at["MATERIALS"]: table(materials),
                   at["RADIANCE_IN"]: radiance4, at["VIEWS"]: views, at["NUDGES"]: nudge4, at["CHILDREN"]: table(children),
                   at["LEVELS"]: table(levels), at["ROOTS"]: table(np.ascontiguousarray(roots, dtype=np.uint32)),
                   at["NODES"]: table(np.zeros(0, GPU_CLUSTER_NODE) if nodes is None else nodes)}
-        outputs = {at["IRRADIANCE_OUT"]: 16 * count, at["RADIANCE_OUT"]: 16 * count,
-                   at["STATS"]: GPU_VIEW_STATS.itemsize * max(1, len(views))}
+        outputs = {at["IRRADIANCE_OUT"]: 16 * count, at["RADIANCE_OUT"]: 16 * count}
+        # The stats as never rendered (NU_VIEW_UNRENDERED): every view the kernel renders overwrites its row.
+        stat_words = GPU_VIEW_STATS.itemsize * max(1, len(views)) // 4
+        tables[at["STATS"]] = np.full(stat_words, CONSTANTS["NU_VIEW_UNRENDERED"], dtype=np.uint32)
         buffers = {binding: storage_buffer(self.ctx, a, binding=binding) for binding, a in tables.items()}
         buffers.update({binding: storage_buffer(self.ctx, nbytes=size, binding=binding)
                         for binding, size in outputs.items()})
@@ -262,6 +264,11 @@ class HemisphereKernel:
         stats = read_array(buffers[at["STATS"]], GPU_VIEW_STATS)[:asked]
         for b in buffers.values():
             b.release()
+        cut = np.flatnonzero(stats["loops_cut"])
+        if len(cut):  # NU_LOOP_PROBE_TRIPS, NU_VIEW_UNRENDERED in gpu_layout.h: it lost triangles and pixels
+            raise RuntimeError(f"the GL driver ended the loops of {len(cut)} of {asked} views early or skipped them "
+                               f"(point {views[cut[0]]} first): llvmpipe stops a shader's loops after 65,535 "
+                               "iterations in all; render them with LOD on")
         return ViewResult(irradiance, radiance, stats)
 
     def bounce(self, scene: Scene, bounces: int, **options) -> tuple[ViewResult, list[float]]:

@@ -344,6 +344,8 @@ shared uint culled;
 shared uint background_pixels;  // area mode: pixel centres that see no triangle
 shared uint cut_overflow;  // nonzero: some invocation's share of the record is full (record())
 shared uint cut_entries;        // entries recorded, all invocations together
+shared uint loops_cut;          // some invocation's probe loop ran short (NU_LOOP_PROBE_TRIPS)
+shared uint loop_probe_trips;   // NU_LOOP_PROBE_TRIPS, from memory: a constant trip count unrolls
 shared uint claimants;          // record slots listed for the id pass (draw_recorded_depth)
 shared uint regions_seen[2];    // the invocations' regions_walked together
 shared uvec2 lod_list[2][NU_LOD_LIST_CAPACITY];  // entries as in Roots
@@ -509,7 +511,9 @@ void rasterize(GpuTriangle tri, uint claim, SphericalTriangle t, vec4 bounds, in
         if (!(spherical_triangle_depth(t, d) < opaque_depth(k, d))) continue;
         uint optics = pixel_optics[k];
         float absorbed = 1.0 - optics_transmittance(optics);
-        if (absorbed > 0.0) {
+        // A share of the absorbed light per crossing the optical-depth pass counted in front; none
+        // counted (a view the driver cut short, NU_LOOP_PROBE_TRIPS): no share, not 1 / 0.
+        if (absorbed > 0.0 && optics_crossings(optics) > 0u) {
           vec3 w = spherical_triangle_barycentrics(t, d);
           seen += (w.x * glow_a + w.y * glow_b + w.z * glow_c) * (absorbed / float(optics_crossings(optics)));
         }
@@ -923,6 +927,7 @@ bool render_view(uint view, bool walk_every_pass) {
     background_pixels = 0u;
     cut_overflow = 0u;
     cut_entries = 0u;
+    loops_cut = 0u;
     claimants = 0u;
     regions_seen[0] = regions_seen[1] = 0u;
   }
@@ -999,6 +1004,12 @@ bool render_view(uint view, bool walk_every_pass) {
   draw_cut(PASS_GLOW, walk_every_pass, sum, weight);  // the glow of see-through crossings, per pixel
 #endif
 #endif
+  // The driver's loop limit (NU_LOOP_PROBE_TRIPS): every SIMD group of invocations keeps its own
+  // count, so every invocation probes. A plain store, not an atomic (on llvmpipe a loop over the
+  // lanes in every view): whoever writes, writes 1.
+  uint trips = 0u;
+  for (uint n = 0u; n < loop_probe_trips; ++n) ++trips;
+  if (trips != loop_probe_trips) loops_cut = 1u;
   if (drawn_count > 0u) atomicAdd(rasterized, drawn_count);
   if (culled_count > 0u) atomicAdd(culled, culled_count);
   if (visited_count > 0u) atomicAdd(visited, visited_count);
@@ -1039,8 +1050,8 @@ bool render_view(uint view, bool walk_every_pass) {
     vec3 e = 3.14159265358979 * mean;
     irradiance_out[point_index] = vec4(e, 0.0);
     radiance_out[point_index] = vec4(material.emission + material.albedo * e * NU_INV_PI, 0.0);
-    stats[view] = GpuViewStats(visited, rasterized, overflows, culled, walk_every_pass ? 0u : cut_entries, 0u,
-                               uvec2(regions_seen[0], regions_seen[1]));
+    stats[view] = GpuViewStats(visited, rasterized, overflows, culled, walk_every_pass ? 0u : cut_entries,
+                               loops_cut, uvec2(regions_seen[0], regions_seen[1]));
   }
   return true;
 }
@@ -1062,6 +1073,8 @@ void main() {
   // NU_MAX_VIEWS_PER_GROUP turns a dispatch, checked in gpu_layout.h), are rendered again walking
   // every pass after the others: on llvmpipe a loop over none still runs its body once, masked,
   // which costs once a workgroup, not once a view. The same in every invocation.
+  if (gl_LocalInvocationID.x == 0u) loop_probe_trips = NU_LOOP_PROBE_TRIPS;
+  barrier();
   uint walk_again = 0u, turn = 0u;
   for (uint v = gl_WorkGroupID.x; v < view_count && turn < 32u; v += gl_NumWorkGroups.x, ++turn)
     if (!render_view(u_view_base + v, false)) walk_again |= 1u << turn;

@@ -29,7 +29,7 @@ void main() {
                               uint(levels[1].distance_threshold + levels[1].geometric_error + levels[1].lighting_distance);
   children[0].first += children[1].count + uint(children[1].distance_threshold);
   stats[0].triangles_visited += stats[1].triangles_rasterized + stats[1].queue_overflows + stats[1].triangles_culled +
-                              stats[1].triangles_recorded + stats[1].padding + stats[1].regions_seen.y;
+                              stats[1].triangles_recorded + stats[1].loops_cut + stats[1].regions_seen.y;
   sources[0].weight += vec3(sources[1].a + sources[1].b + sources[1].c + sources[1].direct + sources[1].level);
   point_lods[0].first_source += point_lods[1].first_level + point_lods[1].level_count + point_lods[1].flags;
   states[0].flags += states[1].wait + states[1].lit_frame + states[1].level + states[1].seen.y + states[1].affects.y;

@@ -2,6 +2,7 @@
 file), read back with numpy: the table's shape and columns, the closed forms it must reproduce,
 and the C++ path agreeing with the harness running the same kernel."""
 import json
+import re
 import subprocess
 
 import numpy as np
@@ -301,9 +302,31 @@ def test_the_pass_table_counts_recorded_cuts_and_views_that_walked_again(run_nus
     cornell = row("cornell", "--stride", "200")
     assert cornell["recorded per view"] >= cornell["rasterized per view"] > 0
     assert cornell["walked again"] == 0
-    valley = row("valley", "--no-lod", "--stride", "40000")
+    # A cut at a tenth of a pixel of error outgrows the record in most views, and stays inside the
+    # driver's loop limit (test_views_past_the_drivers_loop_limit_are_refused).
+    valley = row("valley", "--lod-pixels", "0.1", "--stride", "20000")
     assert valley["walked again"] >= 1
     assert valley["recorded per view"] < valley["rasterized per view"]
+
+
+def test_views_past_the_drivers_loop_limit_are_refused(nusselt_bin, gl_session, tmp_path):
+    """llvmpipe ends a shader's loops once they have run 65,535 iterations in all (NU_LOOP_PROBE_TRIPS
+    in gpu_layout.h): the valley with LOD off draws about 300,000 triangles a view, past it, and
+    such views came out short without a word (15 of 54 at --stride 4000, one of them NaN). The
+    pass is refused with the reason and no table is written; a driver without the limit renders
+    them whole."""
+    out = tmp_path / "e.npy"
+    done = subprocess.run([str(nusselt_bin), "irradiance", "valley", "--no-lod", "--stride", "40000", "--res", "8",
+                           "--out", str(out)], capture_output=True, text=True, timeout=300)
+    said = done.stdout + done.stderr
+    if "llvmpipe" in gl_session.info["GL_RENDERER"]:
+        assert done.returncode != 0
+        assert re.search(r"pass 0: the GL driver ended the loops of [1-6] of 6 views early", said), said
+        assert "render them with LOD on" in said
+        assert not out.exists()
+    else:
+        assert done.returncode == 0, done.stderr
+        assert np.isfinite(np.load(out)).all()
 
 
 CARD_OVER_LAMP = {

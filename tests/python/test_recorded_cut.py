@@ -122,3 +122,19 @@ def test_a_workgroup_renders_a_bounded_number_of_views_per_dispatch(gl_session, 
     assert (wide.stats["triangles_visited"] > 0).all()
     assert one.irradiance.tobytes() == wide.irradiance.tobytes()
     assert (one.stats == wide.stats).all()
+
+
+def test_views_past_the_drivers_loop_limit_raise(gl_session, valley):
+    """One view of the valley with LOD off draws about 300,000 triangles, past llvmpipe's loop limit
+    (NU_LOOP_PROBE_TRIPS): its probe loop runs short and the harness raises instead of returning
+    the cut view's numbers; the same view with LOD is whole (loops_cut 0). A driver without the
+    limit renders both."""
+    kernel = HemisphereKernel(gl_session, 8, "area")
+    view = np.array([4000], dtype=np.uint32)
+    whole = kernel.run_flat(valley, valley.emission(), view)
+    assert (whole.stats["loops_cut"] == 0).all()
+    if "llvmpipe" not in gl_session.info["GL_RENDERER"]:
+        assert np.isfinite(kernel.run_flat(valley, valley.emission(), view, lod=False).irradiance).all()
+        return
+    with pytest.raises(RuntimeError, match="ended the loops of 1 of 1 views early or skipped them"):
+        kernel.run_flat(valley, valley.emission(), view, lod=False)

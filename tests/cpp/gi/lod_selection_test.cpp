@@ -104,13 +104,18 @@ TEST_F(Lod, TheWalkIsDeterministic) {
 }
 
 TEST_F(Lod, AFullListDrawsTheParentAndCountsTheOverflow) {
-  // 48 x 48 x 2 coarsest triangles that all want refining: far more child ranges than a list holds.
-  scene::FlatScene flat = scene::flatten(hills(48));
-  for (gpu::GpuChildRange& range : flat.children)
-    if (range.count > 0) range.distance_threshold = 1e9f;
+  // 24 x 24 x 2 coarsest triangles that all want refining: more child ranges than a list holds.
+  // Only the coarsest level's: refining every level at any distance would draw the whole finest
+  // level in every view, past llvmpipe's loop limit (NU_LOOP_PROBE_TRIPS), and the solver refuses
+  // such views.
+  scene::FlatScene flat = scene::flatten(hills(24));
+  const gpu::GpuLodLevel& coarsest = flat.levels[flat.instances[0].first_level];
+  for (std::uint32_t t = coarsest.first_triangle; t < coarsest.first_triangle + coarsest.triangle_count; ++t)
+    if (flat.children[t].count > 0) flat.children[t].distance_threshold = 1e9f;
+  ASSERT_GT(coarsest.triangle_count, NU_LOD_QUEUE_CAPACITY / 2);
   SolveOptions options;
   options.kernel.resolution = 8;
-  options.views = {0, 1000, 20000, 70000};  // a few probes of the 148,225 points
+  options.views = {0, 1000, 20000, 37000};  // a few probes of the 37,731 points
   const Solution r = solve_irradiance(flat, options);
   EXPECT_GT(r.passes[0].queue_overflows, 0u);
   for (const glm::vec3& e : r.irradiance) {
