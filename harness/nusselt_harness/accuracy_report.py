@@ -16,9 +16,8 @@ COMMAND = "PYTHONPATH=harness .venv/bin/python -m nusselt_harness.bench_accuracy
 
 def pareto(rows):
     """Rows no other row beats in both time and mean error (consistent reference)."""
-    return [r for r in rows if not any(o.seconds_per_view <= r.seconds_per_view and o.consistent["mean"] < r.consistent["mean"]
-                                       and o is not r for o in rows)]
-
+    return [r for r in rows if not any(o.seconds_per_view <= r.seconds_per_view
+                                       and o.consistent["mean"] < r.consistent["mean"] and o is not r for o in rows)]
 
 
 def percent(x, missing="–"):
@@ -32,7 +31,8 @@ def markdown(rows, extra, command, plots) -> str:
              "times are wall-clock seconds per view, upload and read-back included.", "",
              "References (`nusselt reference`, 16 stratified replicas per point; physical vs consistent is the "
              "vertex-lighting error of the model itself):", "",
-             "| scene | B | rays per point | points | consistent s | physical s | median relative SE | physical vs consistent |",
+             "| scene | B | rays per point | points | consistent s | physical s | median relative SE | "
+             "physical vs consistent |",
              "|---|---|---|---|---|---|---|---|"]
     for scene, b, spp, n, tc, tp, se, pc in extra["references"]:
         lines.append(f"| {scene} | {b} | {spp} | {n} | {tc:.1f} | {tp:.1f} | {percent(se)} | {percent(pc)} |")
@@ -40,7 +40,8 @@ def markdown(rows, extra, command, plots) -> str:
         for b in sorted({r.bounces for r in rows if r.scene == scene}):
             subset = [r for r in rows if r.scene == scene and r.bounces == b]
             front = pareto(subset)
-            lines += ["", f"`{scene}`, B = {b} ({subset[0].consistent['points']} lit points; **bold**: the Pareto front "
+            lit = subset[0].consistent["points"]
+            lines += ["", f"`{scene}`, B = {b} ({lit} lit points; **bold**: the Pareto front "
                           "against the consistent reference):", "",
                       "| method | setting | ms per view | triangles per view | mean rel. error | RMSE | p95 | max | "
                       "vs physical: mean | MC error at equal time | MC time at equal error |",
@@ -55,7 +56,8 @@ def markdown(rows, extra, command, plots) -> str:
                 equal_error = outside if r.mc_equal_error is None else f"{1000 * r.mc_equal_error:.3g} ms"
                 c = r.consistent
                 lines.append(f"| {bold}{r.method}{bold} | {r.setting} | {1000 * r.seconds_per_view:.3g} | {tris} | "
-                             f"{percent(c['mean'])} | {percent(c['rmse'])} | {percent(c['p95'])} | {percent(c['max'])} | "
+                             f"{percent(c['mean'])} | {percent(c['rmse'])} | {percent(c['p95'])} | "
+                             f"{percent(c['max'])} | "
                              f"{percent(r.physical['mean'])} | {percent(r.mc_equal_time, outside)} | {equal_error} |")
     lines += ["", "Plots: " + ", ".join(f"`{p}`" for p in plots) + ".", "", END]
     return "\n".join(lines)
@@ -73,7 +75,8 @@ def plot(rows, extra, out: Path) -> list[str]:
         fig, ax = plt.subplots(figsize=(7, 4.5))
         for method in dict.fromkeys(r.method for r in subset):
             pts = [r for r in subset if r.method == method]
-            ax.plot([1000 * r.seconds_per_view for r in pts], [100 * r.consistent["mean"] for r in pts], "o-", label=method)
+            ax.plot([1000 * r.seconds_per_view for r in pts], [100 * r.consistent["mean"] for r in pts], "o-",
+                    label=method)
         front = sorted(pareto(subset), key=lambda r: r.seconds_per_view)
         ax.plot([1000 * r.seconds_per_view for r in front], [100 * r.consistent["mean"] for r in front], "k--", lw=1,
                 label="Pareto front")

@@ -47,6 +47,7 @@ from .hemicube import Hemicube
 from .layout import VIEW_RESOLUTIONS
 from .raster_baseline import RasterBaseline
 
+
 @dataclasses.dataclass
 class Row:
     scene: str
