@@ -248,6 +248,12 @@ using glm::vec4;
 #define NU_SCHEDULE_BIND_KERNEL_SLICES 15
 #define NU_SCHEDULE_BIND_VIEW_STATS 16
 
+// The display pass's storage buffers (engine/render/display_pass.cpp, shaders/display/).
+#define NU_DISPLAY_BIND_MATERIALS 0
+#define NU_DISPLAY_BIND_RADIANCE 1
+#define NU_DISPLAY_BIND_POINTS 2
+#define NU_DISPLAY_BIND_SKIRTS 3
+
 // ---- std430 structs -------------------------------------------------------------------------
 // One lit point: a vertex of an LOD level (every level's vertices are points).
 struct GpuPoint {

@@ -13,6 +13,7 @@
 
 #include "engine/gl/gpu_timer.h"
 #include "engine/render/read_pixels.h"
+#include "shaders/gpu_layout.h"
 
 namespace nusselt::render {
 namespace {
@@ -254,8 +255,8 @@ void DisplayPass::draw_opaque(const glm::mat4& view_projection, const glm::vec3&
   glUniform3fv(glGetUniformLocation(skirt_.id(), "u_eye"), 1, glm::value_ptr(eye));
   // Twice the error allowed, in metres per metre of depth (render/display_lod.h).
   glUniform1f(glGetUniformLocation(skirt_.id(), "u_hang_per_depth"), 2.0f * lod_error_px_ / focal);
-  points_.bind_storage(2);
-  skirt_corners_.bind_storage(3);
+  points_.bind_storage(NU_DISPLAY_BIND_POINTS);
+  skirt_corners_.bind_storage(NU_DISPLAY_BIND_SKIRTS);
   glBindVertexArray(empty_vao_);
   glDrawArrays(GL_TRIANGLES, 0, GLsizei(cut_.skirts.size()));
   glBindVertexArray(0);
@@ -296,8 +297,8 @@ void DisplayPass::render(const glm::mat4& view_projection, const glm::vec3& eye,
   const float focal = 0.5f * float(height_) *
                       glm::length(glm::vec3(view_projection[0][1], view_projection[1][1], view_projection[2][1]));
   glDisable(GL_CULL_FACE);  // cards are two-sided; closed meshes hide their back faces by depth
-  materials_.bind_storage(0);
-  radiance_.bind_storage(1);  // the vertex shader reads a card corner's back (its next point)
+  materials_.bind_storage(NU_DISPLAY_BIND_MATERIALS);
+  radiance_.bind_storage(NU_DISPLAY_BIND_RADIANCE);  // a card corner's back: its next point
 
   // 1. Opaque surfaces; the background is the scene's background radiance, infinitely far.
   glBindFramebuffer(GL_FRAMEBUFFER, t.opaque_fbo);

@@ -11,7 +11,7 @@ layout(location = 1) in uint a_material;  // GpuPoint.material
 layout(location = 2) in vec4 a_radiance;  // displayed radiance of the point
 layout(location = 3) in uint a_flags;     // GpuPoint.flags
 
-layout(std430, binding = 1) readonly buffer Radiance { vec4 radiance[]; };  // what a_radiance reads
+layout(std430, binding = NU_DISPLAY_BIND_RADIANCE) readonly buffer Radiance { vec4 radiance[]; };  // what a_radiance reads
 
 uniform mat4 u_view_projection;
 

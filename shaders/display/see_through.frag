@@ -7,7 +7,7 @@
 // to extinction times the length inside, also with the eye inside.
 #include "gpu_layout.h"
 
-layout(std430, binding = 0) readonly buffer Materials { GpuMaterial materials[]; };
+layout(std430, binding = NU_DISPLAY_BIND_MATERIALS) readonly buffer Materials { GpuMaterial materials[]; };
 
 uniform vec3 u_eye;
 uniform sampler2D u_opaque;  // rgb radiance, a distance

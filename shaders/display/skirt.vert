@@ -5,9 +5,9 @@
 // allows, in metres at that depth). Its corners show their points' radiance, as the edge does.
 #include "gpu_layout.h"
 
-layout(std430, binding = 1) readonly buffer Radiance { vec4 radiance[]; };
-layout(std430, binding = 2) readonly buffer Points { GpuPoint points[]; };
-layout(std430, binding = 3) readonly buffer Skirts { uint skirts[]; };  // point index | NU_SKIRT_HANG
+layout(std430, binding = NU_DISPLAY_BIND_RADIANCE) readonly buffer Radiance { vec4 radiance[]; };
+layout(std430, binding = NU_DISPLAY_BIND_POINTS) readonly buffer Points { GpuPoint points[]; };
+layout(std430, binding = NU_DISPLAY_BIND_SKIRTS) readonly buffer Skirts { uint skirts[]; };  // point index | NU_SKIRT_HANG
 
 uniform mat4 u_view_projection;
 uniform float u_hang_per_depth;
