@@ -138,3 +138,16 @@ def test_views_past_the_drivers_loop_limit_raise(gl_session, valley):
         return
     with pytest.raises(RuntimeError, match="ended the loops of 1 of 1 views early or skipped them"):
         kernel.run_flat(valley, valley.emission(), view, lod=False)
+
+
+def test_views_a_spent_loop_limit_skipped_are_refused_too(gl_session, valley):
+    """One workgroup, three views with LOD off: the first spends llvmpipe's loop limit, and the loop
+    over the workgroup's views then ends, so the other two are never rendered. The stats table
+    starts as NU_VIEW_UNRENDERED, so all three are refused, not only the one whose probe ran short."""
+    kernel = HemisphereKernel(gl_session, 8, "area", max_groups=1)
+    views = np.array([4000, 8000, 12000], dtype=np.uint32)
+    if "llvmpipe" not in gl_session.info["GL_RENDERER"]:  # no limit: all three whole
+        assert (kernel.run_flat(valley, valley.emission(), views, lod=False).stats["loops_cut"] == 0).all()
+        return
+    with pytest.raises(RuntimeError, match="ended the loops of 3 of 3 views early or skipped them"):
+        kernel.run_flat(valley, valley.emission(), views, lod=False)
