@@ -40,6 +40,7 @@ add_library(nusselt_scene STATIC
   scene/scene_json.cpp
   scene/strict_json.cpp
   scene/sun.cpp
+  scene/sun_table.cpp
   scene/texture.cpp
   scene/transform.cpp
   scene/walk_roots.cpp)

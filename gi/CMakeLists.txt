@@ -9,6 +9,7 @@ add_library(nusselt_gi STATIC
   irradiance_solver.cpp
   lighting_lod.cpp
   radiance_refinement.cpp
+  sun_light_pass.cpp
   two_sided_pass.cpp
   update_scheduler.cpp)
 target_link_libraries(nusselt_gi PUBLIC nusselt_gl nusselt_scene)

@@ -58,6 +58,10 @@ struct KernelConfig {
   // winner table (scratch the kernel writes and reads) is then an image buffer too. false:
   // storage buffers, as the Python harness reads them, for tests that compare the two.
   bool texel_tables = true;
+  // NU_SUN_LIGHT: the views leave out the suns' triangles (the materials KernelBuffers::suns
+  // names) and add the sun pass's exact light per point instead (gi/sun_light_pass.h): a low sun
+  // shares the views' horizon pixels with what may hide it, and no view resolution resolves it.
+  bool sun_light = false;
 };
 
 // Views one workgroup may render in one dispatch at resolution R: NU_MAX_VIEWS_PER_GROUP, but one
@@ -91,6 +95,10 @@ struct KernelBuffers {
   std::uint32_t see_through_root_count;  // the first roots: instances with see-through materials
   const gl::Buffer* capture = nullptr;   // binding 12, the capture variant only: R x R vec4
   const gl::Buffer* nodes = nullptr;     // binding 13: GpuClusterNode, the view hierarchy the roots may enter
+  // The NU_SUN_LIGHT variant only: vec4 per point, the suns' direct irradiance (texture unit
+  // NU_UNIT_SUN_LIGHT), and the suns' material indices (at most NU_MAX_SUNS).
+  const gl::Buffer* sun_light = nullptr;
+  std::vector<std::uint32_t> sun_materials;
 };
 
 // The view hierarchy's nodes as a GPU table (one unused node when the scene has none).
@@ -147,7 +155,8 @@ class HemisphereKernel {
   mutable gl::BufferTexture winner_texels_;
   mutable std::uint32_t scratch_groups_ = 0;
   GLint view_base_, view_count_, view_count_slot_, cut_slots_uniform_, root_count_, see_through_root_count_,
-      background_, origin_offset_, lod_scale_;
+      background_, origin_offset_, lod_scale_, sun_materials_, sun_count_;
+  mutable gl::BufferTexture sun_light_texels_;
 };
 
 // Pixel centres inside the disk of an R x R view (NU_DISK_PIXELS_R).

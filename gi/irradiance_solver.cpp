@@ -13,6 +13,7 @@
 #include "engine/scene/two_sided_points.h"
 #include "gi/gpu_scene.h"
 #include "gi/radiance_refinement.h"
+#include "gi/sun_light_pass.h"
 #include "gi/two_sided_pass.h"
 
 namespace nusselt::gi {
@@ -79,6 +80,7 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
 
   KernelConfig config = options.kernel;
   config.transmittance = uses_transmittance(scene);
+  config.sun_light = config.sun_light && !scene.suns.empty();
   const HemisphereKernel kernel(config);
   // Cards' two sides exchange the light they let through after each pass (gi/two_sided_pass.h).
   std::optional<TwoSidedPass> two_sided;
@@ -97,6 +99,22 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
   const gl::Buffer irradiance = gl::Buffer::from(std::vector<glm::vec4>(point_count, glm::vec4(0.0f)));
   const std::uint32_t most_views = options.bounces > 0 ? point_count : std::uint32_t(probes.size());
   const gl::Buffer stats(most_views * sizeof(gpu::GpuViewStats));
+  // The suns' direct light does not change between bounces: lit once, for every point a pass renders.
+  gl::Buffer sun_light;
+  std::vector<std::uint32_t> sun_materials;
+  std::uint64_t sun_triangles_tested = 0;
+  double sun_ms = 0.0;
+  if (config.sun_light) {
+    gl::GpuTimer sun_timer;
+    sun_timer.begin();
+    const SunLightPass sun_pass(scene, scene.time);
+    for (const gpu::GpuSun& sun : sun_pass.suns()) sun_materials.push_back(sun.material);
+    sun_light = gl::Buffer::from(std::vector<glm::vec4>(point_count, glm::vec4(0.0f)));
+    sun_triangles_tested = sun_pass.run(gpu, options.bounces > 0 ? all_views : probe_views, 0, most_views, sun_light,
+                                        options.origin_offset);
+    sun_timer.end();
+    sun_ms = sun_timer.elapsed_ms();
+  }
 
   std::vector<glm::vec4> previous = emission, now, e;
   int in = 0;
@@ -112,7 +130,11 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
       refine_by_radiance(scene, previous, refined);
       gpu.children.write_all(refined);
     }
-    const KernelBuffers buffers = gpu.kernel_buffers(radiance[in], view_buffer, irradiance, radiance[out], stats);
+    KernelBuffers buffers = gpu.kernel_buffers(radiance[in], view_buffer, irradiance, radiance[out], stats);
+    if (config.sun_light) {
+      buffers.sun_light = &sun_light;
+      buffers.sun_materials = sun_materials;
+    }
     stats.fill_words(NU_VIEW_UNRENDERED);  // every view the kernel renders overwrites its row
     gl::GpuTimer timer;
     timer.begin();
@@ -143,7 +165,8 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
     PassStats ps;
     ps.pass = pass;
     ps.views = view_count;
-    ps.gpu_ms = timer.elapsed_ms();
+    ps.gpu_ms = timer.elapsed_ms() + (pass == 0 ? sun_ms : 0.0);
+    if (pass == 0) ps.sun_gpu_ms = sun_ms;
     std::vector<gpu::GpuViewStats> view_stats = stats.read_all<gpu::GpuViewStats>();
     view_stats.resize(view_count);
     require_whole_views(view_stats, probes_only ? probes : every_point, pass);
@@ -164,6 +187,7 @@ Solution solve_irradiance(const scene::FlatScene& scene, const SolveOptions& opt
     ps.triangles_rasterized_per_view = rasterized / view_count;
     ps.triangles_culled_per_view = culled / view_count;
     ps.triangles_recorded_per_view = recorded / view_count;
+    if (pass == 0) ps.sun_triangles_tested_per_view = double(sun_triangles_tested) / most_views;
     if (probes_only && pass > 0) {
       // Only the probes were rendered: the change over them (the other rows are older passes').
       std::vector<glm::vec4> now_probes, previous_probes;

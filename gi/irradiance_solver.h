@@ -21,8 +21,17 @@ namespace nusselt::gi {
 
 enum class BounceMode { Jacobi, InPlace };
 
+inline KernelConfig with_sun_light() {
+  KernelConfig config;
+  config.sun_light = true;
+  return config;
+}
+
 struct SolveOptions {
-  KernelConfig kernel;  // its `transmittance` is chosen from the scene by solve_irradiance
+  // Its `transmittance` is chosen from the scene by solve_irradiance, and its `sun_light` holds
+  // only where the scene has suns: true (the default here) lights every point from them with the
+  // sun pass, exact at every elevation (gi/sun_light_pass.h); false, from the views' pixels.
+  KernelConfig kernel = with_sun_light();
   int bounces = 0;                     // B >= 0
   BounceMode mode = BounceMode::Jacobi;
   double tolerance = 0.0;              // stop when the relative change is below it (0: never)
@@ -48,6 +57,10 @@ struct PassStats {
   double triangles_rasterized_per_view = 0.0;  // drawn and above the horizon
   double triangles_culled_per_view = 0.0;      // coarsest-level triangles under culled tree nodes
   double triangles_recorded_per_view = 0.0;    // triangles of the recorded cut (one walk per view)
+  // Pass 0 only: the sun pass (its time is in gpu_ms too) and the finest triangles it tested its
+  // rays against, per view.
+  double sun_gpu_ms = 0.0;
+  double sun_triangles_tested_per_view = 0.0;
   std::uint32_t views_walked_again = 0;        // views whose cut overflowed the record: every pass walked
   std::uint64_t queue_overflows = 0;
 };

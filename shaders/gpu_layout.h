@@ -158,6 +158,29 @@ using glm::vec4;
 #define NU_MAX_VOLUME_OPTICAL_DEPTH 2048.0
 #define NU_MAX_SHEET_OPTICAL_DEPTH 16.0
 
+// ---- Sunlight (shaders/gi/sun_light.comp, gi/sun_light_pass.h) -------------------------------
+// A sun is a distant emissive sphere on a known orbit (engine/scene/sun.h). Its direct light is not
+// left to the hemisphere views' pixels, whose horizon ring spans up to 29 degrees at R = 16 and so
+// cannot tell a 0.53 degree sun from the wall top below it: the sun pass casts rays over the sun's
+// disk from every view origin against the finest triangles inside the disk's cone, and the views
+// leave the suns' triangles out (NU_SUN_LIGHT). Most suns a scene may have.
+#define NU_MAX_SUNS 4u
+// Invocations per workgroup of the sun pass (one workgroup per point).
+#define NU_SUN_THREADS 64u
+// Rays over a sun's disk per point: NU_SUN_RAYS_PER_THREAD per invocation, on a Vogel spiral of
+// equal solid angle per ray. 256 keeps the visible share of a disk behind a straight edge within
+// about 1 % of the exact share at every offset (tests/cpp/gi/sun_light_test.cpp measures it).
+#define NU_SUN_RAYS_PER_THREAD 4u
+#define NU_SUN_RAYS (NU_SUN_THREADS * NU_SUN_RAYS_PER_THREAD)
+// The sun pass's walk: a stack of walk entries (nu_walk_entry) in shared memory, and the finest
+// triangles that reach the disk's cone, tested in batches of at most this many against the rays.
+// Each round pushes at most NU_SUN_THREADS entries, one per item, so the stack stays within
+// NU_SUN_THREADS entries per level of the hierarchy (tree and LOD levels) plus the roots.
+#define NU_SUN_STACK 1536u
+#define NU_SUN_CANDIDATES 512u
+// GpuSunStats.flags.
+#define NU_SUN_STACK_FULL 1u    // the walk's stack overflowed: the point's sunlight is not exact
+#define NU_SUN_LOOPS_CUT 2u     // the driver ended the pass's loops early (NU_LOOP_PROBE_TRIPS)
 // ---- Update scheduler (shaders/gi/schedule_*.comp, gi/update_scheduler.h) ----------------------
 // Invocations per workgroup of the scheduler's per-point passes (a power of two: their scans).
 #define NU_SCHEDULE_GROUP 256u
@@ -217,6 +240,12 @@ using glm::vec4;
 #define NU_BIND_CUTS 14
 #define NU_BIND_VIEW_COUNT 15
 #define NU_BIND_WINNERS 16
+// The sun pass's own tables (shaders/gi/sun_light.comp; it reads the points, triangles, materials,
+// views, nudges, child ranges, roots and nodes at the kernel's bindings above).
+#define NU_BIND_SUNS 17
+#define NU_BIND_TRIANGLE_BOUNDS 18
+#define NU_BIND_SUN_LIGHT_OUT 19
+#define NU_BIND_SUN_STATS 20
 // The texture units of the tables the kernel reads as buffer textures (NU_TEXEL_TABLES), and the
 // image unit of the winner table.
 #define NU_UNIT_POINTS 0
@@ -229,6 +258,8 @@ using glm::vec4;
 #define NU_UNIT_ROOTS 7
 #define NU_UNIT_LEVELS 8
 #define NU_IMAGE_WINNERS 0
+// The kernel's sun-light variant (NU_SUN_LIGHT) reads each point's direct sunlight here.
+#define NU_UNIT_SUN_LIGHT 9
 // The update scheduler's storage buffers (shaders/gi/schedule/schedule_buffers.glsl).
 #define NU_SCHEDULE_BIND_POINTS 0
 #define NU_SCHEDULE_BIND_MATERIALS 1
@@ -349,6 +380,21 @@ struct GpuClusterNode {
   uint region;       // the region of change detection it lies in, NU_NO_REGION above the regions
 };
 
+// One sun at the time of a pass (engine/scene/sun_table.h): the sphere's centre and radius seen
+// from anywhere in the scene (the disk's angular radius follows from each point's distance), the
+// radiance of its surface and its material, whose triangles the views leave out.
+struct GpuSun {
+  vec3 position;  // world space, metres
+  float radius;   // metres
+  vec3 radiance;  // W/(m^2 sr) per channel
+  uint material;  // index into the material table
+};
+// What the sun pass did for one point.
+struct GpuSunStats {
+  uint triangles_tested;  // finest triangles that reached a sun's cone (tested against its rays)
+  uint flags;             // NU_SUN_STACK_FULL | NU_SUN_LOOPS_CUT, or NU_VIEW_UNRENDERED before the pass
+};
+
 // Where a point's lighting comes from at one LOD level of its instance (gi/lighting_lod.h): the
 // point itself when it is a vertex of that level (direct = 1, a = b = c = the point, weight = (1, 0,
 // 0)), else the closest point of a triangle of that level, as barycentric weights of its corners.
@@ -423,5 +469,7 @@ static_assert(sizeof(GpuPointSource) == 32, "GpuPointSource must match its std43
 static_assert(sizeof(GpuPointLod) == 16, "GpuPointLod must match its std430 layout");
 static_assert(sizeof(GpuPointState) == 32, "GpuPointState must match its std430 layout");
 static_assert(sizeof(GpuScheduleCounters) == 72, "GpuScheduleCounters must match its std430 layout");
+static_assert(sizeof(GpuSun) == 32, "GpuSun must match its std430 layout");
+static_assert(sizeof(GpuSunStats) == 8, "GpuSunStats must match its std430 layout");
 }  // namespace nusselt::gpu
 #endif

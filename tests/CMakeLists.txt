@@ -18,6 +18,7 @@ add_executable(nusselt_tests
   cpp/gi/radiance_refinement_test.cpp
   cpp/gi/two_sided_test.cpp
   cpp/gi/regional_change_test.cpp
+  cpp/gi/sun_light_test.cpp
   cpp/gi/two_suns_test.cpp
   cpp/gi/update_scheduler_test.cpp
   cpp/reference/reference_test.cpp

@@ -21,7 +21,8 @@ struct IrradianceArgs {
   int res = 32, bounces = 0, views_per_group = 0;
   double tolerance = 0.0, time = 0.0, lod_pixels = gi::kDefaultLodPixels;
   std::uint32_t chunk = 1024, stride = 1;
-  bool float64 = false, no_lod = false, profile = false, sharp_emitters = false, static_patches = false;
+  bool float64 = false, no_lod = false, profile = false, sharp_emitters = false, static_patches = false,
+       suns_in_views = false;
 };
 
 // What each pass of the kernel costs on these views: one emitters-only pass per stage of
@@ -62,6 +63,7 @@ void run(const IrradianceArgs& a) {
   options.radiance_refinement = !a.static_patches;
   options.kernel.lod_pixels = static_cast<float>(a.lod_pixels);
   options.kernel.sharp_emitters = a.sharp_emitters;
+  options.kernel.sun_light = !a.suns_in_views;
   options.kernel.views_per_group = a.views_per_group;
   if (a.stride > 1)
     for (std::uint32_t i = 0; i < flat.points.size(); i += a.stride) options.views.push_back(i);
@@ -82,6 +84,9 @@ void run(const IrradianceArgs& a) {
                p.relative_change, p.gpu_ms, p.gpu_ms > 0 ? p.views / (p.gpu_ms / 1000) : 0.0,
                p.triangles_visited_per_view, p.triangles_rasterized_per_view, p.triangles_culled_per_view,
                p.triangles_recorded_per_view, p.views_walked_again, p.queue_overflows);
+  if (!solution.passes.empty() && solution.passes.front().sun_gpu_ms > 0)
+    fmt::print("sun pass: {:.1f} GPU ms of pass 0's, {:.1f} finest triangles tested per point\n",
+               solution.passes.front().sun_gpu_ms, solution.passes.front().sun_triangles_tested_per_view);
   if (a.tolerance > 0)
     fmt::print("{} (tolerance {:g})\n", solution.converged ? "converged" : "not converged", a.tolerance);
   fmt::print("wrote {} ({} rows: {}) in {:.2f} s\n", a.out, flat.points.size(), scene::kPointColumns, seconds);
@@ -110,6 +115,9 @@ void add_irradiance_command(CLI::App& app, int& /*status*/) {
                 "Flat patches refine by their levels' shading error alone, not by the radiance they show");
   cmd->add_flag("--sharp-emitters", a->sharp_emitters,
                 "Shade emitters from samples below the pixel lattice (exact partial occlusion at R <= 32; slower)");
+  cmd->add_flag("--suns-in-views", a->suns_in_views,
+                "Light from the suns as the views' pixels see them, not from the sun pass's rays (the way before "
+                "the sun pass: wrong for a low sun behind an edge; for comparisons)");
   cmd->add_option("--views-per-group", a->views_per_group,
                   fmt::format("Views each kernel workgroup renders (1 to {0}; 0: by the device, {0} on a CPU "
                               "rasterizer, 1 on a GPU)",

@@ -339,6 +339,8 @@ FlatScene flatten(const Scene& scene, double time) {
   for (const Node& root : scene.nodes) visit(root, glm::mat4(1.0f));
   for (const Sun& sun : scene.suns) flat.instance(sun.mesh(time), glm::mat4(1.0f), sun.name);
   FlatScene out = flat.take();
+  out.suns = scene.suns;
+  out.time = time;
   check_optical_depths(out);
   out.cluster_tree = build_cluster_tree(out);
   return out;

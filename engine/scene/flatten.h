@@ -90,6 +90,10 @@ struct FlatScene {
   ClusterTree cluster_tree;
   glm::vec3 background{0.0f};
   Bounds bounds;  // of every point, suns included
+  // The scene's suns, whose meshes are the instances named after them (placed at the time of the
+  // flattening): the sun pass lights every point from these (engine/scene/sun_table.h).
+  std::vector<Sun> suns;
+  double time = 0.0;  // seconds: where on their orbits the suns' meshes were placed
 
   // The finest level of every instance, concatenated: the triangle list of a kernel without LOD.
   std::vector<gpu::GpuTriangle> finest_triangles() const;

@@ -3,6 +3,7 @@
 // pixel holds after PASS_OPTICAL_DEPTH, and what one crossing adds to it. Without the variant a
 // pixel lets everything through. Included by the kernel after its buffers and pixel tables.
 #if NU_TRANSMITTANCE
+#include "gi/optical_depth.glsl"
 bool see_through_material(uint material) { return material_kind(material) >= NU_MATERIAL_TRANSPARENT; }
 // Whether a triangle of `material` is see-through, where the caller knows (MATERIAL_*) or from it.
 bool known_see_through(int known, uint material) {
@@ -25,17 +26,6 @@ float optics_transmittance(uint optics) { return exp(-optics_tau(optics)); }
 uint pixel_crossings(uint k) { return optics_crossings(pixel_optics[k]); }
 float pixel_transmittance(uint k) { return optics_transmittance(pixel_optics[k]); }
 
-// What a see-through triangle of material m, hit at distance t_hit along d from the side given by
-// `facing` (dot of its normal with d), adds to the optical depth of a pixel showing t_o.
-int optical_depth_steps(GpuMaterial m, float t_hit, float facing, float t_o) {
-  if (m.kind == NU_MATERIAL_TRANSPARENT) {
-    if (!(t_hit < t_o)) return 0;
-    float tau = min(-log(max(1.0 - m.param, 0.0)), NU_MAX_SHEET_OPTICAL_DEPTH);
-    return int(round(tau * NU_OPTICAL_DEPTH_STEPS));
-  }
-  float signed_extinction = facing < 0.0 ? -m.param : m.param;  // entering : leaving
-  return int(round(signed_extinction * min(t_hit, t_o) * NU_OPTICAL_DEPTH_STEPS));
-}
 #else
 float pixel_transmittance(uint k) { return 1.0; }
 #endif
