@@ -58,6 +58,10 @@ UpdateScheduler::UpdateScheduler(const scene::FlatScene& scene, const SchedulerC
   point_count_ = static_cast<std::uint32_t>(scene.points.size());
   block_count_ = (point_count_ + NU_SCHEDULE_GROUP - 1) / NU_SCHEDULE_GROUP;
   passes_ = std::make_unique<Passes>();
+  if (config.sun_light && !scene.suns.empty()) {
+    sun_pass_ = std::make_unique<SunLightPass>(scene, scene.time);
+    sun_light_ = gl::Buffer::table(std::vector<glm::vec4>(point_count_, glm::vec4(0.0f)));
+  }
   set_resolution(config.resolution);
 
   const LightingLod lod = build_lighting_lod(scene);
@@ -101,6 +105,7 @@ void UpdateScheduler::set_resolution(int resolution) {
   kernel.sharp_emitters = config_.sharp_emitters;
   kernel.views_per_group = config_.views_per_group;
   kernel.lod_pixels = config_.lod_pixels;
+  kernel.sun_light = sun_pass_ != nullptr;
   kernel_ = std::make_unique<HemisphereKernel>(kernel);
   slice_count_ = std::max<std::uint32_t>((point_count_ + kernel_->slice_views() - 1) / kernel_->slice_views(), 1);
   capture_kernel_.reset();
@@ -128,6 +133,19 @@ void UpdateScheduler::set_cluster_nodes(const std::vector<gpu::GpuClusterNode>& 
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, gpu_.nodes.id());
   glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(nodes.size() * sizeof(gpu::GpuClusterNode)), nodes.data());
   glMemoryBarrier(kBarrier);
+}
+
+void UpdateScheduler::set_sun_time(double time) {
+  if (sun_pass_) sun_pass_->place_suns(scene_, time);
+}
+
+KernelBuffers UpdateScheduler::kernel_buffers(const gl::Buffer& views, const gl::Buffer* capture) const {
+  KernelBuffers buffers = gpu_.kernel_buffers(radiance_, views, fresh_, scratch_radiance_, view_stats_, capture);
+  if (sun_pass_) {
+    buffers.sun_light = &sun_light_;
+    for (const gpu::GpuSun& sun : sun_pass_->suns()) buffers.sun_materials.push_back(sun.material);
+  }
+  return buffers;
 }
 
 void UpdateScheduler::set_points(std::uint32_t first, const std::vector<gpu::GpuPoint>& points) {
@@ -231,7 +249,14 @@ FrameStats UpdateScheduler::update(const FrameInput& in) {
   schedule_timer.end();
 
   kernel_timer.begin();
-  const KernelBuffers buffers = gpu_.kernel_buffers(radiance_, queue_, fresh_, scratch_radiance_, view_stats_);
+  if (sun_pass_) {
+    // The queued points' sunlight, where the suns are now: the host needs their count (the pass
+    // gives every point its own workgroup and reads its stats back).
+    std::uint32_t queued = 0;
+    counters_.read(&queued, sizeof queued, offsetof(gpu::GpuScheduleCounters, queued));
+    sun_pass_->run(gpu_, queue_, 0, queued, sun_light_, config_.origin_offset);
+  }
+  const KernelBuffers buffers = kernel_buffers(queue_);
   kernel_->run_indirect(buffers, counters_, offsetof(gpu::GpuScheduleCounters, queued), slices_, slice_count_,
                         scene_.background, config_.origin_offset);
   kernel_timer.end();
@@ -290,7 +315,7 @@ std::vector<glm::vec4> UpdateScheduler::capture_view(std::uint32_t point) {
   }
   // Between frames the kernel's scratch outputs are free: the next frame writes them before reading.
   const gl::Buffer view = gl::Buffer::from(std::vector<std::uint32_t>{point});
-  const KernelBuffers buffers = gpu_.kernel_buffers(radiance_, view, fresh_, scratch_radiance_, view_stats_, &capture_);
+  const KernelBuffers buffers = kernel_buffers(view, &capture_);
   capture_kernel_->run(buffers, 0, 1, 1, scene_.background, config_.origin_offset);
   return capture_.read_all<glm::vec4>();
 }

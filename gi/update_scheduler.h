@@ -39,6 +39,7 @@
 
 #include "gi/gpu_scene.h"
 #include "gi/hemisphere_kernel.h"
+#include "gi/sun_light_pass.h"
 #include "engine/gl/buffer.h"
 #include "engine/gl/shader_program.h"
 #include "engine/scene/flatten.h"
@@ -62,6 +63,10 @@ struct SchedulerConfig {
   bool sharp_emitters = false;    // KernelConfig::sharp_emitters: emitters shaded below the pixel lattice
   int views_per_group = 0;        // KernelConfig::views_per_group (0: by the device)
   float lod_pixels = kDefaultLodPixels;  // KernelConfig::lod_pixels: the views' refinement tolerance
+  // Where the scene has suns: each frame's views leave them out and the sun pass lights the
+  // queued points from them (KernelConfig::sun_light, gi/sun_light_pass.h); false: the views
+  // draw them.
+  bool sun_light = true;
 };
 
 struct FrameInput {
@@ -118,6 +123,9 @@ class UpdateScheduler {
   // The view hierarchy's nodes refitted to moved points (scene::refit_cluster_tree), as many as
   // the scene's tree has.
   void set_cluster_nodes(const std::vector<gpu::GpuClusterNode>& nodes);
+  // Where the suns are from now on (the scene's time, seconds) for the sun pass: the points
+  // relit from the next update on see them there. Call it with set_points of the suns' meshes.
+  void set_sun_time(double time);
 
   // Recompiles the kernel at another resolution (the overlay's control).
   void set_resolution(int resolution);
@@ -156,6 +164,10 @@ class UpdateScheduler {
   double ms_per_view_ = 0.0;        // schedule and kernel time per view, smoothed (0: none yet)
   std::unique_ptr<Passes> passes_;
   std::unique_ptr<HemisphereKernel> kernel_, capture_kernel_;
+  std::unique_ptr<SunLightPass> sun_pass_;  // null: the views draw the suns (SchedulerConfig::sun_light)
+  gl::Buffer sun_light_;                    // vec4 per point: the suns' E when it was last lit
+  // The kernel's buffers for this frame's views: the scene's, the scheduler's, the suns'.
+  KernelBuffers kernel_buffers(const gl::Buffer& views, const gl::Buffer* capture = nullptr) const;
   GpuScene gpu_;  // the scene's tables, for the kernel and the passes alike
   gl::Buffer point_lods_, sources_, states_, marks_, counters_, blocks_, queue_, lit_, fresh_, irradiance_, radiance_,
       display_, slices_, view_stats_;

@@ -21,7 +21,8 @@ namespace {
 
 struct GameArgs {
   std::string scene = "valley", out, exposure = "auto", coverage = "area", screenshot, backend;
-  bool headless = false, points = false, no_warm_start = false, no_overlay = false, sharp_emitters = false;
+  bool headless = false, points = false, no_warm_start = false, no_overlay = false, sharp_emitters = false,
+       suns_in_views = false;
   int frames = 0, width = 0, height = 0, resolution = 16, step_frame = -1;  // 0 x 0: the mode's default size
   int views_per_group = 0;  // gi::KernelConfig::views_per_group (0: by the device)
   std::uint32_t budget = 256, max_wait = 120;
@@ -53,6 +54,7 @@ void run(GameArgs a) {
   options.scheduler.blend_time_s = float(a.blend);
   options.scheduler.lod_scale = float(a.lod_scale);
   options.scheduler.sharp_emitters = a.sharp_emitters;
+  options.scheduler.sun_light = !a.suns_in_views;
   options.scheduler.views_per_group = a.views_per_group;
   options.budget = a.budget;
   options.budget_ms = a.budget_ms;
@@ -141,6 +143,8 @@ void add_game_command(CLI::App& app, int& /*status*/) {
       ->check(finite_in(0.0, 60.0));
   cmd->add_flag("--sharp-emitters", a->sharp_emitters,
                 "Shade emitters from samples below the pixel lattice (exact partial occlusion at R <= 32; slower)");
+  cmd->add_flag("--suns-in-views", a->suns_in_views,
+                "The views draw the suns instead of the sun pass lighting the relit points from them (as `irradiance`)");
   cmd->add_option("--views-per-group", a->views_per_group,
                   fmt::format("Views each kernel workgroup renders (1 to {0}; 0: by the device, {0} on a CPU "
                               "rasterizer, 1 on a GPU)",

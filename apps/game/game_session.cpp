@@ -48,7 +48,10 @@ FrameRecord GameSession::step(double dt_s, const PlayerInput& input) {
       display_->points_moved(*inst);
       suns_moved = true;
     }
-    if (suns_moved) scheduler_->set_cluster_nodes(flat_.cluster_tree.nodes);
+    if (suns_moved) {
+      scheduler_->set_cluster_nodes(flat_.cluster_tree.nodes);
+      scheduler_->set_sun_time(scene_time_s_);
+    }
     shown_scene_time_s_ = scene_time_s_;
   }
 

@@ -163,6 +163,16 @@ void check_layouts(SelfTestReport& report) {
                {{"triangle", offsetof(GpuCutEntry, triangle)},
                 {"weight", offsetof(GpuCutEntry, weight)},
                 {"pixels", offsetof(GpuCutEntry, pixels)}});
+  using gpu::GpuSun;
+  check_struct(report, probe.id(), "suns", sizeof(GpuSun),
+               {{"position", offsetof(GpuSun, position)},
+                {"radius", offsetof(GpuSun, radius)},
+                {"radiance", offsetof(GpuSun, radiance)},
+                {"material", offsetof(GpuSun, material)}});
+  using gpu::GpuSunStats;
+  check_struct(report, probe.id(), "sun_stats", sizeof(GpuSunStats),
+               {{"triangles_tested", offsetof(GpuSunStats, triangles_tested)},
+                {"flags", offsetof(GpuSunStats, flags)}});
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "engine/io/crc32.h"
 #include "engine/io/npy_writer.h"
 #include "engine/scene/scene_error.h"
+#include "engine/scene/sun_table.h"
 #include "engine/scene/walk_roots.h"
 
 namespace nusselt::scene {
@@ -33,11 +34,12 @@ constexpr const char* kShadedDescr =
     "[('triangle', '<u4'), ('first_sample', '<u4'), ('sample_count', '<u4'), ('geometric_distance', '<f4'), "
     "('shading_distance', '<f4')]";
 constexpr const char* kSampleDescr = "[('point', '<u4'), ('weights', '<f4', (3,))]";
+constexpr const char* kSunDescr = "[('position', '<f4', (3,)), ('radius', '<f4'), ('radiance', '<f4', (3,)), ('material', '<u4')]";
 static_assert(sizeof(ShadedRefinement) == 20 && sizeof(ShadingSample) == 16);
 
 // The tables' names, in the order written.
-constexpr const char* kTables[] = {"points", "triangles", "children", "levels", "materials",
-                                   "nudges", "nodes",     "shaded",   "shading_samples"};
+constexpr const char* kTables[] = {"points", "triangles", "children",        "levels",          "materials", "nudges",
+                                   "nodes",  "shaded",    "shading_samples", "triangle_bounds", "suns"};
 
 // Writes one table as NAME.CRC.npy (CRC: the CRC-32 of its bytes, eight hex digits) and returns
 // that file name, so that a new set of tables never overwrites the one flat.json names now.
@@ -91,9 +93,14 @@ void write_flat_scene(const FlatScene& scene, const std::filesystem::path& folde
     tables["nodes"] = write_table(folder, "nodes", scene.cluster_tree.nodes, kNodeDescr);
     tables["shaded"] = write_table(folder, "shaded", scene.shaded_refinements, kShadedDescr);
     tables["shading_samples"] = write_table(folder, "shading_samples", scene.shading_samples, kSampleDescr);
+    // What the sun pass reads (engine/scene/sun_table.h): the bounds its walk tests, the suns where
+    // the scene's time placed them.
+    tables["triangle_bounds"] = write_table(folder, "triangle_bounds", triangle_bounds(scene), kVec4Descr);
+    tables["suns"] = write_table(folder, "suns", sun_table(scene, scene.time), kSunDescr);
     nlohmann::ordered_json meta;
     meta["tables"] = tables;
     meta["background"] = {scene.background.x, scene.background.y, scene.background.z};
+    meta["time"] = scene.time;
     meta["radiance_tolerance"] = kRadianceTolerance;
     meta["material_ids"] = scene.material_ids;
     meta["instances"] = nlohmann::ordered_json::array();

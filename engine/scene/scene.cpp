@@ -10,6 +10,7 @@
 
 #include "engine/scene/procedural.h"
 #include "engine/scene/scene_error.h"
+#include "shaders/gpu_layout.h"
 
 namespace nusselt::scene {
 
@@ -74,6 +75,8 @@ std::string validate(const Scene& scene) {
         if (!ids.count(mm.id))
           return fmt::format("mesh '{}' uses material '{}', which the scene does not define", m.name, mm.id);
   }
+  if (scene.suns.size() > NU_MAX_SUNS)
+    return fmt::format("{} suns: the sun pass lights at most {} (NU_MAX_SUNS)", scene.suns.size(), NU_MAX_SUNS);
   std::set<std::string> suns;
   for (const Sun& s : scene.suns) {
     if (std::string why = validate(s); !why.empty()) return fmt::format("sun '{}': {}", s.name, why);

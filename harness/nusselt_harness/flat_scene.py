@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .layout import GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_LOD_LEVEL, GPU_MATERIAL, GPU_POINT, GPU_TRIANGLE
+from .layout import GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_LOD_LEVEL, GPU_MATERIAL, GPU_POINT, GPU_SUN, GPU_TRIANGLE
 
 
 @dataclass
@@ -30,6 +30,11 @@ class FlatScene:
     shaded: np.ndarray           # SHADED_REFINEMENT: flat patches' coarse triangles (engine/scene/flatten.h)
     shading_samples: np.ndarray  # SHADING_SAMPLE: the finest points below them, with their weights
     radiance_tolerance: float    # scene::kRadianceTolerance
+    # What the sun pass reads (engine/scene/sun_table.h): per triangle a sphere (x, y, z, radius)
+    # around it and everything below it, and GPU_SUN per sun where the flattening's time placed it.
+    triangle_bounds: np.ndarray
+    suns: np.ndarray
+    time: float
 
     def emission(self) -> np.ndarray:
         return self.materials["emission"][self.points["material"]].astype(np.float64)
@@ -81,7 +86,7 @@ def load_flat_scene(folder: Path | str) -> FlatScene:
     # used NAME.npy.
     tables = {name: folder / meta.get("tables", {}).get(name, f"{name}.npy")
               for name in ("points", "triangles", "children", "levels", "materials", "nudges", "nodes", "shaded",
-                           "shading_samples")}
+                           "shading_samples", "triangle_bounds", "suns")}
     nudges = np.load(tables["nudges"])["xyzw"][:, :3]
     tree = meta["cluster_tree"]
     return FlatScene(_load(tables["points"], GPU_POINT), _load(tables["triangles"], GPU_TRIANGLE),
@@ -92,7 +97,8 @@ def load_flat_scene(folder: Path | str) -> FlatScene:
                      {level: (entries(r["ranges"]), int(r["see_through"]))
                       for level, r in meta["instance_roots"].items()},
                      _load(tables["shaded"], SHADED_REFINEMENT), _load(tables["shading_samples"], SHADING_SAMPLE),
-                     float(meta["radiance_tolerance"]))
+                     float(meta["radiance_tolerance"]), np.load(tables["triangle_bounds"])["xyzw"],
+                     _load(tables["suns"], GPU_SUN), float(meta["time"]))
 
 
 def flatten_with_engine(nusselt: Path | str, scene: str, folder: Path | str, time: float = 0.0) -> FlatScene:

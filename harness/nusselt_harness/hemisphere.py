@@ -14,6 +14,7 @@ from .layout import (CONSTANTS, GPU_CHILD_RANGE, GPU_CLUSTER_NODE, GPU_CUT_ENTRY
                      VIEW_RESOLUTIONS, walk_ranges)
 from .radiance_refinement import refine_by_radiance
 from .scene import Scene
+from .sun_light import SunLightPass
 
 # Metres between a point and its view origin along the normal (shaders/gi/view_frame.glsl).
 DEFAULT_ORIGIN_OFFSET = CONSTANTS["NU_VIEW_ORIGIN_OFFSET"]
@@ -86,7 +87,7 @@ class HemisphereKernel:
     def __init__(self, ctx: moderngl.Context, res: int = 32, coverage: str = "area",
                  lod_pixels: float = DEFAULT_LOD_PIXELS, record_cut: bool = True,
                  max_groups: int = CONSTANTS["NU_KERNEL_GROUPS"], sharp_emitters: bool = False,
-                 texel_tables: bool = True):
+                 texel_tables: bool = True, sun_light: bool = True):
         """`record_cut`: one walk per view, the later passes reading the record (gi::KernelConfig);
         False: every pass walks again, the kernel's path for a cut too large to record.
         `sharp_emitters`: emitters shaded from samples below the pixel lattice (NU_SHARP_EMITTERS,
@@ -94,7 +95,10 @@ class HemisphereKernel:
         `max_groups`: workgroups per dispatch at most (the engine's NU_KERNEL_GROUPS).
         `texel_tables`: the tables read as buffer textures and the winner table as an image
         (NU_TEXEL_TABLES, gi::KernelConfig::texel_tables: the engine's choice, cheaper on llvmpipe);
-        False: every table a storage buffer, the same bits."""
+        False: every table a storage buffer, the same bits.
+        `sun_light`: a flat scene's suns light its points through the sun pass (sun_light.py) and
+        the views leave them out (NU_SUN_LIGHT, gi::KernelConfig::sun_light, what `nusselt
+        irradiance` does); False: the views draw the suns (`--suns-in-views`)."""
         self.ctx = ctx
         self.res = res
         self.coverage = coverage
@@ -103,24 +107,28 @@ class HemisphereKernel:
         self.max_groups = max_groups
         self.sharp_emitters = sharp_emitters
         self.texel_tables = texel_tables
+        self.sun_light = sun_light
+        self._sun_pass: SunLightPass | None = None
+        self._sun_texels: bt.BufferTexture | None = None
         # Texture units of the kernel's samplers (NU_TEXEL_TABLES), and the winner table's view.
         units = [unit for unit, _, _ in TEXEL_TABLES] + [WINNER_UNIT]
         self._texels = {unit: bt.BufferTexture() for unit in units} if texel_tables else {}
         self.occluder_rows = CONSTANTS["NU_SHARP_OCCLUDERS"] if sharp_emitters else 0  # NU_SHARP_OCCLUDER_ROWS
-        self._variants: dict[bool, moderngl.ComputeShader] = {}
+        self._variants: dict[tuple[bool, bool], moderngl.ComputeShader] = {}
         self._cut_table: moderngl.Buffer | None = None
         self._winner_table: moderngl.Buffer | None = None
         self._two_sided: moderngl.ComputeShader | None = None
         self.shader = self.variant(False)
 
-    def variant(self, transmittance: bool) -> moderngl.ComputeShader:
-        if transmittance not in self._variants:
-            self._variants[transmittance] = compile_compute(
+    def variant(self, transmittance: bool, sun_light: bool = False) -> moderngl.ComputeShader:
+        key = (transmittance, sun_light)
+        if key not in self._variants:
+            self._variants[key] = compile_compute(
                 self.ctx, "gi/hemisphere_view.comp",
                 {"NU_VIEW_RES": str(self.res), "NU_COVERAGE": COVERAGE_MODES[self.coverage],
                  "NU_TRANSMITTANCE": str(int(transmittance)), "NU_SHARP_EMITTERS": str(int(self.sharp_emitters)),
-                 "NU_TEXEL_TABLES": str(int(self.texel_tables))})
-        return self._variants[transmittance]
+                 "NU_TEXEL_TABLES": str(int(self.texel_tables)), "NU_SUN_LIGHT": str(int(sun_light))})
+        return self._variants[key]
 
     def cut_table(self, groups: int) -> moderngl.Buffer:
         """The scratch table of recorded cuts for `groups` workgroups (the record, then as many
@@ -150,6 +158,10 @@ class HemisphereKernel:
     def release(self):
         if self._two_sided is not None:
             self._two_sided.release()
+        if self._sun_pass is not None:
+            self._sun_pass.release()
+        if self._sun_texels is not None:
+            self._sun_texels.release()
         for shader in self._variants.values():
             shader.release()
         for table in (self._cut_table, self._winner_table):
@@ -175,22 +187,33 @@ class HemisphereKernel:
 
     def run_flat(self, flat, radiance_in: np.ndarray, views=None, lod: bool = True,
                  origin_offset: float = DEFAULT_ORIGIN_OFFSET, chunk: int = 4096,
-                 radiance_refinement: bool = True) -> ViewResult:
+                 radiance_refinement: bool = True, roots: tuple[np.ndarray, int] | None = None) -> ViewResult:
         """Renders views of an engine-flattened scene (flat_scene.FlatScene), with its LOD
         levels, view hierarchy, nudges and background, as `nusselt irradiance` does: flat patches
-        refine by the radiance the views read (`radiance_refinement`; False: `--static-patches`)."""
-        roots, see_through = flat.lod_roots(lod)
+        refine by the radiance the views read (`radiance_refinement`; False: `--static-patches`).
+        `roots`: where the walks start, and how many of them are see-through (default
+        flat.lod_roots(lod))."""
+        roots, see_through = flat.lod_roots(lod) if roots is None else roots
         children = refine_by_radiance(flat, radiance_in) if radiance_refinement else flat.children
+        sun_light = None
+        if self.sun_light and len(flat.suns):
+            if self._sun_pass is None:
+                self._sun_pass = SunLightPass(self.ctx)
+            rendered = np.arange(len(flat.points), dtype=np.uint32) if views is None else np.asarray(views, np.uint32)
+            sun_light = self._sun_pass.run(flat, with_other_sides(flat.points, rendered), roots, origin_offset)
         return self.run_tables(flat.points, flat.triangles, flat.materials, radiance_in, views, flat.background,
                                origin_offset, chunk, flat.nudges, children, flat.levels, roots, see_through,
-                               flat.nodes)
+                               flat.nodes, sun_light, flat.suns["material"] if sun_light is not None else None)
 
     def run_tables(self, points, triangles, materials, radiance_in, views, background, origin_offset, chunk,
                    nudges, children, levels, roots, see_through_roots: int | None = None,
-                   nodes: np.ndarray | None = None) -> ViewResult:
+                   nodes: np.ndarray | None = None, sun_light: np.ndarray | None = None,
+                   sun_materials: np.ndarray | None = None) -> ViewResult:
         """`see_through_roots`: how many of the first roots hold the see-through materials (the
         only ones the see-through passes walk); default all. `nodes`: the view hierarchy
-        (GPU_CLUSTER_NODE) that roots of level NU_NODE_LEVEL enter. The other side of a two-sided
+        (GPU_CLUSTER_NODE) that roots of level NU_NODE_LEVEL enter. `sun_light`: (points, 4)
+        float32, the sun pass's E, added by the NU_SUN_LIGHT variant, whose views leave out the
+        triangles of `sun_materials` (at most NU_MAX_SUNS). The other side of a two-sided
         view is rendered too (its radiance needs both), as the engine's solver does; the stats
         are the views' asked for."""
         count = len(points)
@@ -236,7 +259,17 @@ class HemisphereKernel:
                 self._texels[unit].bind(unit, buffers[binding], texel_format)
             self._texels[WINNER_UNIT].bind(WINNER_UNIT, winners, bt.GL_RGBA32F)
             self._texels[WINNER_UNIT].bind_image(CONSTANTS["NU_IMAGE_WINNERS"], bt.GL_RGBA32F)
-        shader = self.variant(uses_transmittance(materials))
+        shader = self.variant(uses_transmittance(materials), sun_light is not None)
+        if sun_light is not None:  # gi::HemisphereKernel::bind's NU_SUN_LIGHT part
+            if len(sun_materials) > CONSTANTS["NU_MAX_SUNS"]:
+                raise ValueError(f"{len(sun_materials)} suns: the kernel leaves out at most {CONSTANTS['NU_MAX_SUNS']}")
+            buffers["SUN_LIGHT"] = storage_buffer(self.ctx, np.ascontiguousarray(sun_light, dtype=np.float32))
+            if self._sun_texels is None:
+                self._sun_texels = bt.BufferTexture()
+            bt.texture_fetch_barrier()
+            self._sun_texels.bind(CONSTANTS["NU_UNIT_SUN_LIGHT"], buffers["SUN_LIGHT"], bt.GL_RGBA32F)
+            shader["u_sun_materials"] = tuple(int(m) for m in sun_materials) + (0,) * (4 - len(sun_materials))
+            shader["u_sun_count"] = len(sun_materials)
         shader["u_root_count"] = len(roots) if len(triangles) else 0
         if "u_see_through_root_count" in shader:  # the plain variant has no see-through passes
             shader["u_see_through_root_count"] = (len(roots) if see_through_roots is None else see_through_roots) \

@@ -66,6 +66,7 @@ STRUCTS = {_snake(name): dtype for name, dtype in _STRUCTS.items()}  # every str
 GPU_POINT, GPU_MATERIAL, GPU_TRIANGLE = _STRUCTS["GpuPoint"], _STRUCTS["GpuMaterial"], _STRUCTS["GpuTriangle"]
 GPU_LOD_LEVEL, GPU_CHILD_RANGE, GPU_VIEW_STATS = _STRUCTS["GpuLodLevel"], _STRUCTS["GpuChildRange"], _STRUCTS["GpuViewStats"]
 GPU_CLUSTER_NODE, GPU_CUT_ENTRY = _STRUCTS["GpuClusterNode"], _STRUCTS["GpuCutEntry"]
+GPU_SUN, GPU_SUN_STATS = _STRUCTS["GpuSun"], _STRUCTS["GpuSunStats"]
 
 VIEW_RESOLUTIONS = CONSTANTS["NU_VIEW_RESOLUTIONS"]
 

@@ -18,6 +18,8 @@ layout(std430, binding = 8) buffer States { GpuPointState states[]; };
 layout(std430, binding = 9) buffer Counters { GpuScheduleCounters counters[]; };
 layout(std430, binding = 10) buffer Nodes { GpuClusterNode nodes[]; };
 layout(std430, binding = 11) buffer Cuts { GpuCutEntry cut[]; };
+layout(std430, binding = 12) buffer Suns { GpuSun suns[]; };
+layout(std430, binding = 13) buffer SunStats { GpuSunStats sun_stats[]; };
 
 void main() {
   points[0].position += points[1].normal;
@@ -42,4 +44,6 @@ void main() {
   nodes[0].centre += nodes[1].cone_axis * (nodes[1].radius + nodes[1].cone_cos);
   nodes[0].first += nodes[1].count_level + nodes[1].triangles + nodes[1].region;
   cut[0].triangle += uint(cut[1].weight) + cut[2].pixels;
+  suns[0].position += suns[1].radiance * suns[1].radius + vec3(suns[1].material);
+  sun_stats[0].triangles_tested += sun_stats[1].flags;
 }

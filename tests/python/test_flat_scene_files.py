@@ -18,8 +18,9 @@ def test_an_interrupted_flattening_leaves_the_previous_scene_and_a_finished_one_
     flatten(nusselt_bin, "coaxial_disk", tmp_path)
     disk = load_flat_scene(tmp_path)
     names = sorted((p.name for p in tmp_path.iterdir()), key=lambda n: n != "flat.json")
-    tables = r"(children|levels|materials|nodes|nudges|points|shaded|shading_samples|triangles)\.[0-9a-f]{8}\.npy"
-    assert names[0] == "flat.json" and len(names) == 10 and all(re.fullmatch(tables, n) for n in names[1:]), names
+    tables = (r"(children|levels|materials|nodes|nudges|points|shaded|shading_samples|suns|triangle_bounds|triangles)"
+              r"\.[0-9a-f]{8}\.npy")
+    assert names[0] == "flat.json" and len(names) == 12 and all(re.fullmatch(tables, n) for n in names[1:]), names
     # What a flattening of another scene leaves when it is killed before flat.json: new tables.
     other = tmp_path / "other"
     flatten(nusselt_bin, "cornell", other)
@@ -32,4 +33,4 @@ def test_an_interrupted_flattening_leaves_the_previous_scene_and_a_finished_one_
     flatten(nusselt_bin, "cornell", tmp_path)
     cornell = load_flat_scene(tmp_path)
     assert len(cornell.points) == 1720
-    assert len(list(tmp_path.glob("*.npy"))) == 9 and not (tmp_path / "points.npy").exists()
+    assert len(list(tmp_path.glob("*.npy"))) == 11 and not (tmp_path / "points.npy").exists()

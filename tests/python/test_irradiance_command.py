@@ -94,14 +94,21 @@ SEE_THROUGH = (''', {"id": "haze", "kind": "cloud", "extinction": 0.2, "albedo":
                ''', {"mesh": "haze"}, {"mesh": "glass"}''')
 
 
-@pytest.mark.parametrize("see_through", [False, True])
-def test_engine_and_harness_are_bit_identical(run_nusselt, nusselt_bin, tmp_path, gl_session, see_through):
+# A low sun over the hills (the sun pass, sun_light.comp, and the kernel's NU_SUN_LIGHT variant).
+LOW_SUN = ', "suns": [{"name": "sun", "direction": [0.3, 0.2, -0.93], "axis": [0, 1, 0], "period_s": 0, ' \
+          '"angular_diameter_deg": 1.0, "distance": 500, "radiance": [2e6, 2e6, 2e6]}]'
+
+
+@pytest.mark.parametrize("see_through,sun", [(False, False), (True, False), (False, True), (True, True)])
+def test_engine_and_harness_are_bit_identical(run_nusselt, nusselt_bin, tmp_path, gl_session, see_through, sun):
     """The harness runs the very same kernel on the tables the engine flattened: the C++ path
     (`nusselt irradiance`) and the Python path (`HemisphereKernel.run_flat`) agree bit for bit,
     on a scene with LOD levels, view-origin nudges and several instances; with `see_through`,
-    also a cloud and a glass pane (both pick the NU_TRANSMITTANCE variant)."""
+    also a cloud and a glass pane (both pick the NU_TRANSMITTANCE variant); with `sun`, a low sun
+    whose light the sun pass gives both (the harness's sun_light.py)."""
     from nusselt_harness.flat_scene import flatten_with_engine
     materials, meshes, nodes = SEE_THROUGH if see_through else ("", "", "")
+    suns = LOW_SUN if sun else ""
     scene = tmp_path / "hills.json"
     scene.write_text(f'''{{"format": "nusselt-scene", "version": 1,
       "materials": [{{"id": "ground", "albedo": [0.3, 0.3, 0.3]}},
@@ -109,7 +116,7 @@ def test_engine_and_harness_are_bit_identical(run_nusselt, nusselt_bin, tmp_path
       "meshes": [{{"name": "terrain", "generator": "heightfield", "params": {{"size": 40, "amplitude": 3, "valley_depth": 2,
                    "feature_size": 10, "base_cells": 3, "levels": 3, "material": "ground"}}}},
                  {{"name": "lamp", "generator": "box", "params": {{"min": [-2, 8, -2], "max": [2, 9, 2], "material": "lamp"}}}}{meshes}],
-      "nodes": [{{"mesh": "terrain"}}, {{"mesh": "lamp"}}{nodes}]}}''')
+      "nodes": [{{"mesh": "terrain"}}, {{"mesh": "lamp"}}{nodes}]{suns}}}''')
     run_nusselt("irradiance", str(scene), "--res", "16", "--bounces", "1", "--out", str(tmp_path / "e.npy"))
     engine = np.load(tmp_path / "e.npy")
     flat = flatten_with_engine(nusselt_bin, str(scene), tmp_path / "flat")
@@ -117,7 +124,11 @@ def test_engine_and_harness_are_bit_identical(run_nusselt, nusselt_bin, tmp_path
     first = kernel.run_flat(flat, flat.emission())
     harness = kernel.run_flat(flat, first.radiance)  # one bounce, as the engine's Jacobi pass 1
     kernel.release()
-    assert len(flat.levels) == (6 if see_through else 4)  # three terrain levels, one per other mesh
+    assert len(flat.levels) == (6 if see_through else 4) + sun  # three terrain levels, one per other mesh
+    if sun:  # the sun lights most of the terrain, and hides behind its hills from some of it
+        terrain = next(i for i in flat.instances if i["name"] == "terrain")
+        lit = harness.irradiance[terrain["first_point"]:terrain["first_point"] + terrain["point_count"], 1] > 20
+        assert 0.5 < lit.mean() < 1.0, lit.mean()
     np.testing.assert_array_equal(engine[:, 6:9], harness.irradiance)
     np.testing.assert_array_equal(engine[:, 9:12], harness.radiance)
 

@@ -34,9 +34,8 @@ SPHERE_SCENE = {
 def tree_and_instances(kernel, flat, views):
     emission = flat.emission()
     with_tree = kernel.run_flat(flat, emission, views)
-    roots, see_through = flat.instance_roots(True)
-    per_instance = kernel.run_tables(flat.points, flat.triangles, flat.materials, emission, views, flat.background,
-                                     1e-5, 4096, flat.nudges, flat.children, flat.levels, roots, see_through, flat.nodes)
+    # The kernel's and the sun pass's walks alike from every instance's coarsest level.
+    per_instance = kernel.run_flat(flat, emission, views, roots=flat.instance_roots(True))
     return with_tree, per_instance
 
 
@@ -65,7 +64,8 @@ def test_sphere_nodes_facing_away_are_culled_and_change_nothing(gl_session, nuss
 
 
 def test_valley_tree_walk_equals_per_instance_walk(gl_session, nusselt_bin, tmp_path):
-    """Terrain levels, cards, clouds and the atmosphere (see-through: their own root), the sun."""
+    """Terrain levels, cards, clouds and the atmosphere (see-through: their own root), the sun (its
+    light from the sun pass, whose walk starts from the same roots as the views')."""
     flat = flatten_with_engine(nusselt_bin, "valley", tmp_path / "flat")
     assert len(flat.tree_roots) == 2 and flat.see_through_tree_roots == 1
     assert (flat.tree_roots[:, 1] & 0xFFFF == CONSTANTS["NU_NODE_LEVEL"]).all()

@@ -12,6 +12,7 @@
 #include "engine/scene/flatten.h"
 #include "engine/scene/scene_json.h"
 #include "gi/irradiance_solver.h"
+#include "gi/update_scheduler.h"
 #include "tests/cpp/gl_test_context.h"
 
 namespace nusselt::gi {
@@ -129,6 +130,42 @@ TEST_F(SunLight, RunsAreBitIdentical) {
   ASSERT_EQ(a.irradiance.size(), b.irradiance.size());
   EXPECT_EQ(std::memcmp(a.irradiance.data(), b.irradiance.data(), a.irradiance.size() * sizeof(glm::vec3)), 0);
   EXPECT_GT(a.passes[0].sun_triangles_tested_per_view, 0.0);
+}
+
+// The game's way: the scheduler relights points with the sun where the game last placed it
+// (set_points of its mesh, set_sun_time), and the shadow is the closed form's there too.
+TEST_F(SunLight, TheSchedulerLightsWithTheSunWhereTheGameMovedIt) {
+  const scene::Scene scene = low_sun_wall();
+  scene::FlatScene flat = scene::flatten(scene, 8);  // 22 degrees
+  UpdateScheduler scheduler(flat, SchedulerConfig{});
+  FrameInput in;
+  in.budget = std::uint32_t(flat.points.size());  // every point a frame
+  in.camera = glm::vec3(0, 40, 90);
+  const auto solution_now = [&] {
+    Solution s;
+    for (const glm::vec4& e : scheduler.read_irradiance()) s.irradiance.push_back(glm::vec3(e));
+    return s;
+  };
+  scheduler.update(in);
+  const WallErrors at_22 = wall_errors(flat, solution_now());
+  EXPECT_LE(at_22.max, 0.05);
+  EXPECT_EQ(at_22.shadowed, at_22.shadowed_exact);
+
+  const double later = 20;  // 10 degrees
+  const scene::Sun& sun = flat.suns[0];
+  const scene::FlatInstance& mesh = *scene::find_instance(flat, sun.name);
+  const std::vector<gpu::GpuPoint> moved = scene::sun_points(flat, sun, later);
+  std::copy(moved.begin(), moved.end(), flat.points.begin() + mesh.first_point);
+  flat.time = later;
+  scheduler.set_points(mesh.first_point, moved);
+  scheduler.set_sun_time(later);
+  const FrameStats stats = scheduler.update(in);
+  EXPECT_GT(stats.queued, 900u) << "the sun's move wakes every point that sees it";
+  const WallErrors at_10 = wall_errors(flat, solution_now());
+  EXPECT_LE(at_10.mean, 0.005);
+  EXPECT_LE(at_10.max, 0.05);
+  EXPECT_EQ(at_10.shadowed, at_10.shadowed_exact);
+  EXPECT_GT(at_10.shadowed_exact, at_22.shadowed_exact + 400) << "the shadow grew";
 }
 
 }  // namespace
