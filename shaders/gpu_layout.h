@@ -165,12 +165,14 @@ using glm::vec4;
 // disk from every view origin against the finest triangles inside the disk's cone, and the views
 // leave the suns' triangles out (NU_SUN_LIGHT). Most suns a scene may have.
 #define NU_MAX_SUNS 4u
-// Invocations per workgroup of the sun pass (one workgroup per point).
-#define NU_SUN_THREADS 64u
+// Invocations per workgroup of the sun pass (one workgroup per point): a warp on a GPU; on
+// llvmpipe about 1.2x faster a point than 64 (fewer lanes wait at each of the walk's barriers),
+// and 16 no faster than 32 (BENCHMARKS.md, "The sun pass").
+#define NU_SUN_THREADS 32u
 // Rays over a sun's disk per point: NU_SUN_RAYS_PER_THREAD per invocation, on a Vogel spiral of
-// equal solid angle per ray. 256 keeps the visible share of a disk behind a straight edge within
-// about 1 % of the exact share at every offset (tests/cpp/gi/sun_light_test.cpp measures it).
-#define NU_SUN_RAYS_PER_THREAD 4u
+// equal solid angle per ray. 256 leave at most 0.4 % of a point's unoccluded E behind a straight
+// edge (the wall of tests/cpp/gi/sun_light_test.cpp, nusselt_harness.bench_sun).
+#define NU_SUN_RAYS_PER_THREAD 8u
 #define NU_SUN_RAYS (NU_SUN_THREADS * NU_SUN_RAYS_PER_THREAD)
 // The sun pass's walk: a stack of walk entries (nu_walk_entry) in shared memory, and the finest
 // triangles that reach the disk's cone, tested in batches of at most this many against the rays.

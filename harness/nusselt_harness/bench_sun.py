@@ -157,10 +157,12 @@ def report(m: dict) -> str:
         v = m["valley"]
         lines += ["", f"The valley at time 0 (sun 14°), R = 16, every {v['stride']}th point, {v['probes']} lit probes, "
                   f"against `reference --mode consistent --bounces 0 --spp {v['spp']}`:", ""]
+        # No views/s here: a few hundred views, whose pass 0 also holds the kernel's compilation
+        # when the shader cache is cold.
         lines.append(bench_report.table(
-            ["mode", "mean %", "median %", "> 5 % beyond 3 stderr", "> 20 %", "worst (point)", "views/s"],
+            ["mode", "mean %", "median %", "> 5 % beyond 3 stderr", "> 20 %", "worst (point)"],
             [[r["mode"], f"{100 * r['mean']:.2f}", f"{100 * r['median']:.2f}", r["over_5"], r["over_20"],
-              f"{100 * r['worst']:.1f} ({r['worst_point']})", f"{r['views_per_s']:.0f}"] for r in v["rows"]]))
+              f"{100 * r['worst']:.1f} ({r['worst_point']})"] for r in v["rows"]]))
     return "\n".join(lines)
 
 

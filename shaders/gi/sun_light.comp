@@ -175,8 +175,13 @@ void trace(inout SunRay r, vec3 a, vec3 b, vec3 c, GpuMaterial m, float far) {
   }
 }
 
+// This invocation's rays, k * NU_SUN_THREADS + thread for k below NU_SUN_RAYS_PER_THREAD, as
+// separate variables (an array of them is slower on llvmpipe: kept in memory, not in registers).
+SunRay r0, r1, r2, r3, r4, r5, r6, r7;
+#define NU_EACH_SUN_RAY(F) F(r0) F(r1) F(r2) F(r3) F(r4) F(r5) F(r6) F(r7)
+
 // Tests this invocation's rays against the candidates.
-void test_candidates(inout SunRay r0, inout SunRay r1, inout SunRay r2, inout SunRay r3, float far) {
+void test_candidates(float far) {
   uint count = candidate_count;
   for (uint n = 0u; n < count; ++n) {
     GpuTriangle tri = triangles[candidates[n]];
@@ -184,10 +189,8 @@ void test_candidates(inout SunRay r0, inout SunRay r1, inout SunRay r2, inout Su
     vec3 b = points[tri.b].position - point_position - origin;
     vec3 c = points[tri.c].position - point_position - origin;
     GpuMaterial m = materials[tri.material];
-    trace(r0, a, b, c, m, far);
-    trace(r1, a, b, c, m, far);
-    trace(r2, a, b, c, m, far);
-    trace(r3, a, b, c, m, far);
+#define NU_TRACE(r) trace(r, a, b, c, m, far);
+    NU_EACH_SUN_RAY(NU_TRACE)
   }
 }
 
@@ -226,10 +229,9 @@ void main() {
     float ib = cone_axis.x * cone_axis.y * ia;
     vec3 e1 = vec3(1.0 + sgn * cone_axis.x * cone_axis.x * ia, sgn * ib, -sgn * cone_axis.x);
     vec3 e2 = vec3(ib, sgn + cone_axis.y * cone_axis.y * ia, -cone_axis.y);
-    SunRay r0 = sun_ray(thread, e1, e2, cap, point.normal);
-    SunRay r1 = sun_ray(thread + NU_SUN_THREADS, e1, e2, cap, point.normal);
-    SunRay r2 = sun_ray(thread + 2u * NU_SUN_THREADS, e1, e2, cap, point.normal);
-    SunRay r3 = sun_ray(thread + 3u * NU_SUN_THREADS, e1, e2, cap, point.normal);
+    uint k = thread;
+#define NU_AIM(r) r = sun_ray(k, e1, e2, cap, point.normal); k += NU_SUN_THREADS;
+    NU_EACH_SUN_RAY(NU_AIM)
 
     barrier();  // the previous sun's walk is done with the shared tables
     uint rooted = min(u_root_count, NU_SUN_STACK);
@@ -249,7 +251,7 @@ void main() {
       barrier();  // everyone has read them before they change
       if (done) break;
       if (flush) {
-        test_candidates(r0, r1, r2, r3, far);
+        test_candidates(far);
         barrier();
         if (thread == 0u) {
           tested_count += waiting;
@@ -261,7 +263,8 @@ void main() {
       barrier();
       if (thread < picked_start[picked_ranges]) visit(thread);
     }
-    light += sun.radiance * (ray_light(r0) + ray_light(r1) + ray_light(r2) + ray_light(r3));
+    light += sun.radiance * (((ray_light(r0) + ray_light(r1)) + (ray_light(r2) + ray_light(r3))) +
+                             ((ray_light(r4) + ray_light(r5)) + (ray_light(r6) + ray_light(r7))));
   }
 
   // The driver's loop limit (NU_LOOP_PROBE_TRIPS in gpu_layout.h).

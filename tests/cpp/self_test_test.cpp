@@ -14,7 +14,7 @@ TEST_P(SelfTest, ReductionIsExactAndLayoutsMatchTheDriver) {
   gl::SelfTestReport report = gl::run_self_test(100003);  // not a multiple of the group size
   for (const auto& line : report.lines) EXPECT_EQ(line.rfind("ok", 0), 0u) << line;
   EXPECT_TRUE(report.passed);
-  EXPECT_EQ(report.lines.size(), 13u);  // reduce + twelve structs
+  EXPECT_EQ(report.lines.size(), 15u);  // reduce + fourteen structs
   EXPECT_GT(report.reduce_gpu_ms, 0.0);
   EXPECT_LT(report.reduce_gpu_ms, 60'000.0);
 }
