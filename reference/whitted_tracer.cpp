@@ -20,7 +20,14 @@ std::uint32_t pixel_stream(int x, int y, int width) { return std::uint32_t(y) * 
 
 PinholeCamera::PinholeCamera(const scene::Camera& c, int width, int height) : position(c.position) {
   forward = glm::normalize(c.target - c.position);
-  right = glm::normalize(glm::cross(forward, c.up));
+  // An up along the view direction says nothing about the roll (the scene reader takes it, and the
+  // game, which looks by yaw and pitch, ignores it): then the world axis least along the view.
+  glm::vec3 up_hint = c.up;
+  if (glm::length(glm::cross(forward, glm::normalize(up_hint))) < 1e-4f) {
+    const glm::vec3 a = glm::abs(forward);
+    up_hint = a.y <= a.x && a.y <= a.z ? glm::vec3(0, 1, 0) : a.z <= a.x ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0);
+  }
+  right = glm::normalize(glm::cross(forward, up_hint));
   up = glm::cross(right, forward);
   const float half = std::tan(glm::radians(c.vertical_fov_deg) / 2);
   up *= half;

@@ -29,8 +29,11 @@ std::string check_whole(const std::string& text, long long lo, long long hi) {
   return {};
 }
 
-// Empty if `text` is a finite number in [lo, hi]; else what is wrong with it.
+// Empty if `text` is a finite decimal number in [lo, hi]; else what is wrong with it. strtod alone
+// would also take hexadecimal ("0x10" as 16), "nan" and "infinity".
 std::string check_finite(const std::string& text, double lo, double hi) {
+  if (text.find_first_not_of("0123456789+-.eE") != std::string::npos)
+    return fmt::format("expected a finite number, got '{}' (decimal only)", text);
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value))

@@ -41,7 +41,12 @@ Backend parse_backend(std::string_view name) {
 
 Backend default_backend() {
   const char* env = std::getenv("NUSSELT_GL_BACKEND");
-  return env && *env ? parse_backend(env) : Backend::Egl;
+  if (!env || !*env) return Backend::Egl;
+  try {
+    return parse_backend(env);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("NUSSELT_GL_BACKEND: {}", e.what()));
+  }
 }
 
 bool ContextOptions::default_debug() {

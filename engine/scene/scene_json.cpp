@@ -266,10 +266,60 @@ ordered to_json(const Node& node, const Scene& scene) {
 
 }  // namespace
 
+namespace {
+
+// A parser callback that refuses an object holding the same key twice (JSON leaves it open, and
+// nlohmann keeps the last: `"radius": 0.5, "radius": 5` would be a silent 5), naming the key's
+// RFC 6901 pointer. It follows the parse with a stack of the open objects' keys and arrays' indices.
+class DuplicateKeys {
+ public:
+  explicit DuplicateKeys(const std::string& label) : label_(label) {}
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start: open_.push_back(Open{true, {}, {}, 0}); break;
+      case json::parse_event_t::array_start: open_.push_back(Open{false, {}, {}, 0}); break;
+      case json::parse_event_t::key: {
+        Open& top = open_.back();
+        top.key = parsed.get<std::string>();
+        if (!top.keys.insert(top.key).second)
+          throw SceneError(fmt::format("{}: {}: the key '{}' is given twice in one object", label_, pointer(), top.key));
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        open_.pop_back();
+        element_done();
+        break;
+      case json::parse_event_t::value: element_done(); break;
+    }
+    return true;
+  }
+
+ private:
+  struct Open {
+    bool object;
+    std::set<std::string> keys;
+    std::string key;    // an object's current key
+    std::size_t index;  // an array's current element
+  };
+  void element_done() {
+    if (!open_.empty() && !open_.back().object) ++open_.back().index;
+  }
+  std::string pointer() const {
+    std::string out;
+    for (const Open& o : open_) out += "/" + (o.object ? strict_json::escape_pointer_token(o.key) : std::to_string(o.index));
+    return out;
+  }
+  const std::string& label_;
+  std::vector<Open> open_;
+};
+
+}  // namespace
+
 Scene parse_scene_json(std::string_view text, const std::string& label, const SceneReadOptions& options) {
   json root;
   try {
-    root = json::parse(text.begin(), text.end());
+    root = json::parse(text.begin(), text.end(), DuplicateKeys(label));
   } catch (const json::parse_error& e) {
     // Turn the byte position into line:column for the user.
     std::size_t line = 1, column = 1;

@@ -2,6 +2,7 @@
 subcommand shows its default and what it accepts in --help, refuses what its variable cannot mean
 (NaN, infinities, "1e3" for an integer) with a message that names the option, before any work;
 output paths are checked before any work; and a subcommand that does not exist is named."""
+import os
 import re
 import subprocess
 
@@ -33,7 +34,7 @@ def test_numeric_options_refuse_what_they_cannot_mean(nusselt_bin, tmp_path, com
     for name, kind, accepts in numeric_options(nusselt_bin, command):
         if "{" in accepts:
             continue  # a set of allowed values (--res): CLI11's own check names it
-        bad = ["nan", "inf", "-inf", "1x"] if kind == "FLOAT" else ["1e3", "2.5", "0x10", ""]
+        bad = ["nan", "inf", "-inf", "1x", "0x10"] if kind == "FLOAT" else ["1e3", "2.5", "0x10", ""]
         for value in bad:
             done = subprocess.run([str(nusselt_bin), *command, name, value], capture_output=True, text=True,
                                   timeout=60, cwd=tmp_path)
@@ -48,6 +49,15 @@ def test_values_outside_an_options_range_are_refused_with_the_range(nusselt_bin)
     assert done.returncode != 0 and "--stride: 0 is not from 1 to 1073741824" in done.stderr + done.stdout
     done = subprocess.run([str(nusselt_bin), "game", "--lod-scale", "1e9"], capture_output=True, text=True, timeout=60)
     assert done.returncode != 0 and "--lod-scale: 1e9 is not from 0.001 to 1000" in done.stderr + done.stdout
+
+
+def test_a_bad_gl_backend_variable_fails_only_what_opens_a_context_and_says_so(nusselt_bin):
+    env = {**os.environ, "NUSSELT_GL_BACKEND": "bogus"}
+    for args in (["--help"], ["scene", "list"], ["selftest", "--help"]):
+        done = subprocess.run([str(nusselt_bin), *args], capture_output=True, text=True, timeout=60, env=env)
+        assert done.returncode == 0, (args, done.stderr)
+    done = subprocess.run([str(nusselt_bin), "selftest"], capture_output=True, text=True, timeout=60, env=env)
+    assert done.returncode == 1 and "NUSSELT_GL_BACKEND: unknown GL backend 'bogus'" in done.stderr + done.stdout
 
 
 @pytest.mark.parametrize("args, message", [

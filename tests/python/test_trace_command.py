@@ -61,6 +61,15 @@ def test_mirror_facing_a_uniform_emitter(nusselt_bin, tmp_path):
     assert (image == srgb8(0.3)).all(), np.unique(image)
 
 
+def test_a_camera_whose_up_is_its_view_direction_still_renders(nusselt_bin, tmp_path):
+    """The scene reader takes a camera whose `up` is along its view (the game ignores `up`); the
+    tracer then takes the world axis least along the view as up, instead of aborting in Embree on
+    rays of NaN directions: the uniform emitter fills every pixel."""
+    scene = write_scene(tmp_path / "up.json", [LAMP], [EMITTER], {**LOOK, "up": [0, 0, 1]})
+    trace(nusselt_bin, scene, tmp_path / "up.ppm", "--width", "16", "--height", "16", "--exposure", "1", "--spp", "1")
+    assert (read(tmp_path / "up.ppm") == srgb8(0.5)).all()
+
+
 def test_automatic_exposure_leaves_out_what_sees_no_light(nusselt_bin, tmp_path):
     """The mirror again, with the emitter behind the camera over x < 0 only: half the pixels see
     0.3, half see nothing. The automatic exposure (engine/render/exposure.h) maps the lit pixels'

@@ -102,6 +102,8 @@ INSTANTIATE_TEST_SUITE_P(
                   "/colour: unknown field 'colour'"},
         ErrorCase{"wrong format", replaced("nusselt-scene", "other"), "/format: expected \"nusselt-scene\""},
         ErrorCase{"future version", replaced(R"("version": 1)", R"("version": 2)"), "/version: version 2 is not supported"},
+        ErrorCase{"a key given twice", replaced(R"("radius": 0.1,)", R"("radius": 0.1, "radius": 5,)"),
+                  "/meshes/1/params/radius: the key 'radius' is given twice in one object"},
         ErrorCase{"unknown material field", replaced(R"("kind": "diffuse", )", R"("kind": "diffuse", "shiny": true, )"),
                   "/materials/0/shiny: unknown field 'shiny'"},
         ErrorCase{"param of another kind", replaced(R"("kind": "diffuse", )", R"("kind": "diffuse", "opacity": 1, )"),
