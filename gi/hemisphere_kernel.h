@@ -58,8 +58,8 @@ struct KernelConfig {
   // winner table (scratch the kernel writes and reads) is then an image buffer too. false:
   // storage buffers, as the Python harness reads them, for tests that compare the two.
   bool texel_tables = true;
-  // NU_SUN_LIGHT: the views leave out the suns' triangles (the materials KernelBuffers::suns
-  // names) and add the sun pass's exact light per point instead (gi/sun_light_pass.h): a low sun
+  // NU_SUN_LIGHT: the views leave out the suns' triangles (the materials
+  // KernelBuffers::sun_materials names) and add the sun pass's exact light per point instead (gi/sun_light_pass.h): a low sun
   // shares the views' horizon pixels with what may hide it, and no view resolution resolves it.
   bool sun_light = false;
 };

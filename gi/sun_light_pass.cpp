@@ -12,6 +12,8 @@ namespace nusselt::gi {
 
 SunLightPass::SunLightPass(const scene::FlatScene& scene, double time)
     : program_(gl::ShaderProgram::compute("gi/sun_light.comp")),
+      roots_(scene::walk_roots(scene, true)),
+      roots_table_(gl::Buffer::table(roots_.ranges)),
       bounds_(gl::Buffer::table(scene::triangle_bounds(scene))),
       sun_table_(NU_MAX_SUNS * sizeof(gpu::GpuSun)) {
   view_base_ = glGetUniformLocation(program_.id(), "u_view_base");
@@ -38,13 +40,13 @@ std::uint64_t SunLightPass::run(const GpuScene& gpu, const gl::Buffer& views, st
   views.bind_storage(NU_BIND_VIEWS);
   gpu.nudges.bind_storage(NU_BIND_NUDGES);
   gpu.children.bind_storage(NU_BIND_CHILDREN);
-  gpu.root_buffer.bind_storage(NU_BIND_ROOTS);
+  roots_table_.bind_storage(NU_BIND_ROOTS);
   gpu.nodes.bind_storage(NU_BIND_NODES);
   sun_table_.bind_storage(NU_BIND_SUNS);
   bounds_.bind_storage(NU_BIND_TRIANGLE_BOUNDS);
   sun_light.bind_storage(NU_BIND_SUN_LIGHT_OUT);
   program_.use();
-  glUniform1ui(root_count_, std::uint32_t(gpu.roots.ranges.size()));
+  glUniform1ui(root_count_, std::uint32_t(roots_.ranges.size()));
   glUniform1ui(sun_count_, sun_count());
   glUniform1f(origin_offset_, origin_offset);
   for (std::uint32_t done = 0; done < count; done += kSunPassChunk) {

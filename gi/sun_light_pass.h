@@ -9,6 +9,7 @@
 #include "engine/gl/buffer.h"
 #include "engine/gl/shader_program.h"
 #include "engine/scene/flatten.h"
+#include "engine/scene/walk_roots.h"
 #include "gi/gpu_scene.h"
 #include "shaders/gpu_layout.h"
 
@@ -23,7 +24,8 @@ class SunLightPass {
   // Moves the suns to where they are at `time` seconds.
   void place_suns(const scene::FlatScene& scene, double time);
   std::uint32_t sun_count() const { return std::uint32_t(suns_.size()); }
-  // The suns' material indices, as the kernel's NU_SUN_LIGHT variant leaves them out of its views.
+  // The suns as placed: spheres, radiance, and the material indices that the kernel's NU_SUN_LIGHT
+  // variant leaves out of its views.
   const std::vector<gpu::GpuSun>& suns() const { return suns_; }
 
   // Writes sun_light[p] (vec4 per point, w = 0) for the points p = views[first .. first + count),
@@ -35,7 +37,11 @@ class SunLightPass {
 
  private:
   gl::ShaderProgram program_;
-  gl::Buffer bounds_, sun_table_;
+  // Where every point's walk starts: the view hierarchy's roots, or every instance's coarsest
+  // level, whatever the views draw (--no-lod): the walk ends on the finest triangles either way,
+  // and from the finest levels it would visit all of them.
+  scene::WalkRoots roots_;
+  gl::Buffer roots_table_, bounds_, sun_table_;
   std::vector<gpu::GpuSun> suns_;
   mutable gl::Buffer stats_;
   GLint view_base_, view_count_, root_count_, sun_count_, origin_offset_;

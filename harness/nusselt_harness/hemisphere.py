@@ -200,7 +200,7 @@ class HemisphereKernel:
             if self._sun_pass is None:
                 self._sun_pass = SunLightPass(self.ctx)
             rendered = np.arange(len(flat.points), dtype=np.uint32) if views is None else np.asarray(views, np.uint32)
-            sun_light = self._sun_pass.run(flat, with_other_sides(flat.points, rendered), roots, origin_offset)
+            sun_light = self._sun_pass.run(flat, with_other_sides(flat.points, rendered), origin_offset)
         return self.run_tables(flat.points, flat.triangles, flat.materials, radiance_in, views, flat.background,
                                origin_offset, chunk, flat.nudges, children, flat.levels, roots, see_through,
                                flat.nodes, sun_light, flat.suns["material"] if sun_light is not None else None)

@@ -22,13 +22,15 @@ class SunLightPass:
     def release(self):
         self.shader.release()
 
-    def run(self, flat, views: np.ndarray, roots: np.ndarray, origin_offset: float) -> np.ndarray:
+    def run(self, flat, views: np.ndarray, origin_offset: float) -> np.ndarray:
         """The suns' E at `views` of an engine-flattened scene (flat_scene.FlatScene, with its
-        suns and triangle bounds) as (points, 4) float32, w = 0, zero elsewhere; the walk starts
-        from `roots`, the kernel's. Raises RuntimeError where the walk overflowed or the driver cut
+        suns and triangle bounds) as (points, 4) float32, w = 0, zero elsewhere. The walk starts
+        from the scene's hierarchy whatever the views draw (flat.lod_roots(True), as
+        gi::SunLightPass does): it ends on the finest triangles either way. Raises RuntimeError where the walk overflowed or the driver cut
         its loops short (gi::SunLightPass::run refuses the same)."""
         count = len(flat.points)
         views = np.asarray(views, dtype=np.uint32)
+        roots, _ = flat.lod_roots(True)
 
         def table(a):  # a zero-sized SSBO cannot be bound
             return a if len(a) else np.zeros(1, a.dtype)

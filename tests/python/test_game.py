@@ -120,13 +120,13 @@ def flicker(kernel, reference, weight):
     return float((np.abs(d_kernel - d_reference) * weight).sum() / (reference[1:] * weight).sum())
 
 
-def run_flicker(nusselt_bin, tmp_path, scene, coverage, frames, reference_spp):
+def run_flicker(nusselt_bin, tmp_path, scene, coverage, frames, reference_spp, *options):
     out = tmp_path / coverage
     # Every point relit every frame at its finest level, shown at once: the kernel's own stability
     # (no warm start: it would light only what the first frame shows, and the rest in the second).
     game(nusselt_bin, out, "--frames", str(frames), "--res", "16", "--coverage", coverage, "--budget", "100000",
          "--no-warm-start", "--blend", "0", "--lod-scale", "0.001", "--time", "10", "--time-speed", "4",
-         "--frame-time", "0.04", "--points", "--width", "64", "--height", "36", scene=scene)
+         "--frame-time", "0.04", "--points", "--width", "64", "--height", "36", *options, scene=scene)
     rows = stats(out)
     kernel = np.stack([np.load(out / f"points_{f:04d}.npy")[:, 7] for f in range(frames)])  # Eg
     return kernel, [float(r["scene_time_s"]) for r in rows]
@@ -150,7 +150,8 @@ def test_a_moving_sun_does_not_flicker(nusselt_bin, tmp_path):
     scene = dim_hillside(tmp_path / "dim.json", 0.02)
     frames = 8
     area, times = run_flicker(nusselt_bin, tmp_path, scene, "area", frames, 256)
-    point, point_times = run_flicker(nusselt_bin, tmp_path, scene, "point", frames, 256)
+    # The sun drawn in the point-sampled views (the way before the sun pass), for a run that does flicker.
+    point, point_times = run_flicker(nusselt_bin, tmp_path, scene, "point", frames, 256, "--suns-in-views")
     assert times == point_times
     # The same seed in every frame: the reference's error is nearly the same in consecutive frames
     # (the same directions, a sun moved by 0.5 degrees), so its change is far more accurate than its
@@ -161,11 +162,11 @@ def test_a_moving_sun_does_not_flicker(nusselt_bin, tmp_path):
     area_flicker = flicker(area, reference, scene_points)
     point_flicker = flicker(point, reference, scene_points)
     print(f"flicker: area {area_flicker:.5f}, point {point_flicker:.5f}")
-    # Area-weighted coverage is exact for the unoccluded sun: what is left is partial occlusion on
-    # the pixel lattice along shadow edges (measured 0.004 here).
+    # The sun pass is exact for the sun, shadow edges included (measured 0.004 here, the
+    # reference's own step-to-step noise; area-weighted views drawing the sun gave the same).
     assert area_flicker < 0.01
-    # The metric sees flicker where there is some: the point-sampled kernel pops by a whole pixel's
-    # share of the sun (pi L / 208 at R = 16) as the sun crosses pixel centres (measured 0.6).
+    # The metric sees flicker where there is some: point-sampled views drawing the sun pop by a
+    # whole pixel's share of it (pi L / 208 at R = 16) as it crosses pixel centres (measured 0.6).
     assert point_flicker > 20 * area_flicker
 
 

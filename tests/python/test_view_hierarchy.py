@@ -34,7 +34,7 @@ SPHERE_SCENE = {
 def tree_and_instances(kernel, flat, views):
     emission = flat.emission()
     with_tree = kernel.run_flat(flat, emission, views)
-    # The kernel's and the sun pass's walks alike from every instance's coarsest level.
+    # The kernel's walk from every instance's coarsest level (the sun pass's from the tree either way).
     per_instance = kernel.run_flat(flat, emission, views, roots=flat.instance_roots(True))
     return with_tree, per_instance
 
@@ -65,7 +65,7 @@ def test_sphere_nodes_facing_away_are_culled_and_change_nothing(gl_session, nuss
 
 def test_valley_tree_walk_equals_per_instance_walk(gl_session, nusselt_bin, tmp_path):
     """Terrain levels, cards, clouds and the atmosphere (see-through: their own root), the sun (its
-    light from the sun pass, whose walk starts from the same roots as the views')."""
+    light from the sun pass)."""
     flat = flatten_with_engine(nusselt_bin, "valley", tmp_path / "flat")
     assert len(flat.tree_roots) == 2 and flat.see_through_tree_roots == 1
     assert (flat.tree_roots[:, 1] & 0xFFFF == CONSTANTS["NU_NODE_LEVEL"]).all()
