@@ -36,7 +36,6 @@ HemisphereKernel::HemisphereKernel(const KernelConfig& config) : config_(config)
        {"NU_CAPTURE", config.capture ? "1" : "0"},
        {"NU_SHARP_EMITTERS", config.sharp_emitters ? "1" : "0"},
        {"NU_TEXEL_TABLES", config.texel_tables ? "1" : "0"},
-       {"NU_SUN_LIGHT", config.sun_light ? "1" : "0"},
        {"NU_PROFILE_STAGE", std::to_string(config.profile_stage)}});
   cut_slots_ = config.record_cut ? NU_CUT_SLOTS_PER_THREAD : 0;
   view_base_ = glGetUniformLocation(program_.id(), "u_view_base");
@@ -81,19 +80,17 @@ void HemisphereKernel::bind(const KernelBuffers& b, const glm::vec3& background,
     level_texels_.bind(NU_UNIT_LEVELS, *b.levels, GL_R32F, sizeof(float));
   }
   if (config_.sun_light) {
-    if (!b.sun_light) throw std::invalid_argument("the NU_SUN_LIGHT kernel needs the sun pass's light per point");
+    if (!b.sun_light) throw std::invalid_argument("a kernel with sun_light needs the sun pass's light per point");
     if (b.sun_materials.size() > NU_MAX_SUNS)
       throw std::invalid_argument(fmt::format("{} suns: the kernel leaves out at most {}", b.sun_materials.size(), NU_MAX_SUNS));
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);  // the sun pass wrote it as a storage buffer
     sun_light_texels_.bind(NU_UNIT_SUN_LIGHT, *b.sun_light, GL_RGBA32F, sizeof(glm::vec4));
   }
   program_.use();
-  if (config_.sun_light) {
-    GLuint materials[NU_MAX_SUNS] = {};
-    std::copy(b.sun_materials.begin(), b.sun_materials.end(), materials);
-    glUniform4uiv(sun_materials_, 1, materials);
-    glUniform1ui(sun_count_, GLuint(b.sun_materials.size()));
-  }
+  GLuint materials[NU_MAX_SUNS] = {};  // none without sun_light: the views draw every triangle
+  if (config_.sun_light) std::copy(b.sun_materials.begin(), b.sun_materials.end(), materials);
+  glUniform4uiv(sun_materials_, 1, materials);
+  glUniform1ui(sun_count_, config_.sun_light ? GLuint(b.sun_materials.size()) : 0u);
   glUniform1ui(root_count_, b.root_count);
   glUniform1ui(see_through_root_count_, b.see_through_root_count);
   glUniform3f(background_, background.x, background.y, background.z);

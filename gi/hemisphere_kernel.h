@@ -58,9 +58,10 @@ struct KernelConfig {
   // winner table (scratch the kernel writes and reads) is then an image buffer too. false:
   // storage buffers, as the Python harness reads them, for tests that compare the two.
   bool texel_tables = true;
-  // NU_SUN_LIGHT: the views leave out the suns' triangles (the materials
-  // KernelBuffers::sun_materials names) and add the sun pass's exact light per point instead (gi/sun_light_pass.h): a low sun
-  // shares the views' horizon pixels with what may hide it, and no view resolution resolves it.
+  // The views leave out the suns' triangles (the materials KernelBuffers::sun_materials names)
+  // and add the sun pass's exact light per point instead (gi/sun_light_pass.h; u_sun_count in the
+  // kernel): a low sun shares the views' horizon pixels with what may hide it, and no view
+  // resolution resolves it.
   bool sun_light = false;
 };
 
@@ -95,7 +96,7 @@ struct KernelBuffers {
   std::uint32_t see_through_root_count;  // the first roots: instances with see-through materials
   const gl::Buffer* capture = nullptr;   // binding 12, the capture variant only: R x R vec4
   const gl::Buffer* nodes = nullptr;     // binding 13: GpuClusterNode, the view hierarchy the roots may enter
-  // The NU_SUN_LIGHT variant only: vec4 per point, the suns' direct irradiance (texture unit
+  // With KernelConfig::sun_light only: vec4 per point, the suns' direct irradiance (texture unit
   // NU_UNIT_SUN_LIGHT), and the suns' material indices (at most NU_MAX_SUNS).
   const gl::Buffer* sun_light = nullptr;
   std::vector<std::uint32_t> sun_materials;

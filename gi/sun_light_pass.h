@@ -1,6 +1,6 @@
 // The suns' direct light at each point, exact below the views' pixels (shaders/gi/sun_light.comp):
-// rays over each sun's disk against the finest triangles, written per point for the kernel's
-// NU_SUN_LIGHT variant to add to what its views see (the views then leave the suns out).
+// rays over each sun's disk against the finest triangles, written per point for the kernel to
+// add to what its views see (KernelConfig::sun_light: the views then leave the suns out).
 // docs/sunlight.md says why the views cannot resolve a low sun.
 #pragma once
 #include <cstdint>
@@ -24,8 +24,8 @@ class SunLightPass {
   // Moves the suns to where they are at `time` seconds.
   void place_suns(const scene::FlatScene& scene, double time);
   std::uint32_t sun_count() const { return std::uint32_t(suns_.size()); }
-  // The suns as placed: spheres, radiance, and the material indices that the kernel's NU_SUN_LIGHT
-  // variant leaves out of its views.
+  // The suns as placed: spheres, radiance, and the material indices that the kernel (with
+  // KernelConfig::sun_light) leaves out of its views.
   const std::vector<gpu::GpuSun>& suns() const { return suns_; }
 
   // Writes sun_light[p] (vec4 per point, w = 0) for the points p = views[first .. first + count),

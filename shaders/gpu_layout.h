@@ -163,7 +163,7 @@ using glm::vec4;
 // left to the hemisphere views' pixels, whose horizon ring spans up to 29 degrees at R = 16 and so
 // cannot tell a 0.53 degree sun from the wall top below it: the sun pass casts rays over the sun's
 // disk from every view origin against the finest triangles inside the disk's cone, and the views
-// leave the suns' triangles out (NU_SUN_LIGHT). Most suns a scene may have.
+// leave the suns' triangles out (u_sun_count in the kernel). Most suns a scene may have.
 #define NU_MAX_SUNS 4u
 // Invocations per workgroup of the sun pass (one workgroup per point): a warp on a GPU; on
 // llvmpipe about 1.2x faster a point than 64 (fewer lanes wait at each of the walk's barriers),
@@ -260,7 +260,7 @@ using glm::vec4;
 #define NU_UNIT_ROOTS 7
 #define NU_UNIT_LEVELS 8
 #define NU_IMAGE_WINNERS 0
-// The kernel's sun-light variant (NU_SUN_LIGHT) reads each point's direct sunlight here.
+// The kernel (with u_sun_count > 0) reads each point's direct sunlight here.
 #define NU_UNIT_SUN_LIGHT 9
 // The update scheduler's storage buffers (shaders/gi/schedule/schedule_buffers.glsl).
 #define NU_SCHEDULE_BIND_POINTS 0

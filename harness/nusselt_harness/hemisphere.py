@@ -97,7 +97,7 @@ class HemisphereKernel:
         (NU_TEXEL_TABLES, gi::KernelConfig::texel_tables: the engine's choice, cheaper on llvmpipe);
         False: every table a storage buffer, the same bits.
         `sun_light`: a flat scene's suns light its points through the sun pass (sun_light.py) and
-        the views leave them out (NU_SUN_LIGHT, gi::KernelConfig::sun_light, what `nusselt
+        the views leave them out (u_sun_count, gi::KernelConfig::sun_light, what `nusselt
         irradiance` does); False: the views draw the suns (`--suns-in-views`)."""
         self.ctx = ctx
         self.res = res
@@ -114,21 +114,20 @@ class HemisphereKernel:
         units = [unit for unit, _, _ in TEXEL_TABLES] + [WINNER_UNIT]
         self._texels = {unit: bt.BufferTexture() for unit in units} if texel_tables else {}
         self.occluder_rows = CONSTANTS["NU_SHARP_OCCLUDERS"] if sharp_emitters else 0  # NU_SHARP_OCCLUDER_ROWS
-        self._variants: dict[tuple[bool, bool], moderngl.ComputeShader] = {}
+        self._variants: dict[bool, moderngl.ComputeShader] = {}
         self._cut_table: moderngl.Buffer | None = None
         self._winner_table: moderngl.Buffer | None = None
         self._two_sided: moderngl.ComputeShader | None = None
         self.shader = self.variant(False)
 
-    def variant(self, transmittance: bool, sun_light: bool = False) -> moderngl.ComputeShader:
-        key = (transmittance, sun_light)
-        if key not in self._variants:
-            self._variants[key] = compile_compute(
+    def variant(self, transmittance: bool) -> moderngl.ComputeShader:
+        if transmittance not in self._variants:
+            self._variants[transmittance] = compile_compute(
                 self.ctx, "gi/hemisphere_view.comp",
                 {"NU_VIEW_RES": str(self.res), "NU_COVERAGE": COVERAGE_MODES[self.coverage],
                  "NU_TRANSMITTANCE": str(int(transmittance)), "NU_SHARP_EMITTERS": str(int(self.sharp_emitters)),
-                 "NU_TEXEL_TABLES": str(int(self.texel_tables)), "NU_SUN_LIGHT": str(int(sun_light))})
-        return self._variants[key]
+                 "NU_TEXEL_TABLES": str(int(self.texel_tables))})
+        return self._variants[transmittance]
 
     def cut_table(self, groups: int) -> moderngl.Buffer:
         """The scratch table of recorded cuts for `groups` workgroups (the record, then as many
@@ -212,8 +211,8 @@ class HemisphereKernel:
         """`see_through_roots`: how many of the first roots hold the see-through materials (the
         only ones the see-through passes walk); default all. `nodes`: the view hierarchy
         (GPU_CLUSTER_NODE) that roots of level NU_NODE_LEVEL enter. `sun_light`: (points, 4)
-        float32, the sun pass's E, added by the NU_SUN_LIGHT variant, whose views leave out the
-        triangles of `sun_materials` (at most NU_MAX_SUNS). The other side of a two-sided
+        float32, the sun pass's E, which the kernel adds where its views leave out the triangles
+        of `sun_materials` (u_sun_count; at most NU_MAX_SUNS). The other side of a two-sided
         view is rendered too (its radiance needs both), as the engine's solver does; the stats
         are the views' asked for."""
         count = len(points)
@@ -259,8 +258,9 @@ class HemisphereKernel:
                 self._texels[unit].bind(unit, buffers[binding], texel_format)
             self._texels[WINNER_UNIT].bind(WINNER_UNIT, winners, bt.GL_RGBA32F)
             self._texels[WINNER_UNIT].bind_image(CONSTANTS["NU_IMAGE_WINNERS"], bt.GL_RGBA32F)
-        shader = self.variant(uses_transmittance(materials), sun_light is not None)
-        if sun_light is not None:  # gi::HemisphereKernel::bind's NU_SUN_LIGHT part
+        shader = self.variant(uses_transmittance(materials))
+        shader["u_sun_count"] = 0  # none left out unless below (a program keeps its uniforms)
+        if sun_light is not None:  # gi::HemisphereKernel::bind's sun_light part
             if len(sun_materials) > CONSTANTS["NU_MAX_SUNS"]:
                 raise ValueError(f"{len(sun_materials)} suns: the kernel leaves out at most {CONSTANTS['NU_MAX_SUNS']}")
             buffers["SUN_LIGHT"] = storage_buffer(self.ctx, np.ascontiguousarray(sun_light, dtype=np.float32))

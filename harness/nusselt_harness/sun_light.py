@@ -1,6 +1,6 @@
 """Runs shaders/gi/sun_light.comp, the sun pass: every sun's direct irradiance at each point, from
 rays over its disk against the finest triangles (gi::SunLightPass on the C++ side), for the
-kernel's NU_SUN_LIGHT variant to add to what its views see."""
+kernel to add to what its views see (its u_sun_count)."""
 from __future__ import annotations
 
 import moderngl

@@ -126,11 +126,6 @@
 #ifndef NU_TEXEL_TABLES
 #define NU_TEXEL_TABLES 0
 #endif
-// The suns come from the sun pass (shaders/gi/sun_light.comp), exact at every elevation: the
-// views leave the suns' triangles out and add its light per point to their irradiance.
-#ifndef NU_SUN_LIGHT
-#define NU_SUN_LIGHT 0
-#endif
 // For profiling only (`nusselt irradiance --profile`): how far the view gets, so that the time of
 // each pass is the difference between two stages. 0 walks the cut without drawing, 1 adds the
 // depth pass, 2 the id pass, 3 the optical-depth pass, 4 (the default) is the whole kernel. Below
@@ -259,7 +254,11 @@ uniform float u_origin_offset;   // metres between the point and its view origin
 // Refinement distances are multiplied by this: R / 32 (at most 1/2) for a level's error to stay
 // within the host's tolerance in pixels of this view's resolution (gi::lod_scale).
 uniform float u_lod_scale;
-#if NU_SUN_LIGHT
+// The suns from the sun pass (shaders/gi/sun_light.comp), exact at every elevation: with
+// u_sun_count > 0 the views leave out the triangles of those suns' materials and add the pass's
+// light per point to their irradiance; 0 (no suns, or --suns-in-views) draws every triangle. A
+// uniform, not a define: a second variant of every kernel configuration would cost llvmpipe a
+// compilation each (about 20 s), for a uniform branch per triangle.
 uniform uvec4 u_sun_materials;  // the suns' material indices, the first u_sun_count of them
 uniform uint u_sun_count;
 layout(binding = NU_UNIT_SUN_LIGHT) uniform samplerBuffer sun_light_texels;  // per point: the suns' E
@@ -268,7 +267,6 @@ bool sun_material(uint m) {
   for (uint s = 0u; s < NU_MAX_SUNS; ++s) sun = sun || (s < u_sun_count && u_sun_materials[s] == m);
   return sun;
 }
-#endif
 
 // This invocation's view: world -> view rotation, the point, and the origin's offset from it in
 // view space (set once in main).
@@ -746,9 +744,7 @@ void draw(uint index, int pass, inout vec3 sum, inout float weight) {
   return;
 #endif
   GpuTriangle tri = triangle_at(index);
-#if NU_SUN_LIGHT
-  if (sun_material(tri.material)) return;  // the sun pass lights the point from it
-#endif
+  if (u_sun_count > 0u && sun_material(tri.material)) return;  // the sun pass lights the point from it
   if (pass == PASS_RECORD) {
     vec3 a = view_corner(tri.a), b = view_corner(tri.b), c = view_corner(tri.c);
 #if NU_TRANSMITTANCE
@@ -1066,9 +1062,7 @@ bool render_view(uint view, bool walk_every_pass) {
     // L from E by the same expression as the update scheduler's resolve pass
     // (shaders/gi/schedule/schedule_resolve.comp), so both give the same bits.
     vec3 e = 3.14159265358979 * mean;
-#if NU_SUN_LIGHT
-    e += texelFetch(sun_light_texels, int(point_index)).rgb;
-#endif
+    if (u_sun_count > 0u) e += texelFetch(sun_light_texels, int(point_index)).rgb;
     irradiance_out[point_index] = vec4(e, 0.0);
     radiance_out[point_index] = vec4(material.emission + material.albedo * e * NU_INV_PI, 0.0);
     stats[view] = GpuViewStats(visited, rasterized, overflows, culled, walk_every_pass ? 0u : cut_entries,

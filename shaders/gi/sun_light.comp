@@ -5,7 +5,7 @@
 // of the horizon ring at low elevation (at R = 16 that ring spans 0 to 29 degrees), where a wall
 // top and the sun below it share pixels: the view cannot say which hides which, and the views'
 // levels of detail are chosen for their pixels, not for the sun's size. So the views leave the
-// suns' triangles out (the kernel's NU_SUN_LIGHT) and this pass gives each point
+// suns' triangles out (the kernel's u_sun_count) and this pass gives each point
 //   E_sun = L_sun * sum over rays k of w_k * V_k * T_k,
 // NU_SUN_RAYS rays over the sun's disk as seen from the point's view origin (the sphere's cap of
 // half-angle asin(radius / distance), parallax included), each of solid angle Omega / NU_SUN_RAYS

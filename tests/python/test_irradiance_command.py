@@ -94,7 +94,7 @@ SEE_THROUGH = (''', {"id": "haze", "kind": "cloud", "extinction": 0.2, "albedo":
                ''', {"mesh": "haze"}, {"mesh": "glass"}''')
 
 
-# A low sun over the hills (the sun pass, sun_light.comp, and the kernel's NU_SUN_LIGHT variant).
+# A low sun over the hills (the sun pass, sun_light.comp, and the kernel leaving the sun out of its views).
 LOW_SUN = ', "suns": [{"name": "sun", "direction": [0.3, 0.2, -0.93], "axis": [0, 1, 0], "period_s": 0, ' \
           '"angular_diameter_deg": 1.0, "distance": 500, "radiance": [2e6, 2e6, 2e6]}]'
 
